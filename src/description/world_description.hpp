@@ -1,0 +1,88 @@
+#pragma once
+// A world file (worlds/*.yaml) after loading: plain Def structs with in-class defaults. Each field
+// maps one to one onto a dotted world key (see key_registry.hpp, `zumotwin list`).
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/pose.hpp"
+#include "control/params.hpp"
+#include "description/body_description.hpp"
+
+namespace zt::desc {
+
+// Controller parameters are the controller library's own plain structs (control/params.hpp), so the
+// world file maps onto exactly what the firmware-like code receives.
+using ControllerDef = std::variant<ctl::ConstantParams, ctl::ScriptedParams, ctl::WanderParams>;
+
+struct MotorDef {
+  int gear_ratio = 75;           // nominal 50, 75 or 100 (:1, Pololu HP micro metal gearmotor)
+  double free_speed = 0.0;       // m/s, belt speed at full duty, no load; 0 = from gear ratio
+  double stall_force = 0.0;      // N per track at full duty, stalled; 0 = from gear ratio
+  double time_constant = 0.05;   // s, no-load first-order lag of belt speed after a duty step
+};
+
+struct DriveDef {
+  double track_friction = 1.0;      // Coulomb coefficient, silicone track on the screen film
+  double steering_efficiency = 0.77;// 0..1, share of the track speed difference that becomes yaw
+  double sprocket_radius = 0.01875; // m, effective, converts belt speed to encoder counts
+};
+
+struct ArenaDef {
+  std::string tv = "urdf/lg_75uk6190.urdf";
+  BodyDescription body;  // loaded
+  double width = 1.649;  // m, screen active area along x (from the URDF's "screen" link)
+  double height = 0.928; // m, along y
+};
+
+struct RobotsDef {
+  int count = 4;
+  std::string urdf = "urdf/zumo32u4.urdf";
+  std::vector<Pose2> poses;          // empty: random, non-overlapping, seeded
+  double min_wall_distance = 0.05;   // m, random placement keeps the footprint this far from walls
+  ControllerDef controller = ctl::WanderParams{};
+  MotorDef motor;
+  DriveDef drive;
+  BodyDescription body;  // loaded
+};
+
+struct PucksDef {
+  int count = 40;
+  std::string urdf = "urdf/lego_4x4_brick.urdf";
+  std::vector<Pose2> poses;          // yaw 0 when given as [x, y]
+  double min_wall_distance = 0.05;   // m, paper §IV-B: items placed >= 5 cm from the boundary
+  BodyDescription body;  // loaded
+};
+
+struct TrialDef {
+  double duration = 240.0;           // s, paper §IV-B hardware trials last 4 minutes
+  std::uint64_t seed = 1;
+  std::uint64_t index = 0;           // trial number within an experiment (seed derivation)
+  double record_rate = 10.0;         // Hz, rows per body in trace.csv; 0 = no trace
+};
+
+struct PhysicsDef {
+  double rate = 240.0;               // Hz, fixed step; an integer number of steps is taken
+  int solver_iterations = 10;
+  double puck_friction = 0.35;       // ABS puck on the screen film
+  double puck_puck_friction = 0.4;
+  double skirt_friction = 0.4;       // foam board against pucks, robots and walls
+  double wall_friction = 0.4;
+  double restitution = 0.1;
+  double contact_breaking_threshold = 0.002;  // m, Bullet gContactBreakingThreshold
+  double broadphase_margin = 0.005;           // m, Bullet gDbvtMargin
+  double collision_margin = 0.0005;           // m, convex hull / box margin
+  bool sleeping = true;              // resting pucks sleep
+};
+
+struct WorldDescription {
+  std::string file;                  // the world file, for error messages
+  ArenaDef arena;
+  RobotsDef robots;
+  PucksDef pucks;
+  TrialDef trial;
+  PhysicsDef physics;
+};
+
+}  // namespace zt::desc

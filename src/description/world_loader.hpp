@@ -1,0 +1,24 @@
+#pragma once
+// worlds/*.yaml (yaml-cpp) -> WorldDescription, with --set overrides applied to the YAML tree before
+// it is validated. Unknown keys, wrong types and out-of-range values are InputErrors naming the file
+// and the dotted key. The URDFs the world names are loaded too (urdf_loader.hpp).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "description/world_description.hpp"
+
+namespace zt::desc {
+
+struct Override {
+  std::string key;    // dotted path, e.g. "robots.count"
+  std::string value;  // parsed as YAML, e.g. "8", "[0.5, 0.4, 1.57]", "{type: constant, left: 200}"
+};
+
+// "KEY=VALUE" as given to --set; throws InputError("--set", text, "KEY=VALUE").
+Override parseOverride(const std::string& text);
+
+WorldDescription loadWorld(const std::filesystem::path& file,
+                           const std::vector<Override>& overrides = {});
+
+}  // namespace zt::desc
