@@ -41,6 +41,8 @@ struct RobotsDef {
   std::string urdf = "urdf/zumo32u4.urdf";
   std::vector<Pose2> poses;          // empty: random, non-overlapping, seeded
   double min_wall_distance = 0.05;   // m, random placement keeps the footprint this far from walls
+  double control_rate = 50.0;        // Hz, controller ticks (the Pixy's frame rate); physics.rate
+                                     // must be a whole multiple of it
   ControllerDef controller = ctl::WanderParams{};
   MotorDef motor;
   DriveDef drive;
@@ -63,7 +65,7 @@ struct TrialDef {
 };
 
 struct PhysicsDef {
-  double rate = 240.0;               // Hz, fixed step; an integer number of steps is taken
+  double rate = 250.0;               // Hz, fixed step (5 per 50 Hz control tick); >= 240 for squeezes
   int solver_iterations = 10;
   double puck_friction = 0.35;       // ABS puck on the screen film
   double puck_puck_friction = 0.4;

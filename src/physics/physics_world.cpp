@@ -1,0 +1,542 @@
+#include "physics/physics_world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <deque>
+
+namespace zt::phys {
+namespace {
+
+// Contact materials: which friction coefficient a pair of surfaces gets, and which contacts are
+// track belts (conveyor contacts).
+enum class Material : std::uint8_t { Screen, Wall, LeftTrack, RightTrack, RobotShell, Puck, Count };
+constexpr int kMaterials = static_cast<int>(Material::Count);
+
+bool isTrack(Material m) { return m == Material::LeftTrack || m == Material::RightTrack; }
+
+// Attached to every btCollisionObject as its user pointer.
+struct BodyInfo {
+  BodyRef ref;
+  std::vector<Material> child_material;  // per compound child; [0] for a plain shape
+  Material material(int child_index) const {
+    if (child_index < 0 || child_index >= static_cast<int>(child_material.size())) {
+      return child_material.front();
+    }
+    return child_material[static_cast<std::size_t>(child_index)];
+  }
+};
+
+btVector3 toBt(const Vec3& v) {
+  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+                   static_cast<btScalar>(v.z()));
+}
+Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+btTransform toBt(const Iso3& t) {
+  const Quat q(t.rotation());
+  return btTransform(btQuaternion(static_cast<btScalar>(q.x()), static_cast<btScalar>(q.y()),
+                                  static_cast<btScalar>(q.z()), static_cast<btScalar>(q.w())),
+                     toBt(Vec3(t.translation())));
+}
+Iso3 toEigen(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Iso3 out = Iso3::Identity();
+  out.linear() = Quat(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  out.translation() = toEigen(t.getOrigin());
+  return out;
+}
+
+Iso3 planarPose(const Pose2& p, double z) {
+  Iso3 t = Iso3::Identity();
+  t.linear() = Eigen::AngleAxisd(p.yaw, Vec3::UnitZ()).toRotationMatrix();
+  t.translation() = Vec3(p.x, p.y, z);
+  return t;
+}
+
+std::unique_ptr<btCollisionShape> makeShape(const desc::CollisionShape& s, double margin) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (s.kind) {
+    case desc::ShapeKind::Box:
+      shape = std::make_unique<btBoxShape>(toBt(s.box_size * 0.5));
+      break;
+    case desc::ShapeKind::Sphere:
+      shape = std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));
+      break;
+    case desc::ShapeKind::Cylinder:
+      shape = std::make_unique<btCylinderShapeZ>(toBt(Vec3(s.radius, s.radius, s.length * 0.5)));
+      break;
+    case desc::ShapeKind::ConvexHull: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Vec3& p : s.hull_points) hull->addPoint(toBt(p), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      shape = std::move(hull);
+      break;
+    }
+  }
+  // Bullet's default 4 cm margin is larger than a puck; spheres keep their radius as margin.
+  if (s.kind != desc::ShapeKind::Sphere) shape->setMargin(static_cast<btScalar>(margin));
+  return shape;
+}
+
+// Principal frame of a body: origin at the COM, axes along the inertia eigenvectors (right-handed).
+struct PrincipalFrame {
+  Iso3 in_body = Iso3::Identity();
+  Vec3 moments = Vec3::Zero();  // kg m^2
+};
+
+PrincipalFrame principalFrame(const desc::BodyDescription& body) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(body.inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  PrincipalFrame f;
+  f.in_body.linear() = axes;
+  f.in_body.translation() = body.com;
+  f.moments = eig.eigenvalues().cwiseMax(1e-12);
+  return f;
+}
+
+std::uint64_t fnvBytes(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= bytes[i];
+    h *= 0x100000001B3ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  struct Robot {
+    btRigidBody* body = nullptr;
+    Iso3 principal_in_body = Iso3::Identity();
+    btVector3 local_forward;      // body-frame +x in the rigid body's principal frame
+    double steering_efficiency = 1.0;
+    double contact_left = 0.0;    // m/s, belt speeds as applied at the contacts
+    double contact_right = 0.0;
+    TrackTraction traction;
+  };
+  struct Puck {
+    btRigidBody* body = nullptr;
+    Iso3 principal_in_body = Iso3::Identity();
+  };
+
+  class TrackedWorld : public btDiscreteDynamicsWorld {
+   public:
+    TrackedWorld(Impl& impl, btDispatcher* d, btBroadphaseInterface* b, btConstraintSolver* s,
+                 btCollisionConfiguration* c)
+        : btDiscreteDynamicsWorld(d, b, s, c), impl_(impl) {}
+
+   protected:
+    // Runs after this step's collision detection and before the solve: the only point where
+    // contact friction directions and surface velocities can be set for this step.
+    void solveConstraints(btContactSolverInfo& info) override {
+      if (impl_.bare) {
+        impl_.driveBeltsOnly();
+        btDiscreteDynamicsWorld::solveConstraints(info);
+        return;
+      }
+      impl_.prepareContacts();
+      btDiscreteDynamicsWorld::solveConstraints(info);
+      impl_.collectTraction();
+    }
+
+   private:
+    Impl& impl_;
+  };
+
+  desc::PhysicsDef def;
+  bool bare = false;
+  double dt = 1.0 / 240.0;
+  std::int64_t steps = 0;
+  btScalar friction[kMaterials][kMaterials] = {};
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  std::unique_ptr<TrackedWorld> world;
+
+  std::deque<BodyInfo> infos;  // stable addresses: user pointers
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMotionState>> motion_states;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<Robot> robots;
+  std::vector<Puck> pucks;
+
+  StepHealth health;
+  std::vector<std::pair<int, int>> touching;
+
+  Impl(const desc::PhysicsDef& physics, Mode mode) : def(physics), bare(mode == Mode::Bare) {
+    dt = 1.0 / def.rate;
+    // Process-wide Bullet globals, set before any shape or proxy exists (engineering-notes §4).
+    gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
+    gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
+    world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
+    world->setGravity(btVector3(0, 0, btScalar(-9.81)));
+    btContactSolverInfo& info = world->getSolverInfo();
+    info.m_numIterations = def.solver_iterations;
+    // Conveyor contacts need the solver to keep our friction directions and constrain both.
+    info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
+    // Split impulse acts only below this depth; the -4 cm default never acts at mm scale.
+    info.m_splitImpulsePenetrationThreshold = btScalar(-0.0001);
+    fillFrictionTable();
+  }
+
+  ~Impl() {
+    for (auto& b : bodies) world->removeRigidBody(b.get());
+  }
+
+  void setPair(Material a, Material b, double mu) {
+    friction[static_cast<int>(a)][static_cast<int>(b)] = static_cast<btScalar>(mu);
+    friction[static_cast<int>(b)][static_cast<int>(a)] = static_cast<btScalar>(mu);
+  }
+
+  void fillFrictionTable() {
+    for (int a = 0; a < kMaterials; ++a)
+      for (int b = 0; b < kMaterials; ++b) friction[a][b] = static_cast<btScalar>(def.skirt_friction);
+    for (Material m : {Material::LeftTrack, Material::RightTrack, Material::RobotShell,
+                       Material::Puck}) {
+      setPair(m, Material::Wall, def.wall_friction);
+    }
+    setPair(Material::Puck, Material::Screen, def.puck_friction);
+    setPair(Material::Puck, Material::Puck, def.puck_puck_friction);
+    // Track pairs come from robots.drive.track_friction, shared by all robots (addRobot).
+  }
+
+  btRigidBody* addBody(BodyInfo info, std::unique_ptr<btCollisionShape> shape, double mass,
+                       const Vec3& moments, const btTransform& start) {
+    infos.push_back(std::move(info));
+    auto state = std::make_unique<btDefaultMotionState>(start);
+    btRigidBody::btRigidBodyConstructionInfo ci(static_cast<btScalar>(mass), state.get(),
+                                                shape.get(), toBt(moments));
+    ci.m_restitution = static_cast<btScalar>(def.restitution);
+    auto body = std::make_unique<btRigidBody>(ci);
+    body->setUserPointer(&infos.back());
+    btRigidBody* raw = body.get();
+    shapes.push_back(std::move(shape));
+    motion_states.push_back(std::move(state));
+    bodies.push_back(std::move(body));
+    return raw;
+  }
+
+  // Merged compound in the principal frame; returns the shape and fills the child materials.
+  std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
+                                               const Iso3& principal_in_body, bool robot,
+                                               std::vector<Material>& materials) {
+    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(body.shapes.size()));
+    const Iso3 body_in_principal = principal_in_body.inverse();
+    for (const desc::CollisionShape& s : body.shapes) {
+      auto child = makeShape(s, def.collision_margin);
+      compound->addChildShape(toBt(body_in_principal * s.pose), child.get());
+      shapes.push_back(std::move(child));
+      if (!robot) {
+        materials.push_back(Material::Puck);
+      } else if (s.link == "left_track") {
+        materials.push_back(Material::LeftTrack);
+      } else if (s.link == "right_track") {
+        materials.push_back(Material::RightTrack);
+      } else {
+        materials.push_back(Material::RobotShell);
+      }
+    }
+    return compound;
+  }
+
+  void addArena(const desc::BodyDescription& arena) {
+    // One static body per shape: pucks and robots then meet plain boxes, not a compound.
+    for (const desc::CollisionShape& s : arena.shapes) {
+      BodyInfo info{{BodyKind::Arena, -1},
+                    {s.link == "screen" ? Material::Screen : Material::Wall}};
+      btRigidBody* b = addBody(std::move(info), makeShape(s, def.collision_margin), 0.0,
+                               Vec3::Zero(), toBt(s.pose));
+      world->addRigidBody(b);
+    }
+  }
+
+  void prepareContacts() {
+    health = StepHealth{};
+    touching.clear();
+    const int n = dispatcher.getNumManifolds();
+    for (int i = 0; i < n; ++i) {
+      btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const int contacts = m->getNumContacts();
+      if (contacts == 0) continue;
+      const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
+      const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
+      bool touched = false;
+      for (int j = 0; j < contacts; ++j) {
+        btManifoldPoint& p = m->getContactPoint(j);
+        const Material ma = a->material(p.m_index0);
+        const Material mb = b->material(p.m_index1);
+        p.m_combinedFriction = friction[static_cast<int>(ma)][static_cast<int>(mb)];
+        p.m_combinedRestitution = static_cast<btScalar>(def.restitution);
+        recordDepth(*a, *b, ma, mb, -static_cast<double>(p.getDistance()));
+        touched = touched || p.getDistance() <= 0;
+        if (isTrack(ma) && !isTrack(mb) && b->ref.kind != BodyKind::Robot) {
+          driveBelt(p, robots[static_cast<std::size_t>(a->ref.index)], ma, true);
+        } else if (isTrack(mb) && !isTrack(ma) && a->ref.kind != BodyKind::Robot) {
+          driveBelt(p, robots[static_cast<std::size_t>(b->ref.index)], mb, false);
+        }
+      }
+      if (touched && a->ref.kind == BodyKind::Robot && b->ref.kind == BodyKind::Robot) {
+        touching.emplace_back(std::min(a->ref.index, b->ref.index),
+                              std::max(a->ref.index, b->ref.index));
+      }
+    }
+  }
+
+  // Bare mode: the conveyor alone, so robots move as in the full model.
+  void driveBeltsOnly() {
+    const int n = dispatcher.getNumManifolds();
+    for (int i = 0; i < n; ++i) {
+      btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
+      const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
+      if ((a->ref.kind == BodyKind::Robot) == (b->ref.kind == BodyKind::Robot)) continue;
+      for (int j = 0; j < m->getNumContacts(); ++j) {
+        btManifoldPoint& p = m->getContactPoint(j);
+        const Material ma = a->material(p.m_index0);
+        const Material mb = b->material(p.m_index1);
+        if (isTrack(ma)) driveBelt(p, robots[static_cast<std::size_t>(a->ref.index)], ma, true);
+        if (isTrack(mb)) driveBelt(p, robots[static_cast<std::size_t>(b->ref.index)], mb, false);
+      }
+    }
+  }
+
+  void recordDepth(const BodyInfo& a, const BodyInfo& b, Material ma, Material mb, double depth) {
+    if (depth <= 0) return;
+    health.max_penetration = std::max(health.max_penetration, depth);
+    const auto pair = [&](BodyKind x, BodyKind y) {
+      return (a.ref.kind == x && b.ref.kind == y) || (a.ref.kind == y && b.ref.kind == x);
+    };
+    if (pair(BodyKind::Robot, BodyKind::Puck)) {
+      health.max_robot_puck_penetration = std::max(health.max_robot_puck_penetration, depth);
+    }
+    if ((ma == Material::Puck && mb == Material::Screen) ||
+        (mb == Material::Puck && ma == Material::Screen)) {
+      health.max_puck_screen_penetration = std::max(health.max_puck_screen_penetration, depth);
+    }
+  }
+
+  // The conveyor contact (engineering-notes §5): friction along the robot's forward axis drives
+  // the relative velocity at the contact to the belt speed, lateral friction holds it at zero.
+  void driveBelt(btManifoldPoint& p, const Robot& r, Material track, bool robot_is_body0) {
+    const btVector3 forward = r.body->getWorldTransform().getBasis() * r.local_forward;
+    const btVector3& n = p.m_normalWorldOnB;
+    btVector3 dir1 = forward - n * forward.dot(n);
+    const btScalar len = dir1.length();
+    if (len < btScalar(1e-6)) return;  // contact plane perpendicular to the track
+    dir1 /= len;
+    const double belt = track == Material::LeftTrack ? r.contact_left : r.contact_right;
+    p.m_lateralFrictionDir1 = dir1;
+    p.m_lateralFrictionDir2 = dir1.cross(n);
+    p.m_contactMotion1 = static_cast<btScalar>(robot_is_body0 ? belt : -belt);
+    p.m_contactMotion2 = 0;
+    p.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
+  }
+
+  // Sums what the solver applied along each belt: the traction the ground gave each track.
+  void collectTraction() {
+    for (Robot& r : robots) r.traction = TrackTraction{};
+    const int n = dispatcher.getNumManifolds();
+    const double inv_dt = 1.0 / dt;
+    for (int i = 0; i < n; ++i) {
+      btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
+      const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
+      const bool a_robot = a->ref.kind == BodyKind::Robot;
+      const bool b_robot = b->ref.kind == BodyKind::Robot;
+      if (a_robot == b_robot) continue;
+      const BodyInfo& robot_info = a_robot ? *a : *b;
+      Robot& r = robots[static_cast<std::size_t>(robot_info.ref.index)];
+      const btVector3 forward = r.body->getWorldTransform().getBasis() * r.local_forward;
+      for (int j = 0; j < m->getNumContacts(); ++j) {
+        const btManifoldPoint& p = m->getContactPoint(j);
+        const Material mat = robot_info.material(a_robot ? p.m_index0 : p.m_index1);
+        if (!isTrack(mat)) continue;
+        // Body0 receives +dir1 * impulse, body1 the opposite.
+        const double along = static_cast<double>(p.m_appliedImpulseLateral1) *
+                             static_cast<double>(p.m_lateralFrictionDir1.dot(forward)) *
+                             (a_robot ? 1.0 : -1.0) * inv_dt;
+        (mat == Material::LeftTrack ? r.traction.left : r.traction.right) += along;
+      }
+    }
+  }
+
+  int countNonFinite() const {
+    int bad = 0;
+    for (const auto& b : bodies) {
+      if (b->isStaticObject()) continue;
+      const btTransform& t = b->getWorldTransform();
+      const btVector3& o = t.getOrigin();
+      const btVector3& v = b->getLinearVelocity();
+      const btVector3& w = b->getAngularVelocity();
+      const bool finite = std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.z()) &&
+                          std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()) &&
+                          std::isfinite(w.x()) && std::isfinite(w.y()) && std::isfinite(w.z());
+      bad += finite ? 0 : 1;
+    }
+    return bad;
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const desc::PhysicsDef& physics, const desc::BodyDescription& arena,
+                           Mode mode)
+    : impl_(std::make_unique<Impl>(physics, mode)) {
+  impl_->addArena(arena);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveDef& drive,
+                           const Pose2& pose, double z) {
+  Impl& m = *impl_;
+  const PrincipalFrame pf = principalFrame(body);
+  const int index = static_cast<int>(m.robots.size());
+  BodyInfo info{{BodyKind::Robot, index}, {}};
+  auto shape = m.compoundFor(body, pf.in_body, true, info.child_material);
+  const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
+  btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
+  rb->setActivationState(DISABLE_DEACTIVATION);  // motors can start at any tick
+  m.world->addRigidBody(rb);
+  for (Material t : {Material::LeftTrack, Material::RightTrack}) {
+    m.setPair(t, Material::Screen, drive.track_friction);
+    m.setPair(t, Material::Puck, drive.track_friction);
+  }
+  Impl::Robot r;
+  r.body = rb;
+  r.principal_in_body = pf.in_body;
+  r.local_forward = toBt(Vec3(pf.in_body.linear().transpose() * Vec3::UnitX()));
+  r.steering_efficiency = drive.steering_efficiency;
+  m.robots.push_back(r);
+  return index;
+}
+
+int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, double z) {
+  Impl& m = *impl_;
+  const PrincipalFrame pf = principalFrame(body);
+  const int index = static_cast<int>(m.pucks.size());
+  BodyInfo info{{BodyKind::Puck, index}, {}};
+  auto shape = m.compoundFor(body, pf.in_body, false, info.child_material);
+  const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
+  btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
+  // Bullet's sleeping thresholds (0.8 m/s, 1 rad/s) suit metre-sized bodies; a puck rests when
+  // it moves less than 5 mm/s and turns less than 0.05 rad/s.
+  rb->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
+  if (!m.def.sleeping) rb->setActivationState(DISABLE_DEACTIVATION);
+  m.world->addRigidBody(rb);
+  m.pucks.push_back({rb, pf.in_body});
+  return index;
+}
+
+void PhysicsWorld::setBeltSpeeds(int robot, double left, double right) {
+  Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
+  // Skid-steer slip (Gazebo's steering efficiency): only part of the speed difference turns the
+  // robot; the mean speed is kept.
+  const double mean = 0.5 * (left + right);
+  const double half_diff = 0.5 * (right - left) * r.steering_efficiency;
+  r.contact_left = mean - half_diff;
+  r.contact_right = mean + half_diff;
+}
+
+StepHealth PhysicsWorld::step() {
+  Impl& m = *impl_;
+  // maxSubSteps = 0: exactly one step of dt, no accumulator rounding (engineering-notes §6).
+  m.world->stepSimulation(static_cast<btScalar>(m.dt), 0, static_cast<btScalar>(m.dt));
+  ++m.steps;
+  if (!m.bare) m.health.nan_bodies = m.countNonFinite();
+  return m.health;
+}
+
+double PhysicsWorld::timeStep() const { return impl_->dt; }
+std::int64_t PhysicsWorld::stepCount() const { return impl_->steps; }
+
+Iso3 PhysicsWorld::robotPose(int robot) const {
+  const Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
+  return toEigen(r.body->getWorldTransform()) * r.principal_in_body.inverse();
+}
+
+Iso3 PhysicsWorld::puckPose(int puck) const {
+  const Impl::Puck& p = impl_->pucks.at(static_cast<std::size_t>(puck));
+  return toEigen(p.body->getWorldTransform()) * p.principal_in_body.inverse();
+}
+
+Vec3 PhysicsWorld::robotLinearVelocity(int robot) const {
+  const Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
+  const Vec3 origin = robotPose(robot).translation();
+  const Vec3 com = toEigen(r.body->getWorldTransform().getOrigin());
+  return toEigen(r.body->getLinearVelocity()) +
+         toEigen(r.body->getAngularVelocity()).cross(origin - com);
+}
+
+Vec3 PhysicsWorld::robotAngularVelocity(int robot) const {
+  return toEigen(impl_->robots.at(static_cast<std::size_t>(robot)).body->getAngularVelocity());
+}
+
+Vec3 PhysicsWorld::puckLinearVelocity(int puck) const {
+  return toEigen(impl_->pucks.at(static_cast<std::size_t>(puck)).body->getLinearVelocity());
+}
+
+TrackTraction PhysicsWorld::traction(int robot) const {
+  return impl_->robots.at(static_cast<std::size_t>(robot)).traction;
+}
+
+int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
+int PhysicsWorld::puckCount() const { return static_cast<int>(impl_->pucks.size()); }
+
+namespace {
+struct SkipBodyRayCallback : btCollisionWorld::ClosestRayResultCallback {
+  SkipBodyRayCallback(const btVector3& from, const btVector3& to, const btCollisionObject* skip)
+      : ClosestRayResultCallback(from, to), skip_(skip) {
+    // The default subsimplex cast misses and hits early at mm scale (engineering-notes §7).
+    m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+  }
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (proxy->m_clientObject == skip_) return false;
+    return ClosestRayResultCallback::needsCollision(proxy);
+  }
+  const btCollisionObject* skip_;
+};
+}  // namespace
+
+std::optional<RayHit> PhysicsWorld::rayCast(const Vec3& from, const Vec3& to,
+                                            std::optional<int> skip_robot) const {
+  const btCollisionObject* skip =
+      skip_robot ? impl_->robots.at(static_cast<std::size_t>(*skip_robot)).body : nullptr;
+  SkipBodyRayCallback cb(toBt(from), toBt(to), skip);
+  impl_->world->rayTest(cb.m_rayFromWorld, cb.m_rayToWorld, cb);
+  if (!cb.hasHit()) return std::nullopt;
+  const auto* info = static_cast<const BodyInfo*>(cb.m_collisionObject->getUserPointer());
+  return RayHit{static_cast<double>(cb.m_closestHitFraction) * (to - from).norm(), info->ref};
+}
+
+const std::vector<std::pair<int, int>>& PhysicsWorld::touchingRobotPairs() const {
+  return impl_->touching;
+}
+
+std::uint64_t PhysicsWorld::stateHash() const {
+  std::uint64_t h = 0xCBF29CE484222325ull;
+  for (const auto& b : impl_->bodies) {
+    if (b->isStaticObject()) continue;
+    const btTransform& t = b->getWorldTransform();
+    btScalar values[18];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) values[r * 3 + c] = t.getBasis()[r][c];
+    for (int k = 0; k < 3; ++k) {
+      values[9 + k] = t.getOrigin()[k];
+      values[12 + k] = b->getLinearVelocity()[k];
+      values[15 + k] = b->getAngularVelocity()[k];
+    }
+    h = fnvBytes(h, values, sizeof(values));
+  }
+  return h;
+}
+
+}  // namespace zt::phys

@@ -1,0 +1,92 @@
+#pragma once
+// The only Bullet user. A btDiscreteDynamicsWorld (rigid bodies, not btMultiBody: its solver
+// overwrites custom friction directions) holding the static TV arena, robots (one compound rigid
+// body each, tracks driven as conveyor contacts) and pucks. Callers see small integer ids only.
+// Rebuild from scratch for every trial: Bullet is only bit-reproducible from a fresh world.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/pose.hpp"
+#include "description/world_description.hpp"
+
+namespace zt::phys {
+
+enum class BodyKind : std::uint8_t { Arena, Robot, Puck };
+
+struct BodyRef {
+  BodyKind kind = BodyKind::Arena;
+  int index = -1;  // robot or puck index; -1 for the arena
+};
+
+// Health figures of one step, measured on the contacts the solver was given.
+struct StepHealth {
+  double max_penetration = 0.0;              // m, deepest contact of any pair
+  double max_robot_puck_penetration = 0.0;   // m
+  double max_puck_screen_penetration = 0.0;  // m
+  int nan_bodies = 0;                        // bodies whose state is not finite after the step
+};
+
+// Forces the ground took from each track last step (N, along the robot's forward axis, positive
+// when the ground pushes the robot forward). This is the motor's load.
+struct TrackTraction {
+  double left = 0.0;
+  double right = 0.0;
+};
+
+struct RayHit {
+  double distance = 0.0;  // m from the ray origin
+  BodyRef body;
+};
+
+// Bare mode is the benchmark's reference: the same bodies and the same conveyor hook, but none of
+// our per-step work (materials, health, traction, NaN checks). step() then returns empty health.
+enum class Mode { Full, Bare };
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const desc::PhysicsDef& physics, const desc::BodyDescription& arena,
+               Mode mode = Mode::Full);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Places the body frame (URDF root link) at (x, y, z) with the given yaw; returns its index.
+  int addRobot(const desc::BodyDescription& body, const desc::DriveDef& drive, const Pose2& pose,
+               double z = 0.0);
+  int addPuck(const desc::BodyDescription& body, const Pose2& pose, double z = 0.0);
+
+  // Belt surface speeds (m/s, relative to the robot, positive drives forward) for the next step.
+  void setBeltSpeeds(int robot, double left, double right);
+
+  StepHealth step();  // exactly one fixed step of 1 / physics.rate seconds
+  double timeStep() const;
+  std::int64_t stepCount() const;
+
+  Iso3 robotPose(int robot) const;  // body frame in the arena frame
+  Iso3 puckPose(int puck) const;
+  Vec3 robotLinearVelocity(int robot) const;  // m/s, of the body-frame origin
+  Vec3 robotAngularVelocity(int robot) const; // rad/s
+  Vec3 puckLinearVelocity(int puck) const;
+  TrackTraction traction(int robot) const;
+  int robotCount() const;
+  int puckCount() const;
+
+  // Closest hit along the segment, skipping one robot (the sensor's own body) when given.
+  std::optional<RayHit> rayCast(const Vec3& from, const Vec3& to,
+                                std::optional<int> skip_robot = std::nullopt) const;
+
+  // Robot pairs (i < j) with a contact of distance <= 0 in the last step, in contact order.
+  const std::vector<std::pair<int, int>>& touchingRobotPairs() const;
+
+  // FNV-1a over the bits of every body's transform and velocities: equal hashes, equal states.
+  std::uint64_t stateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace zt::phys

@@ -1,0 +1,1 @@
+zt_add_test(physics_test SOURCES physics_world_test.cpp motor_test.cpp LIBS zt_physics)

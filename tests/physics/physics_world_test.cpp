@@ -1,0 +1,96 @@
+#include "physics/physics_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_bodies.hpp"
+
+namespace zt::phys {
+namespace {
+
+using zt::testing::arenaBody;
+using zt::testing::kGauge;
+using zt::testing::puckBody;
+using zt::testing::robotBody;
+
+struct Drive {
+  double left;
+  double right;
+};
+
+// Drives one robot from the arena centre with fixed belt speeds; returns the world afterwards.
+std::unique_ptr<PhysicsWorld> driveAlone(Drive d, double seconds, desc::DriveDef drive = {}) {
+  desc::PhysicsDef def;
+  auto world = std::make_unique<PhysicsWorld>(def, arenaBody());
+  world->addRobot(robotBody(), drive, Pose2{0.8, 0.46, 0.0});
+  const auto steps = static_cast<int>(seconds / world->timeStep());
+  for (int i = 0; i < steps; ++i) {
+    world->setBeltSpeeds(0, d.left, d.right);
+    world->step();
+  }
+  return world;
+}
+
+TEST(PhysicsWorld, RobotDrivesStraightAtTheBeltSpeed) {
+  auto w = driveAlone({0.2, 0.2}, 1.0);
+  EXPECT_NEAR(w->robotLinearVelocity(0).x(), 0.2, 0.004);
+  EXPECT_NEAR(w->robotLinearVelocity(0).y(), 0.0, 0.002);
+  EXPECT_NEAR(w->robotPose(0).translation().y(), 0.46, 0.002);
+}
+
+TEST(PhysicsWorld, RobotWithoutBeltMotionStaysPut) {
+  auto w = driveAlone({0.0, 0.0}, 1.0);
+  EXPECT_NEAR(w->robotPose(0).translation().x(), 0.8, 1e-4);
+  EXPECT_NEAR(w->robotPose(0).translation().y(), 0.46, 1e-4);
+}
+
+TEST(PhysicsWorld, SpinRateFollowsGaugeAndSteeringEfficiency) {
+  desc::DriveDef drive;
+  drive.steering_efficiency = 1.0;
+  auto w = driveAlone({-0.1, 0.1}, 1.0, drive);
+  EXPECT_NEAR(w->robotAngularVelocity(0).z(), 0.2 / kGauge, 0.05 * 0.2 / kGauge);
+  drive.steering_efficiency = 0.5;
+  w = driveAlone({-0.1, 0.1}, 1.0, drive);
+  EXPECT_NEAR(w->robotAngularVelocity(0).z(), 0.5 * 0.2 / kGauge, 0.05 * 0.1 / kGauge);
+}
+
+TEST(PhysicsWorld, TractionIsZeroAtSteadySpeedAndLargePushingAWall) {
+  auto w = driveAlone({0.2, 0.2}, 1.0);
+  EXPECT_NEAR(w->traction(0).left, 0.0, 0.05);
+  // From the centre at 0.3 m/s the east wall (x = 1.649) is reached in ~2.5 s.
+  w = driveAlone({0.3, 0.3}, 4.0);
+  EXPECT_LT(w->robotPose(0).translation().x(), 1.649 - 0.10);
+  const double mu_n_half = 1.0 * 0.34 * 9.81 / 2;
+  EXPECT_GT(w->traction(0).left, 0.5 * mu_n_half);
+  EXPECT_LT(w->traction(0).left, 1.2 * mu_n_half);
+}
+
+TEST(PhysicsWorld, RestingPuckStaysStill) {
+  desc::PhysicsDef def;
+  PhysicsWorld w(def, arenaBody());
+  w.addPuck(puckBody(), Pose2{0.5, 0.5, 0.3});
+  double max_depth = 0;
+  for (int i = 0; i < 500; ++i) max_depth = std::max(max_depth, w.step().max_puck_screen_penetration);
+  EXPECT_NEAR(w.puckPose(0).translation().x(), 0.5, 1e-5);
+  EXPECT_NEAR(w.puckPose(0).translation().z(), 0.0, 5e-4);
+  EXPECT_LT(max_depth, 5e-4);
+}
+
+TEST(PhysicsWorld, SameStepsGiveTheSameStateHash) {
+  auto a = driveAlone({0.3, 0.1}, 0.5);
+  auto b = driveAlone({0.3, 0.1}, 0.5);
+  EXPECT_EQ(a->stateHash(), b->stateHash());
+  auto c = driveAlone({0.3, 0.11}, 0.5);
+  EXPECT_NE(a->stateHash(), c->stateHash());
+}
+
+TEST(PhysicsWorld, RayHitsAWallAtItsDistance) {
+  desc::PhysicsDef def;
+  PhysicsWorld w(def, arenaBody());
+  auto hit = w.rayCast(Vec3(1.0, 0.5, 0.02), Vec3(2.0, 0.5, 0.02));
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->distance, 0.649, 1e-3);
+  EXPECT_EQ(hit->body.kind, BodyKind::Arena);
+}
+
+}  // namespace
+}  // namespace zt::phys

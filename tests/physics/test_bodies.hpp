@@ -1,0 +1,88 @@
+#pragma once
+// Hand-built bodies for physics tests: the same geometry as urdf/zumo32u4.urdf in miniature
+// (chassis box, 3 track spheres per side, skirt prism), a 4x4 brick box and a walled TV, so the
+// tests need no URDF and their answers can be computed by hand.
+#include <cmath>
+#include <numbers>
+
+#include "description/body_description.hpp"
+
+namespace zt::testing {
+
+inline constexpr double kGauge = 0.085;        // m, track centre to centre
+inline constexpr double kTrackSphereR = 0.004; // m
+
+inline desc::CollisionShape box(const std::string& link, Vec3 size, Vec3 centre) {
+  desc::CollisionShape s;
+  s.link = link;
+  s.kind = desc::ShapeKind::Box;
+  s.box_size = size;
+  s.pose.translation() = centre;
+  return s;
+}
+
+inline desc::CollisionShape sphere(const std::string& link, double r, Vec3 centre) {
+  desc::CollisionShape s;
+  s.link = link;
+  s.kind = desc::ShapeKind::Sphere;
+  s.radius = r;
+  s.pose.translation() = centre;
+  return s;
+}
+
+inline Eigen::Matrix3d boxInertia(double m, Vec3 size) {
+  const double x = size.x() * size.x(), y = size.y() * size.y(), z = size.z() * size.z();
+  return (m / 12.0 * Vec3(y + z, x + z, x + y)).asDiagonal();
+}
+
+inline desc::BodyDescription robotBody() {
+  desc::BodyDescription b;
+  b.name = "test_robot";
+  b.mass = 0.34;
+  b.com = Vec3(0, 0, 0.02);
+  b.inertia = boxInertia(b.mass, Vec3(0.12, 0.12, 0.04));
+  b.shapes.push_back(box("base_link", Vec3(0.086, 0.072, 0.030), Vec3(0, 0, 0.020)));
+  for (double x : {-0.024, 0.0, 0.024}) {
+    b.shapes.push_back(sphere("left_track", kTrackSphereR, Vec3(x, kGauge / 2, kTrackSphereR)));
+    b.shapes.push_back(sphere("right_track", kTrackSphereR, Vec3(x, -kGauge / 2, kTrackSphereR)));
+  }
+  // Skirt: circle r 0.069 plus tangent wedge to 0.119, from z 0.002 to 0.027 (hardware.md §14).
+  desc::CollisionShape skirt;
+  skirt.link = "skirt";
+  skirt.kind = desc::ShapeKind::ConvexHull;
+  const double r = 0.069, apex = 0.119;
+  const double tangent = std::acos(r / apex);
+  for (double z : {0.002, 0.027}) {
+    skirt.hull_points.emplace_back(apex, 0, z);
+    for (int i = 0; i <= 48; ++i) {
+      const double a = tangent + (2 * std::numbers::pi - 2 * tangent) * i / 48.0;
+      skirt.hull_points.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+  }
+  b.shapes.push_back(skirt);
+  return b;
+}
+
+inline desc::BodyDescription puckBody() {
+  desc::BodyDescription b;
+  b.name = "test_puck";
+  b.mass = 0.0042;
+  b.com = Vec3(0, 0, 0.0048);
+  b.inertia = boxInertia(b.mass, Vec3(0.0318, 0.0318, 0.0096));
+  b.shapes.push_back(box("puck", Vec3(0.0318, 0.0318, 0.0096), Vec3(0, 0, 0.0048)));
+  return b;
+}
+
+inline desc::BodyDescription arenaBody(double w = 1.649, double h = 0.928) {
+  desc::BodyDescription b;
+  b.name = "test_arena";
+  b.shapes.push_back(box("screen", Vec3(w, h, 0.02), Vec3(w / 2, h / 2, -0.01)));
+  const double t = 0.02, wall_h = 0.03;
+  b.shapes.push_back(box("wall_south", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, -t / 2, wall_h / 2)));
+  b.shapes.push_back(box("wall_north", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, h + t / 2, wall_h / 2)));
+  b.shapes.push_back(box("wall_west", Vec3(t, h, wall_h), Vec3(-t / 2, h / 2, wall_h / 2)));
+  b.shapes.push_back(box("wall_east", Vec3(t, h, wall_h), Vec3(w + t / 2, h / 2, wall_h / 2)));
+  return b;
+}
+
+}  // namespace zt::testing
