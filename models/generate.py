@@ -120,9 +120,10 @@ MATERIALS = {
     "acrylic_clear": (0.75, 0.80, 0.85, 0.30),  # clear acrylic plate: see-through (alpha < 1)
     "mount_grey": (0.55, 0.55, 0.57, 1.0),      # camera post
     "pixy_dark": (0.12, 0.12, 0.14, 1.0),       # Pixy board and lens
-    # Marker seen by other robots' Pixys: saturated blue, far from the red pucks and from the grey screen
-    # in the Pixy chroma u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (hardware.md §9); see marker_chroma_note().
-    "robot_marker": (0.10, 0.25, 0.90, 1.0),
+    # Marker seen by other robots' Pixys: saturated green, the colour farthest from both the red pucks
+    # and the grey screen in the Pixy chroma u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (hardware.md §9);
+    # see marker_chroma_note().
+    "robot_marker": (0.10, 0.80, 0.10, 1.0),
     "puck_red": (0.80, 0.05, 0.05, 1.0),        # red Lego; hardware.md §13 (H: red)
     "tv_screen": (0.0, 0.0, 0.0, 1.0),          # black; the renderer maps the field image onto it
     "tv_panel": (0.15, 0.15, 0.16, 1.0),        # TV body
@@ -945,7 +946,7 @@ def zumo_robot():
 
     marker = Link("marker", [
         "Robot colour marker (collar round the post) that the other robots' Pixys recognise.",
-        "Saturated blue rgba (0.10, 0.25, 0.90): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B)",
+        "Saturated green rgba (0.10, 0.80, 0.10): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B)",
         "(hardware.md 9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and",
         "from the grey screen and white foam (0, 0). See models/README.md."],
         [Visual(("cylinder", MARKER_RADIUS, MARKER_HEIGHT), "robot_marker")],
@@ -1142,17 +1143,18 @@ def chroma(rgb):
 
 def marker_chroma_note():
     m, p, grey = chroma(MATERIALS["robot_marker"]), chroma(MATERIALS["puck_red"]), (0.0, 0.0)
-    green = chroma((0.10, 0.80, 0.10))
+    blue = chroma((0.10, 0.25, 0.90))
     dist = lambda a, b: math.hypot(a[0] - b[0], a[1] - b[1])
     return (
-        "The robot marker (`marker` link, material `robot_marker`, rgba (0.10, 0.25, 0.90, 1)) is a "
-        "saturated blue, chosen to lie far from the red pucks in the Pixy's chroma plane "
+        "The robot marker (`marker` link, material `robot_marker`, rgba (0.10, 0.80, 0.10, 1)) is a "
+        "saturated green, chosen to lie far from the red pucks in the Pixy's chroma plane "
         "u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (hardware.md §9): marker (u, v) = (%.2f, %.2f), puck "
         "rgba (0.80, 0.05, 0.05) → (%.2f, %.2f), distance %.2f; the grey/white screen and the white foam "
         "skirt sit at (0, 0), distance %.2f from the marker. "
-        "(For the record: a saturated green (0.10, 0.80, 0.10) → (%.2f, %.2f) would be still farther "
-        "from red (%.2f); the marker colour is a free parameter, hardware.md §15.)"
-        % (m[0], m[1], p[0], p[1], dist(m, p), dist(m, grey), green[0], green[1], dist(green, p)))
+        "(A saturated blue (0.10, 0.25, 0.90) → (%.2f, %.2f) lies only %.2f from red and %.2f from grey; "
+        "the paper does not publish the marker colour, hardware.md §15.)"
+        % (m[0], m[1], p[0], p[1], dist(m, p), dist(m, grey), blue[0], blue[1], dist(blue, p),
+           dist(blue, grey)))
 
 
 def skirt_budget_note():

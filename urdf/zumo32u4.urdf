@@ -115,14 +115,14 @@
     </inertial>
   </link>
   <!-- Robot colour marker (collar round the post) that the other robots' Pixys recognise. -->
-  <!-- Saturated blue rgba (0.10, 0.25, 0.90): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B) -->
+  <!-- Saturated green rgba (0.10, 0.80, 0.10): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B) -->
   <!-- (hardware.md 9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and -->
   <!-- from the grey screen and white foam (0, 0). See models/README.md. -->
   <link name="marker">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><cylinder radius="0.025" length="0.035"/></geometry>
-      <material name="robot_marker"><color rgba="0.1 0.25 0.9 1"/></material>
+      <material name="robot_marker"><color rgba="0.1 0.8 0.1 1"/></material>
     </visual>
     <collision name="collar">
       <origin xyz="0 0 0" rpy="0 0 0"/>
