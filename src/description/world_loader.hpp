@@ -18,6 +18,9 @@ struct Override {
 // "KEY=VALUE" as given to --set; throws InputError("--set", text, "KEY=VALUE").
 Override parseOverride(const std::string& text);
 
+// Overrides apply in order, except that robots.controller.type goes first: a type other than the tree's
+// replaces robots.controller with that type's defaults, and the other robots.controller.* overrides
+// then apply on top. URDF paths resolve relative to the world file (zt::resolvePath).
 WorldDescription loadWorld(const std::filesystem::path& file,
                            const std::vector<Override>& overrides = {});
 

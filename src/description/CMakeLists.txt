@@ -1,0 +1,12 @@
+# description/: URDF (urdfdom), meshes (assimp) and world files (yaml-cpp) -> plain Def structs.
+# The three parsers are private: no public header includes them.
+add_library(zt_description
+  body_description.cpp
+  key_registry.cpp
+  mesh.cpp
+  urdf_loader.cpp
+  world_loader.cpp)
+# control/params.hpp (header-only) is reached through zt_core's include directory, src/.
+target_link_libraries(zt_description
+  PUBLIC zt_core
+  PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp)

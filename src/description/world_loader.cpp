@@ -1,0 +1,221 @@
+// worlds/*.yaml -> WorldDescription: read the YAML tree, apply --set overrides to it, walk it against
+// the key table (key_registry.cpp), check what spans several keys, then load the URDFs it names.
+#include "description/world_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/paths.hpp"
+#include "description/detail/key_table.hpp"
+#include "description/detail/screen.hpp"
+#include "description/urdf_loader.hpp"
+
+namespace zt::desc {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::KeySpec;
+using detail::ParseContext;
+
+const std::string kSet = "--set";
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+YAML::Node readWorldFile(const fs::path& file) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string(), "file", "a readable YAML world file (yaml-cpp: cannot open the file)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), "file", "a readable YAML world file (" + detail::oneLine(e.what()) + ")");
+  }
+}
+
+// An override may name a key or a section (a map of keys); nothing below a plain value.
+void checkOverrideKey(const Override& o) {
+  const std::vector<std::string> parts = split(o.key);
+  bool ok = std::none_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); });
+  std::string prefix;
+  for (std::size_t i = 0; ok && i + 1 < parts.size(); ++i) {
+    prefix += (i ? "." : "") + parts[i];
+    const KeySpec* spec = detail::findKeySpec(prefix);
+    if (spec != nullptr && spec->info.type != "map") ok = false;
+  }
+  ok = ok && (detail::findKeySpec(o.key) != nullptr || detail::isSection(o.key));
+  if (!ok) throw InputError(kSet, o.key, detail::unknownKeyExpected(o.key));
+}
+
+YAML::Node parseValue(const Override& o) {
+  try {
+    return YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(kSet, o.key, "a YAML value (" + detail::oneLine(e.what()) + ")");
+  }
+}
+
+// The map at `parts` (all but the last), created or replaced by an empty map where the tree has none.
+YAML::Node mapAt(YAML::Node& root, const std::vector<std::string>& parts, std::size_t count) {
+  if (!root.IsMap()) root.reset(YAML::Node(YAML::NodeType::Map));
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!cur[parts[i]].IsMap()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = cur[parts[i]];
+    cur.reset(next);
+  }
+  return cur;
+}
+
+// yaml-cpp: a missing key of a const node is an invalid node, and asking its type throws.
+bool isMap(const YAML::Node& n) { return n.IsDefined() && n.IsMap(); }
+
+std::string treeControllerType(const YAML::Node& root) {
+  if (!isMap(root)) return detail::defaultControllerType();
+  const YAML::Node robots = root["robots"];
+  if (!isMap(robots)) return detail::defaultControllerType();
+  const YAML::Node controller = robots["controller"];
+  if (!isMap(controller)) return detail::defaultControllerType();
+  const YAML::Node type = controller["type"];
+  return type.IsDefined() && type.IsScalar() ? type.Scalar() : detail::defaultControllerType();
+}
+
+void applyOverride(YAML::Node& root, const Override& o) {
+  checkOverrideKey(o);
+  const YAML::Node value = parseValue(o);
+  const std::vector<std::string> parts = split(o.key);
+  if (o.key == detail::kControllerTypeKey) {
+    // Another controller type: its parameters start from that type's defaults.
+    if (!value.IsScalar() || value.Scalar() != treeControllerType(root)) {
+      YAML::Node robots = mapAt(root, parts, 1);
+      YAML::Node controller(YAML::NodeType::Map);
+      controller["type"] = value;
+      robots["controller"] = controller;
+      return;
+    }
+  }
+  YAML::Node parent = mapAt(root, parts, parts.size() - 1);
+  parent[parts.back()] = value;
+}
+
+void walk(const YAML::Node& map, const std::string& prefix, WorldDescription& w, const ParseContext& ctx) {
+  for (const auto& [name, value] : detail::entries(map, prefix, ctx)) {
+    if (const KeySpec* spec = detail::findKeySpec(name)) {
+      spec->apply(value, w, ctx);
+    } else if (detail::isSection(name)) {
+      if (!value.IsNull() && !value.IsMap()) {
+        ctx.fail(name, "a map of " + name + ".* keys (see `zumotwin list`), got " +
+                           (value.IsSequence() ? std::string("a list") : value.Scalar()));
+      }
+      walk(value, name, w, ctx);
+    } else {
+      ctx.fail(name, detail::unknownKeyExpected(name));
+    }
+  }
+}
+
+void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::string& section, const char* what,
+                    const ParseContext& ctx) {
+  if (poses.empty() || static_cast<int>(poses.size()) == count) return;
+  const std::string count_key = section + ".count";
+  const std::string from = ctx.sourceOf(count_key) == kSet ? " (from --set)" : "";
+  ctx.fail(section + ".poses", std::string("one pose per ") + what + ": " + count_key + " is " +
+                                   std::to_string(count) + from + ", got " + std::to_string(poses.size()) +
+                                   " poses");
+}
+
+void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
+  const double ticks = w.physics.rate / w.robots.control_rate;
+  if (std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks) || std::round(ticks) < 1.0) {
+    ctx.fail("physics.rate", "a whole multiple of robots.control_rate (" +
+                                 detail::formatNumber(w.robots.control_rate) + " Hz), got " +
+                                 detail::formatNumber(w.physics.rate) + " Hz");
+  }
+  checkPoseCount(w.robots.poses, w.robots.count, "robots", "robot", ctx);
+  checkPoseCount(w.pucks.poses, w.pucks.count, "pucks", "puck", ctx);
+  if (const auto* wander = std::get_if<ctl::WanderParams>(&w.robots.controller)) {
+    if (wander->turn_max < wander->turn_min) {
+      ctx.fail("robots.controller.turn_max", "a number >= robots.controller.turn_min (" +
+                                                 detail::formatNumber(wander->turn_min) + " s), got " +
+                                                 detail::formatNumber(wander->turn_max));
+    }
+  }
+}
+
+void checkInside(const std::vector<Pose2>& poses, const std::string& key, const ArenaDef& arena,
+                 const ParseContext& ctx) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Pose2& p = poses[i];
+    if (p.x < 0.0 || p.x > arena.width || p.y < 0.0 || p.y > arena.height) {
+      ctx.fail(key + "[" + std::to_string(i) + "]",
+               "a position inside the arena, x in [0, " + detail::formatNumber(arena.width) + "] m and y in [0, " +
+                   detail::formatNumber(arena.height) + "] m, got (" + detail::formatNumber(p.x) + ", " +
+                   detail::formatNumber(p.y) + ")");
+    }
+  }
+}
+
+}  // namespace
+
+Override parseOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || trim(text.substr(0, eq)).empty()) throw InputError(kSet, text, "KEY=VALUE");
+  return Override{trim(text.substr(0, eq)), text.substr(eq + 1)};
+}
+
+WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  const std::string name = file.string();
+  YAML::Node root = readWorldFile(file);
+  if (!root.IsNull() && !root.IsMap()) {
+    throw InputError(name, "file", "a YAML map of sections (arena, robots, pucks, trial, physics)");
+  }
+
+  // A controller type given with --set goes first, so the parameters set beside it survive its reset.
+  std::vector<const Override*> order;
+  for (const Override& o : overrides) {
+    if (o.key == detail::kControllerTypeKey) order.push_back(&o);
+  }
+  for (const Override& o : overrides) {
+    if (o.key != detail::kControllerTypeKey) order.push_back(&o);
+  }
+  std::vector<std::string> overridden;
+  for (const Override* o : order) {
+    applyOverride(root, *o);
+    overridden.push_back(o->key);
+  }
+
+  const ParseContext ctx(name, overridden);
+  WorldDescription w;
+  w.file = name;
+  walk(root, "", w, ctx);
+  checkCrossKeys(w, ctx);
+
+  w.arena.body = loadBody(resolvePath(w.arena.tv, file), BodyRole::Arena);
+  const detail::ScreenArea area = detail::screenArea(w.arena.body);
+  w.arena.width = area.width;
+  w.arena.height = area.height;
+  w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
+  w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
+
+  checkInside(w.robots.poses, "robots.poses", w.arena, ctx);
+  checkInside(w.pucks.poses, "pucks.poses", w.arena, ctx);
+  return w;
+}
+
+}  // namespace zt::desc

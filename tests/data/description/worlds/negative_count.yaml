@@ -1,0 +1,3 @@
+# Test fixture: a negative puck count.
+pucks:
+  count: -1

@@ -1,0 +1,4 @@
+# Test fixture: a controller type that does not exist.
+robots:
+  controller:
+    type: spiral

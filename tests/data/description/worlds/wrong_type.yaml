@@ -1,0 +1,3 @@
+# Test fixture: robots.count is not an integer.
+robots:
+  count: four

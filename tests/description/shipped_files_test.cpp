@@ -1,0 +1,65 @@
+// Every URDF in urdf/ and every world in worlds/ that the project ships must load. Passes vacuously
+// while those folders are empty.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "description/urdf_loader.hpp"
+#include "description/world_loader.hpp"
+
+namespace zt::desc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext, bool recursive) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(dir)) return out;
+  if (recursive) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
+    }
+  } else {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
+  const fs::path root(ZT_SOURCE_ROOT);
+  for (const fs::path& urdf : filesWithExtension(root / "urdf", ".urdf", false)) {
+    const std::string name = urdf.filename().string();
+    BodyRole role;
+    if (name.starts_with("zumo")) {
+      role = BodyRole::Robot;
+    } else if (name.starts_with("lego")) {
+      role = BodyRole::Puck;
+    } else if (name.starts_with("lg_")) {
+      role = BodyRole::Arena;
+    } else {
+      ADD_FAILURE() << urdf << ": no role for this file name (zumo* robot, lego* puck, lg_* arena); "
+                    << "add a rule to tests/description/shipped_files_test.cpp";
+      continue;
+    }
+    try {
+      loadBody(urdf, role);
+    } catch (const InputError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  for (const fs::path& world : filesWithExtension(root / "worlds", ".yaml", true)) {
+    try {
+      loadWorld(world);
+    } catch (const InputError& e) {
+      ADD_FAILURE() << world << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace zt::desc
