@@ -230,7 +230,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
                                                const Iso3& principal_in_body, bool robot,
                                                std::vector<Material>& materials) {
-    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(body.shapes.size()));
+    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.shapes.size()));
     const Iso3 body_in_principal = principal_in_body.inverse();
     for (const desc::CollisionShape& s : body.shapes) {
       auto child = makeShape(s, def.collision_margin);

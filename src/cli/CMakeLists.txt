@@ -1,0 +1,7 @@
+add_executable(zumotwin main.cpp)
+target_link_libraries(zumotwin PRIVATE zt_experiment zt_description CLI11::CLI11)
+set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `cmake --build build --target bench` prints the real-time-factor table (not a test).
+add_custom_target(bench COMMAND $<TARGET_FILE:zumotwin> bench WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT}
+                  DEPENDS zumotwin USES_TERMINAL)

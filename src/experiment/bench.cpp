@@ -1,0 +1,88 @@
+#include "experiment/bench.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "description/world_loader.hpp"
+#include "sim/placement.hpp"
+#include "sim/world.hpp"
+
+namespace zt::exp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+desc::WorldDescription benchWorld(const std::filesystem::path& file, const BenchCase& c,
+                                  double sim_seconds) {
+  return desc::loadWorld(file, {{"robots.count", std::to_string(c.robots)},
+                                {"pucks.count", std::to_string(c.pucks)},
+                                {"robots.poses", "[]"},
+                                {"pucks.poses", "[]"},
+                                {"robots.controller", "{type: wander}"},
+                                {"trial.duration", std::to_string(sim_seconds)}});
+}
+
+}  // namespace
+
+std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
+                                   const std::vector<BenchCase>& cases, double sim_seconds) {
+  std::vector<BenchRow> rows;
+  for (const BenchCase& c : cases) {
+    const desc::WorldDescription world = benchWorld(world_file, c, sim_seconds);
+    sim::World full(world);
+    const std::int64_t steps = full.totalSteps();
+    std::vector<float> belts;  // per step, per robot: left, right (m/s), as the full run set them
+    belts.reserve(static_cast<std::size_t>(steps * c.robots * 2));
+    const auto t0 = Clock::now();
+    for (std::int64_t s = 0; s < steps; ++s) {
+      full.step();
+      for (int i = 0; i < c.robots; ++i) {
+        const auto [l, r] = full.beltSpeedsUsed(i);
+        belts.push_back(static_cast<float>(l));
+        belts.push_back(static_cast<float>(r));
+      }
+    }
+    const auto t1 = Clock::now();
+
+    phys::PhysicsWorld bare(world.physics, world.arena.body, phys::Mode::Bare);
+    const sim::Placement placement = sim::placeBodies(world);
+    for (const Pose2& p : placement.robots) bare.addRobot(world.robots.body, world.robots.drive, p);
+    for (const Pose2& p : placement.pucks) bare.addPuck(world.pucks.body, p);
+    std::size_t k = 0;
+    const auto t2 = Clock::now();
+    for (std::int64_t s = 0; s < steps; ++s) {
+      for (int i = 0; i < c.robots; ++i, k += 2) bare.setBeltSpeeds(i, belts[k], belts[k + 1]);
+      bare.step();
+    }
+    const auto t3 = Clock::now();
+
+    BenchRow row;
+    row.scene = c;
+    row.sim_seconds = full.time();
+    row.full_rtf = row.sim_seconds / seconds(t0, t1);
+    row.bare_rtf = row.sim_seconds / seconds(t2, t3);
+    row.overhead = seconds(t0, t1) / seconds(t2, t3);
+    row.us_per_step = 1e6 * seconds(t0, t1) / static_cast<double>(steps);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void printBenchTable(std::ostream& out, const std::vector<BenchRow>& rows) {
+  out << "| robots / pucks | simulated s | zumotwin RTF | bare Bullet RTF | overhead | us/step |\n"
+      << "|---|---|---|---|---|---|\n";
+  char line[200];
+  for (const BenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "| %d / %d | %.0f | %.1fx | %.1fx | %.2fx | %.0f |\n",
+                  r.scene.robots, r.scene.pucks, r.sim_seconds, r.full_rtf, r.bare_rtf, r.overhead,
+                  r.us_per_step);
+    out << line;
+  }
+}
+
+}  // namespace zt::exp

@@ -1,0 +1,139 @@
+#include "experiment/trial.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/world.hpp"
+
+namespace zt::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes to NAME.part, renames to NAME on commit(); an abandoned file keeps its .part name.
+class PartFile {
+ public:
+  explicit PartFile(fs::path final_path)
+      : final_(std::move(final_path)), part_(final_.string() + ".part"), out_(part_) {
+    if (!out_) throw std::runtime_error("cannot write " + part_.string());
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_) throw std::runtime_error("write failed: " + part_.string());
+    fs::rename(part_, final_);
+  }
+
+ private:
+  fs::path final_;
+  fs::path part_;
+  std::ofstream out_;
+};
+
+void writeTraceRows(std::ostream& out, const sim::World& w) {
+  char line[160];
+  const double t = w.time();
+  for (int i = 0; i < w.robotCount(); ++i) {
+    const sim::RobotSnapshot r = w.robot(i);
+    std::snprintf(line, sizeof line, "%.6f,robot,%d,%.9g,%.9g,%.9g,%.9g,%lld,%lld\n", t, i, r.pose.x,
+                  r.pose.y, r.z, r.pose.yaw, static_cast<long long>(r.encoder_left),
+                  static_cast<long long>(r.encoder_right));
+    out << line;
+  }
+  for (int i = 0; i < w.puckCount(); ++i) {
+    const Pose2 p = w.puckPose(i);
+    std::snprintf(line, sizeof line, "%.6f,puck,%d,%.9g,%.9g,%.9g,%.9g,,\n", t, i, p.x, p.y,
+                  w.puckPosition(i).z(), p.yaw);
+    out << line;
+  }
+}
+
+std::string hex(std::uint64_t v) {
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << v;
+  return s.str();
+}
+
+nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World& w,
+                           const TrialResult& r) {
+  const sim::Health& h = w.health();
+  nlohmann::json j;
+  j["world"] = world.file;
+  j["seed"] = world.trial.seed;
+  j["trial_index"] = world.trial.index;
+  j["status"] = r.ok ? "ok" : "failed";
+  if (!r.ok) j["error"] = r.error;
+  j["sim_time_s"] = r.sim_time;
+  j["steps"] = w.stepCount();
+  j["physics_rate_hz"] = world.physics.rate;
+  j["wall_time_s"] = r.wall_time;
+  j["real_time_factor"] = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
+  j["robots"] = nlohmann::json::array();
+  for (int i = 0; i < w.robotCount(); ++i) {
+    const sim::RobotSnapshot s = w.robot(i);
+    j["robots"].push_back({{"pose", {s.pose.x, s.pose.y, s.pose.yaw}},
+                           {"encoders", {s.encoder_left, s.encoder_right}}});
+  }
+  j["pucks"] = nlohmann::json::array();
+  for (int i = 0; i < w.puckCount(); ++i) {
+    const Pose2 p = w.puckPose(i);
+    j["pucks"].push_back({p.x, p.y});
+  }
+  j["escaped_pucks"] = h.escaped_pucks.size();
+  j["max_penetration_m"] = h.max_penetration;
+  j["max_robot_puck_penetration_m"] = h.max_robot_puck_penetration;
+  j["max_puck_screen_penetration_m"] = h.max_puck_screen_penetration;
+  j["penetration_p999_m"] = h.depthQuantile(0.999);
+  j["steps_over_2mm"] = h.steps_over_2mm;
+  j["steps_over_2mm_fraction"] =
+      h.steps > 0 ? static_cast<double>(h.steps_over_2mm) / static_cast<double>(h.steps) : 0.0;
+  j["nan_count"] = h.nan_count;
+  j["state_hash"] = hex(r.state_hash);
+  return j;
+}
+
+}  // namespace
+
+TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_dir) {
+  fs::create_directories(out_dir);
+  fs::remove(out_dir / "summary.json");  // an old summary must not outlive a new, unfinished run
+  const auto start = std::chrono::steady_clock::now();
+  sim::World w(world);
+  const bool tracing = world.trial.record_rate > 0;
+  std::optional<PartFile> trace;
+  std::int64_t steps_per_record = 1;
+  if (tracing) {
+    trace.emplace(out_dir / "trace.csv");
+    trace->stream() << "t,kind,index,x,y,z,yaw,encoder_left,encoder_right\n";
+    steps_per_record =
+        std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.record_rate));
+  }
+  const std::int64_t total = w.totalSteps();
+  TrialResult result;
+  for (std::int64_t s = 0; s < total && !w.failed(); ++s) {
+    if (tracing && s % steps_per_record == 0) writeTraceRows(trace->stream(), w);
+    w.step();
+  }
+  if (tracing && !w.failed()) writeTraceRows(trace->stream(), w);
+  if (w.failed()) {
+    result.ok = false;
+    result.error = "non-finite body state at step " + std::to_string(w.stepCount());
+  }
+  result.sim_time = w.time();
+  result.state_hash = w.stateHash();
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (tracing) trace->commit();
+  PartFile summary(out_dir / "summary.json");
+  summary.stream() << summaryJson(world, w, result).dump(2) << "\n";
+  summary.commit();
+  return result;
+}
+
+}  // namespace zt::exp

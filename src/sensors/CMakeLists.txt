@@ -1,0 +1,2 @@
+add_library(zt_sensors proximity.cpp)
+target_link_libraries(zt_sensors PUBLIC zt_physics zt_core)

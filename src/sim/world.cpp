@@ -1,0 +1,175 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "control/constant.hpp"
+#include "control/scripted.hpp"
+#include "control/wander.hpp"
+#include "core/rng.hpp"
+#include "sensors/encoders.hpp"
+#include "sensors/proximity.hpp"
+#include "sim/placement.hpp"
+
+namespace zt::sim {
+namespace {
+
+constexpr double kPenetrationLimit = 0.002;  // m, the health target
+constexpr double kEscapeTolerance = 0.01;    // m, beyond the screen edge (walls are 2 cm thick)
+constexpr double kBelowScreen = -0.005;      // m, a puck origin this far under z = 0 has fallen
+
+std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
+                                                std::uint64_t seed) {
+  return std::visit(
+      [&](const auto& params) -> std::unique_ptr<ctl::Controller> {
+        using T = std::decay_t<decltype(params)>;
+        if constexpr (std::is_same_v<T, ctl::ConstantParams>) {
+          return std::make_unique<ctl::ConstantController>(params);
+        } else if constexpr (std::is_same_v<T, ctl::ScriptedParams>) {
+          return std::make_unique<ctl::ScriptedController>(params);
+        } else {
+          ctl::WanderParams seeded = params;
+          seeded.seed = seed;
+          return std::make_unique<ctl::WanderController>(seeded);
+        }
+      },
+      def);
+}
+
+}  // namespace
+
+struct World::Robot {
+  phys::TrackMotor left;
+  phys::TrackMotor right;
+  std::unique_ptr<ctl::Controller> controller;
+  Iso3 proximity_in_body = Iso3::Identity();
+  ctl::MotorCommand command;
+  std::pair<double, double> belts_used{0.0, 0.0};
+};
+
+double Health::depthQuantile(double q) const {
+  if (step_depths.empty()) return 0.0;
+  std::vector<float> sorted = step_depths;
+  const auto k = static_cast<std::size_t>(std::floor(q * static_cast<double>(sorted.size() - 1)));
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+  return sorted[k];
+}
+
+World::World(const desc::WorldDescription& world, phys::Mode mode)
+    : desc_(world), physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)) {
+  steps_per_control_ = std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
+  const Placement placement = placeBodies(world);
+  const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
+  for (std::size_t i = 0; i < placement.robots.size(); ++i) {
+    physics_->addRobot(world.robots.body, world.robots.drive, placement.robots[i]);
+    const auto seed = deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), "wander");
+    auto r = std::unique_ptr<Robot>(new Robot{
+        phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
+        phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
+        makeController(world.robots.controller, seed), prox ? prox->pose : Iso3::Identity(), {}});
+    robots_.push_back(std::move(r));
+  }
+  for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
+  health_.step_depths.reserve(static_cast<std::size_t>(totalSteps()));
+}
+
+World::~World() = default;
+
+void World::controlTick() {
+  const double control_dt = steps_per_control_ * physics_->timeStep();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = *robots_[i];
+    const int id = static_cast<int>(i);
+    const sensors::ProximityReading prox =
+        sensors::readProximity(*physics_, id, physics_->robotPose(id), r.proximity_in_body, {});
+    ctl::Readings in;
+    in.time = time();
+    in.dt = control_dt;
+    in.encoder_left = sensors::encoderRegister(r.left.encoderCounts());
+    in.encoder_right = sensors::encoderRegister(r.right.encoderCounts());
+    in.prox_left_leds = prox.left_leds;
+    in.prox_right_leds = prox.right_leds;
+    r.command = r.controller->update(in);
+    r.left.command(r.command.left);
+    r.right.command(r.command.right);
+  }
+}
+
+void World::step() {
+  if (physics_->stepCount() % steps_per_control_ == 0) controlTick();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = *robots_[i];
+    r.belts_used = {r.left.beltSpeed(), r.right.beltSpeed()};
+    physics_->setBeltSpeeds(static_cast<int>(i), r.belts_used.first, r.belts_used.second);
+  }
+  const phys::StepHealth h = physics_->step();
+  const double dt = physics_->timeStep();
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const phys::TrackTraction t = physics_->traction(static_cast<int>(i));
+    robots_[i]->left.step(dt, t.left);
+    robots_[i]->right.step(dt, t.right);
+  }
+  recordHealth(h);
+}
+
+void World::recordHealth(const phys::StepHealth& h) {
+  ++health_.steps;
+  health_.max_penetration = std::max(health_.max_penetration, h.max_penetration);
+  health_.max_robot_puck_penetration = std::max(health_.max_robot_puck_penetration, h.max_robot_puck_penetration);
+  health_.max_puck_screen_penetration = std::max(health_.max_puck_screen_penetration, h.max_puck_screen_penetration);
+  const double depth = std::max(h.max_robot_puck_penetration, h.max_puck_screen_penetration);
+  health_.step_depths.push_back(static_cast<float>(depth));
+  if (depth > kPenetrationLimit) ++health_.steps_over_2mm;
+  health_.nan_count += h.nan_bodies;
+  if (physics_->stepCount() % steps_per_control_ != 0) return;
+  for (int i = 0; i < physics_->puckCount(); ++i) {
+    const Vec3 p = physics_->puckPose(i).translation();
+    const bool off = p.x() < -kEscapeTolerance || p.x() > desc_.arena.width + kEscapeTolerance ||
+                     p.y() < -kEscapeTolerance || p.y() > desc_.arena.height + kEscapeTolerance ||
+                     p.z() < kBelowScreen || !p.allFinite();
+    if (off) health_.escaped_pucks.insert(i);
+  }
+}
+
+double World::time() const { return static_cast<double>(physics_->stepCount()) * physics_->timeStep(); }
+std::int64_t World::stepCount() const { return physics_->stepCount(); }
+std::int64_t World::totalSteps() const {
+  return static_cast<std::int64_t>(std::llround(desc_.trial.duration * desc_.physics.rate));
+}
+int World::robotCount() const { return static_cast<int>(robots_.size()); }
+int World::puckCount() const { return physics_->puckCount(); }
+
+RobotSnapshot World::robot(int i) const {
+  const Robot& r = *robots_.at(static_cast<std::size_t>(i));
+  const Iso3 pose = physics_->robotPose(i);
+  return {Pose2{pose.translation().x(), pose.translation().y(), yawOf(Quat(pose.rotation()))},
+          pose.translation().z(), r.left.encoderCounts(), r.right.encoderCounts(), r.command};
+}
+
+std::pair<double, double> World::beltSpeedsUsed(int i) const {
+  return robots_.at(static_cast<std::size_t>(i))->belts_used;
+}
+
+Pose2 World::puckPose(int i) const {
+  const Iso3 pose = physics_->puckPose(i);
+  return {pose.translation().x(), pose.translation().y(), yawOf(Quat(pose.rotation()))};
+}
+
+Vec3 World::puckPosition(int i) const { return physics_->puckPose(i).translation(); }
+
+std::uint64_t World::stateHash() const {
+  std::uint64_t h = physics_->stateHash();
+  for (const auto& r : robots_) {
+    for (double v : {r->left.beltSpeed(), r->right.beltSpeed(), r->left.beltTravel(), r->right.beltTravel()}) {
+      std::uint64_t bits;
+      static_assert(sizeof bits == sizeof v);
+      std::memcpy(&bits, &v, sizeof v);
+      h = (h ^ bits) * 0x100000001B3ull;
+    }
+  }
+  return h;
+}
+
+}  // namespace zt::sim

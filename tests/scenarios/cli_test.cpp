@@ -1,0 +1,149 @@
+// The zumotwin executable as a user runs it: exit codes, the one-line error format, outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result zumotwin(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("zt_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>" + err_file.string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("zt_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+  const fs::path p = scratch(name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+// A bad-input case: exit 2 and exactly one line "zumotwin: <file>: <field>: <expected>".
+void expectInputError(const std::string& args, const std::string& file, const std::string& field) {
+  const Result r = zumotwin(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("zumotwin: " + file + ": " + field + ": ", 0), 0u) << r.err;
+}
+
+TEST(Cli, MissingWorldFileIsBadInput) {
+  expectInputError("run worlds/no_such_world.yaml", "worlds/no_such_world.yaml", "file");
+}
+
+TEST(Cli, UnknownWorldKeyIsBadInput) {
+  const auto w = writeFile("unknown.yaml", "robots:\n  cuont: 3\n");
+  expectInputError("run " + w.string(), w.string(), "robots.cuont");
+}
+
+TEST(Cli, WrongTypeIsBadInput) {
+  const auto w = writeFile("wrong_type.yaml", "robots:\n  count: many\n");
+  expectInputError("run " + w.string(), w.string(), "robots.count");
+}
+
+TEST(Cli, NegativeCountIsBadInput) {
+  const auto w = writeFile("negative.yaml", "pucks:\n  count: -3\n");
+  expectInputError("run " + w.string(), w.string(), "pucks.count");
+}
+
+TEST(Cli, SetOfAnUnknownKeyIsBadInput) {
+  expectInputError("run worlds/line.yaml --set physics.rat=100", "--set", "physics.rat");
+}
+
+TEST(Cli, MalformedSetIsBadInput) {
+  const Result r = zumotwin("run worlds/line.yaml --set robots.count");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("zumotwin: --set: ", 0), 0u) << r.err;
+}
+
+TEST(Cli, UnknownFlagIsBadInput) {
+  const Result r = zumotwin("run worlds/line.yaml --sed 3");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("zumotwin: command line: ", 0), 0u) << r.err;
+}
+
+TEST(Cli, UrdfWithoutTheExpectedFrameIsBadInput) {
+  std::ifstream in(std::string(ZT_SOURCE_ROOT) + "/urdf/zumo32u4.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Rename the DN3 line-sensor frame: the robot loses a frame the sensors need.
+  for (std::size_t at; (at = urdf.find("\"line_sensor_dn3\"")) != std::string::npos;) {
+    urdf.replace(at, 17, "\"line_sensor_dnX\"");
+  }
+  const auto models = fs::path(ZT_SOURCE_ROOT) / "models";
+  for (std::size_t at = 0; (at = urdf.find("../models/", at)) != std::string::npos;) {
+    urdf.replace(at, 10, models.string() + "/");
+    at += models.string().size();
+  }
+  const auto u = writeFile("no_dn3.urdf", urdf);
+  const auto w = writeFile("no_dn3.yaml", "robots:\n  urdf: " + u.string() + "\n");
+  expectInputError("run " + w.string(), u.string(), "link line_sensor_dn3");
+}
+
+TEST(Cli, UnreadableMeshIsBadInput) {
+  const auto mesh = writeFile("broken.obj", "this is not a mesh\nv 1 2\nf 9 9 9\n");
+  const auto u = writeFile("broken_mesh.urdf",
+                           "<robot name=\"p\"><link name=\"puck\"><inertial><mass value=\"0.004\"/>"
+                           "<inertia ixx=\"1e-7\" iyy=\"1e-7\" izz=\"1e-7\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+                           "</inertial><collision><geometry><mesh filename=\"" + mesh.string() +
+                               "\"/></geometry></collision></link></robot>");
+  const auto w = writeFile("broken_mesh.yaml", "pucks:\n  urdf: " + u.string() + "\n");
+  const Result r = zumotwin("run " + w.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("zumotwin: " + mesh.string() + ": ", 0), 0u) << r.err;
+}
+
+TEST(Cli, RunWritesSummaryAndTraceAndNoPartFiles) {
+  const fs::path out = scratch("run_out");
+  fs::remove_all(out);
+  const Result r = zumotwin("run worlds/line.yaml --set trial.duration=2 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "trace.csv"));
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part");
+  const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 2.0, 1e-9);
+  for (const char* key : {"wall_time_s", "real_time_factor", "robots", "pucks", "escaped_pucks",
+                          "max_penetration_m", "nan_count"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["robots"].size(), 4u);
+  EXPECT_EQ(j["robots"][0]["pose"].size(), 3u);
+  EXPECT_EQ(j["robots"][0]["encoders"].size(), 2u);
+  EXPECT_EQ(j["pucks"].size(), 40u);
+}
+
+TEST(Cli, ListPrintsEveryKeyTheIssueNames) {
+  const fs::path out = scratch("list.txt");
+  ASSERT_EQ(std::system((std::string(ZUMOTWIN_EXE) + " list > " + out.string()).c_str()), 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"arena.tv", "robots.count", "robots.urdf", "robots.poses", "robots.controller",
+                          "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
+                          "trial.duration", "trial.seed", "physics.rate"}) {
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  }
+}
+
+}  // namespace

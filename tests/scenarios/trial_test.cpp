@@ -1,0 +1,56 @@
+// Whole trials from world files, headless: determinism of the written trace and numerical health.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "description/world_loader.hpp"
+#include "experiment/trial.hpp"
+
+namespace zt::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path outDir(const std::string& name) {
+  return fs::temp_directory_path() / ("zt_trial_" + std::to_string(::getpid())) / name;
+}
+
+TEST(Trial, SameSeedGivesABitIdenticalTraceTwiceAndAfterAnotherTrial) {
+  const auto world = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "6"}, {"trial.record_rate", "25"}});
+  auto other = world;
+  other.trial.seed = 1234;
+  runTrial(world, outDir("a"));
+  runTrial(other, outDir("other"));
+  runTrial(world, outDir("b"));
+  const std::string a = slurp(outDir("a") / "trace.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, slurp(outDir("b") / "trace.csv"));
+  EXPECT_NE(a, slurp(outDir("other") / "trace.csv"));
+}
+
+TEST(Trial, CrowdedTrialStaysHealthy) {
+  // A scaled-down stress world: 12 robots, 80 pucks, 20 s of wandering and pushing.
+  const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"robots.count", "12"},
+                                                                   {"pucks.count", "80"},
+                                                                   {"trial.duration", "20"},
+                                                                   {"trial.record_rate", "0"}});
+  const TrialResult r = runTrial(world, outDir("stress"));
+  ASSERT_TRUE(r.ok) << r.error;
+  const auto j = nlohmann::json::parse(std::ifstream(outDir("stress") / "summary.json"));
+  EXPECT_EQ(j["escaped_pucks"], 0);
+  EXPECT_EQ(j["nan_count"], 0);
+  EXPECT_LE(j["penetration_p999_m"].get<double>(), 0.002);
+}
+
+}  // namespace
+}  // namespace zt::exp

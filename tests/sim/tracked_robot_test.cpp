@@ -1,0 +1,154 @@
+// Whole-robot behaviour from the shipped URDFs: tiny worlds, answers computable by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "description/world_loader.hpp"
+#include "physics/motor.hpp"
+#include "sim/world.hpp"
+
+namespace zt::sim {
+namespace {
+
+constexpr double kGauge = 0.085;  // m, urdf/zumo32u4.urdf track centres
+
+// One robot at `pose` with a constant command, no pucks unless given.
+desc::WorldDescription oneRobot(const std::string& pose, int left, int right,
+                                const std::string& pucks = "[]", int puck_count = 0,
+                                double duration = 4.0) {
+  return desc::loadWorld("worlds/line.yaml",
+                         {{"robots.count", "1"},
+                          {"robots.poses", "[" + pose + "]"},
+                          {"robots.controller", "{type: constant, left: " + std::to_string(left) +
+                                                    ", right: " + std::to_string(right) + "}"},
+                          {"pucks.count", std::to_string(puck_count)},
+                          {"pucks.poses", pucks},
+                          {"trial.duration", std::to_string(duration)}});
+}
+
+void runFor(World& w, double seconds) {
+  const auto steps = std::llround(seconds * w.description().physics.rate);
+  for (long long i = 0; i < steps; ++i) w.step();
+}
+
+double beltSpeedFor(int command) { return command / 400.0 * phys::gearboxFor(75).free_speed; }
+
+double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+
+TEST(TrackedRobot, DrivesStraightAtCommandedSpeed) {
+  World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200));
+  runFor(w, 1.0);  // 20 motor time constants: at speed
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 1.0);
+  const Pose2 b = w.robot(0).pose;
+  EXPECT_NEAR(b.x - a.x, beltSpeedFor(200), 0.02 * beltSpeedFor(200));
+  EXPECT_NEAR(b.y, 0.464, 0.003);
+  EXPECT_NEAR(b.yaw, 0.0, 0.01);
+}
+
+TEST(TrackedRobot, SpinsInPlaceAtTheRateTheCalibratedTrackWidthPredicts) {
+  World w(oneRobot("[0.8, 0.46, 0.0]", -200, 200));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 0.5);
+  const Pose2 b = w.robot(0).pose;
+  const double eta = w.description().robots.drive.steering_efficiency;
+  const double predicted = eta * 2 * beltSpeedFor(200) / kGauge;  // rad/s
+  EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.5, predicted, 0.04 * predicted);
+  EXPECT_NEAR(b.x, 0.8, 0.005);
+  EXPECT_NEAR(b.y, 0.46, 0.005);
+}
+
+TEST(TrackedRobot, ArcsForUnequalCommands) {
+  World w(oneRobot("[0.8, 0.3, 0.0]", 300, 100));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 0.25);
+  const Pose2 b = w.robot(0).pose;
+  const double eta = w.description().robots.drive.steering_efficiency;
+  const double v = 0.5 * (beltSpeedFor(300) + beltSpeedFor(100));
+  const double omega = -eta * (beltSpeedFor(300) - beltSpeedFor(100)) / kGauge;  // turns right
+  EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.25, omega, 0.05 * std::abs(omega));
+  EXPECT_NEAR(std::hypot(b.x - a.x, b.y - a.y) / 0.25, v, 0.05 * v);
+}
+
+TEST(TrackedRobot, ReversesForNegativeCommands) {
+  World w(oneRobot("[0.8, 0.464, 1.0]", -200, -200));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 1.0);
+  const Pose2 b = w.robot(0).pose;
+  const double along = (b.x - a.x) * std::cos(1.0) + (b.y - a.y) * std::sin(1.0);
+  EXPECT_NEAR(along, -beltSpeedFor(200), 0.02 * beltSpeedFor(200));
+}
+
+TEST(TrackedRobot, EncodersCountBeltTravel) {
+  World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200));
+  runFor(w, 2.0);
+  const RobotSnapshot r = w.robot(0);
+  const double travelled = r.pose.x - 0.3;
+  const double counts_per_m = 12 * 75.81 / (2 * std::numbers::pi * 0.01875);
+  EXPECT_NEAR(r.encoder_left, travelled * counts_per_m, 0.03 * travelled * counts_per_m);
+  EXPECT_EQ(r.encoder_left, r.encoder_right);
+}
+
+TEST(TrackedRobot, PushesAPuckAheadOfTheWedge) {
+  World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200, "[[0.5, 0.464]]", 1));
+  runFor(w, 2.5);
+  const Pose2 robot = w.robot(0).pose;
+  const Pose2 puck = w.puckPose(0);
+  EXPECT_GT(puck.x, 0.5 + 0.4);                  // carried along, ~0.8 m of robot travel
+  EXPECT_GT(puck.x, robot.x + 0.1);              // still in front of the wedge (apex at 0.119 m)
+  EXPECT_NEAR(puck.y, robot.y, 0.06);            // kept on the wedge, not shed sideways far
+}
+
+TEST(TrackedRobot, CannotPassThroughTheArenaWall) {
+  World w(oneRobot("[1.2, 0.464, 0.0]", 400, 400, "[]", 0, 5.0));
+  runFor(w, 5.0);
+  const Pose2 r = w.robot(0).pose;
+  const double width = w.description().arena.width;
+  EXPECT_LT(r.x + 0.119, width + 0.002);  // the wedge apex stops at the wall face
+  EXPECT_GT(r.x, width - 0.2);            // it did get there
+}
+
+TEST(TrackedRobot, PuckSqueezedBetweenRobotAndWallDoesNotSinkOrTunnel) {
+  World w(oneRobot("[1.35, 0.464, 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 5.0));
+  runFor(w, 5.0);
+  const Vec3 p = w.puckPosition(0);
+  const double width = w.description().arena.width;
+  EXPECT_LT(p.x(), width);
+  EXPECT_GT(p.z(), -0.0005);
+  EXPECT_LT(w.health().max_robot_puck_penetration, 0.002);
+  EXPECT_LT(w.health().max_puck_screen_penetration, 0.002);
+  EXPECT_TRUE(w.health().escaped_pucks.empty());
+}
+
+TEST(TrackedRobot, RestingPucksStayStill) {
+  auto d = oneRobot("[0.2, 0.2, 0.0]", 0, 0, "[[0.8, 0.4], [1.0, 0.5, 0.7], [0.5, 0.7, 2.0]]", 3);
+  World w(d);
+  runFor(w, 3.0);
+  const double expected[3][2] = {{0.8, 0.4}, {1.0, 0.5}, {0.5, 0.7}};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(w.puckPose(i).x, expected[i][0], 1e-5);
+    EXPECT_NEAR(w.puckPose(i).y, expected[i][1], 1e-5);
+  }
+}
+
+TEST(TrackedRobot, SameSeedGivesTheSameStateAndAnotherSeedDoesNot) {
+  auto d = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "3"}});
+  auto run = [](const desc::WorldDescription& world) {
+    World w(world);
+    runFor(w, 3.0);
+    return w.stateHash();
+  };
+  const auto first = run(d);
+  auto other = d;
+  other.trial.seed = 99;
+  const auto different = run(other);  // another world in between: no state may leak across
+  EXPECT_EQ(first, run(d));
+  EXPECT_NE(first, different);
+}
+
+}  // namespace
+}  // namespace zt::sim
