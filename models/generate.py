@@ -638,11 +638,15 @@ def zumo_plate_mesh():
     return mesh
 
 
-def zumo_skirt_collision_mesh():
-    """Closed convex prism of the outline; flat normals (it is only used for its vertices / hull)."""
+def zumo_wedge_collision_mesh():
+    """Triangular prism of the wedge: apex (L, 0) and the two tangent points, z from the skirt bottom to
+    its top. Together with the skirt's collision cylinder (radius r) it is exactly the skirt outline:
+    circle plus tangent triangle. Six vertices keep GJK/EPA exact and cheap, where a 132-point prism
+    of the whole outline (many coplanar points) let pucks be found millimetres deep in the skirt."""
     mesh = Mesh()
-    outline = skirt_outline()
-    flat = Outline(outline.points, [None] * len(outline.points))
+    r, big_l = SKIRT_RADIUS, WEDGE_APEX_X
+    xt, yt = r * r / big_l, r * math.sqrt(big_l ** 2 - r ** 2) / big_l
+    flat = Outline([(big_l, 0.0), (xt, yt), (xt, -yt)], [None] * 3)
     add_outline_wall(mesh, flat, SKIRT_BOTTOM_Z, SKIRT_TOP_Z)
     add_outline_cap(mesh, flat, SKIRT_TOP_Z, True)
     add_outline_cap(mesh, flat, SKIRT_BOTTOM_Z, False)
@@ -931,10 +935,13 @@ def zumo_robot():
     skirt = Link("skirt", [
         "Acrylic plate (z 0.040-0.043) and 5 mm foam-board skirt band (z 0.002-0.027) with the pointed",
         "wedge: circle r 0.069 + tangent triangle, apex 0.119 ahead (hardware.md 14, 15).",
-        "Collision: the closed convex prism of the outline (the loader builds its convex hull)."],
+        "Collision: a cylinder of radius r (the circle) plus the wedge's triangular prism (a convex",
+        "hull of 6 points): together exactly the outline, and exact and cheap for GJK."],
         [Visual(("mesh", "zumo_skirt.obj"), "skirt_foam"),
          Visual(("mesh", "zumo_acrylic_plate.obj"), "acrylic_clear")],
-        [Collision("skirt_hull", ("mesh", "zumo_skirt_collision.obj"))],
+        [Collision("skirt_circle", ("cylinder", SKIRT_RADIUS, SKIRT_TOP_Z - SKIRT_BOTTOM_Z),
+                   (0, 0, 0.5 * (SKIRT_TOP_Z + SKIRT_BOTTOM_Z))),
+         Collision("skirt_wedge", ("mesh", "zumo_wedge_collision.obj"))],
         skirt_mass_props())
 
     mount_len = MOUNT_TOP_Z - MOUNT_BOTTOM_Z
@@ -1101,9 +1108,9 @@ def mesh_catalogue():
          "same outline; 3 mm thick; z 40–43 mm",
          "§14 (L outline), §1 (EST 2–3 mm acrylic)",
          "robot frame"),
-        ("zumo_skirt_collision.obj", zumo_skirt_collision_mesh, True,
-         "Closed convex prism of the skirt outline (collision of skirt, used as a convex hull)",
-         "%d arc points + apex; z 2–27 mm" % (SKIRT_ARC_SEGMENTS + 1),
+        ("zumo_wedge_collision.obj", zumo_wedge_collision_mesh, True,
+         "Triangular prism of the wedge (collision of skirt with a cylinder of radius r; used as a convex hull)",
+         "apex (119, 0) mm, tangent points (40, ±56.2) mm; z 2–27 mm",
          "§14 (L), §15 (EST)",
          "robot frame"),
         ("pixy_cmucam5.obj", pixy_mesh, False,
@@ -1298,10 +1305,11 @@ def main():
         write_file(os.path.join(MODELS_DIR, name), obj_text(mesh, mesh_header(name, what, dims, source, frame)))
         mesh_rows.append((name, what, dims, source))
 
-    # The collision prism must enclose exactly the outline area × band height.
-    hull = zumo_skirt_collision_mesh()
-    expected = polygon_moments(skirt_outline().points)[0] * (SKIRT_TOP_Z - SKIRT_BOTTOM_Z)
-    assert abs(mesh_volume(hull) / expected - 1) < 1e-9
+    # The wedge prism must enclose exactly the triangle area × band height.
+    r, big_l = SKIRT_RADIUS, WEDGE_APEX_X
+    xt, yt = r * r / big_l, r * math.sqrt(big_l ** 2 - r ** 2) / big_l
+    expected = 0.5 * (big_l - xt) * 2 * yt * (SKIRT_TOP_Z - SKIRT_BOTTOM_Z)
+    assert abs(mesh_volume(zumo_wedge_collision_mesh()) / expected - 1) < 1e-9
 
     robots = [zumo_robot()] + [puck_robot(p, lego_mass_props(p)) for p in LEGO_PARTS] + [arena_robot()]
     mass_rows = []

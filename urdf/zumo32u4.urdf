@@ -75,7 +75,8 @@
   </link>
   <!-- Acrylic plate (z 0.040-0.043) and 5 mm foam-board skirt band (z 0.002-0.027) with the pointed -->
   <!-- wedge: circle r 0.069 + tangent triangle, apex 0.119 ahead (hardware.md 14, 15). -->
-  <!-- Collision: the closed convex prism of the outline (the loader builds its convex hull). -->
+  <!-- Collision: a cylinder of radius r (the circle) plus the wedge's triangular prism (a convex -->
+  <!-- hull of 6 points): together exactly the outline, and exact and cheap for GJK. -->
   <link name="skirt">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -87,9 +88,13 @@
       <geometry><mesh filename="../models/zumo_acrylic_plate.obj"/></geometry>
       <material name="acrylic_clear"><color rgba="0.75 0.8 0.85 0.3"/></material>
     </visual>
-    <collision name="skirt_hull">
+    <collision name="skirt_circle">
+      <origin xyz="0 0 0.0145" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.069" length="0.025"/></geometry>
+    </collision>
+    <collision name="skirt_wedge">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../models/zumo_skirt_collision.obj"/></geometry>
+      <geometry><mesh filename="../models/zumo_wedge_collision.obj"/></geometry>
     </collision>
     <inertial>
       <origin xyz="0.0106399452 0 0.0395647729" rpy="0 0 0"/>

@@ -178,6 +178,11 @@ struct PhysicsWorld::Impl {
     // Process-wide Bullet globals, set before any shape or proxy exists (engineering-notes §4).
     gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
     gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
+    // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm, about
+    // 40 um for a puck) leaves no speculative contacts, so a wedge tip moving 3 mm per step would
+    // first be seen mm deep inside a puck.
+    dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
+                                  ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
     btContactSolverInfo& info = world->getSolverInfo();
