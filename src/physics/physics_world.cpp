@@ -23,6 +23,13 @@ bool isTrack(Material m) { return m == Material::LeftTrack || m == Material::Rig
 struct BodyInfo {
   BodyRef ref;
   std::vector<Material> child_material;  // per compound child; [0] for a plain shape
+  std::vector<float> child_bottom;       // m, lowest point of each child above the body origin
+  std::vector<float> child_top;          // m, highest point
+  float bottom(int child) const { return child_bottom[clampChild(child)]; }
+  float top(int child) const { return child_top[clampChild(child)]; }
+  std::size_t clampChild(int child) const {
+    return child < 0 || child >= static_cast<int>(child_bottom.size()) ? 0 : static_cast<std::size_t>(child);
+  }
   Material material(int child_index) const {
     if (child_index < 0 || child_index >= static_cast<int>(child_material.size())) {
       return child_material.front();
@@ -234,11 +241,16 @@ struct PhysicsWorld::Impl {
   // Merged compound in the principal frame; returns the shape and fills the child materials.
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
                                                const Iso3& principal_in_body, bool robot,
-                                               std::vector<Material>& materials) {
+                                               BodyInfo& info) {
+    std::vector<Material>& materials = info.child_material;
     auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.shapes.size()));
     const Iso3 body_in_principal = principal_in_body.inverse();
     for (const desc::CollisionShape& s : body.shapes) {
       auto child = makeShape(s, def.collision_margin);
+      btVector3 lo, hi;
+      child->getAabb(toBt(s.pose), lo, hi);  // in the body frame, origin on the floor
+      info.child_bottom.push_back(lo.z() + child->getMargin());
+      info.child_top.push_back(hi.z() - child->getMargin());
       compound->addChildShape(toBt(body_in_principal * s.pose), child.get());
       shapes.push_back(std::move(child));
       if (!robot) {
@@ -258,7 +270,7 @@ struct PhysicsWorld::Impl {
     // One static body per shape: pucks and robots then meet plain boxes, not a compound.
     for (const desc::CollisionShape& s : arena.shapes) {
       BodyInfo info{{BodyKind::Arena, -1},
-                    {s.link == "screen" ? Material::Screen : Material::Wall}};
+                    {s.link == "screen" ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}};
       btRigidBody* b = addBody(std::move(info), makeShape(s, def.collision_margin), 0.0,
                                Vec3::Zero(), toBt(s.pose));
       world->addRigidBody(b);
@@ -282,6 +294,11 @@ struct PhysicsWorld::Impl {
         const Material mb = b->material(p.m_index1);
         p.m_combinedFriction = friction[static_cast<int>(ma)][static_cast<int>(mb)];
         p.m_combinedRestitution = static_cast<btScalar>(def.restitution);
+        if (ma == Material::RobotShell && mb == Material::Puck) {
+          keepShellNormalLevel(p, *m->getBody0(), *a, p.m_index0, *m->getBody1(), *b, p.m_index1, true);
+        } else if (mb == Material::RobotShell && ma == Material::Puck) {
+          keepShellNormalLevel(p, *m->getBody1(), *b, p.m_index1, *m->getBody0(), *a, p.m_index0, false);
+        }
         recordDepth(*a, *b, ma, mb, -static_cast<double>(p.getDistance()));
         touched = touched || p.getDistance() <= 0;
         if (isTrack(ma) && !isTrack(mb) && b->ref.kind != BodyKind::Robot) {
@@ -295,6 +312,33 @@ struct PhysicsWorld::Impl {
                               std::max(a->ref.index, b->ref.index));
       }
     }
+  }
+
+  // The skirt, chassis and camera parts are upright walls whose bottoms sit above the screen. While
+  // a puck's top is higher than such a part's bottom, the part cannot be above the puck, so a
+  // steep normal between them is EPA choosing the shorter way out of a deep overlap: it would press
+  // the puck into the screen and trap it under the skirt. Such normals are laid level. A puck
+  // lower than the part's bottom (a skirt with clearance above the puck) keeps its true normal.
+  void keepShellNormalLevel(btManifoldPoint& p, const btCollisionObject& robot_obj,
+                            const BodyInfo& robot, int robot_child, const btCollisionObject& puck_obj,
+                            const BodyInfo& puck, int puck_child, bool robot_is_body0) {
+    btVector3 n = p.m_normalWorldOnB;  // from body1 towards body0
+    if (std::abs(n.z()) < btScalar(0.2)) return;
+    const btTransform& rt = robot_obj.getWorldTransform();
+    const btTransform& pt = puck_obj.getWorldTransform();
+    const Robot& r = robots[static_cast<std::size_t>(robot.ref.index)];
+    const Puck& q = pucks[static_cast<std::size_t>(puck.ref.index)];
+    const btScalar robot_floor = rt.getOrigin().z() - btScalar(r.principal_in_body.translation().z());
+    const btScalar puck_floor = pt.getOrigin().z() - btScalar(q.principal_in_body.translation().z());
+    if (puck_floor + puck.top(puck_child) <= robot_floor + robot.bottom(robot_child)) return;
+    btVector3 level(n.x(), n.y(), 0);
+    if (level.length2() < btScalar(1e-6)) {
+      // Straight up or down: push along the line between the two bodies instead.
+      const btVector3 away = robot_is_body0 ? rt.getOrigin() - pt.getOrigin() : pt.getOrigin() - rt.getOrigin();
+      level = btVector3(away.x(), away.y(), 0);
+      if (level.length2() < btScalar(1e-12)) return;
+    }
+    p.m_normalWorldOnB = level.normalized();
   }
 
   // Bare mode: the conveyor alone, so robots move as in the full model.
@@ -405,8 +449,8 @@ int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveD
   Impl& m = *impl_;
   const PrincipalFrame pf = principalFrame(body);
   const int index = static_cast<int>(m.robots.size());
-  BodyInfo info{{BodyKind::Robot, index}, {}};
-  auto shape = m.compoundFor(body, pf.in_body, true, info.child_material);
+  BodyInfo info{{BodyKind::Robot, index}, {}, {}, {}};
+  auto shape = m.compoundFor(body, pf.in_body, true, info);
   const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
   btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
   rb->setActivationState(DISABLE_DEACTIVATION);  // motors can start at any tick
@@ -428,8 +472,8 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   Impl& m = *impl_;
   const PrincipalFrame pf = principalFrame(body);
   const int index = static_cast<int>(m.pucks.size());
-  BodyInfo info{{BodyKind::Puck, index}, {}};
-  auto shape = m.compoundFor(body, pf.in_body, false, info.child_material);
+  BodyInfo info{{BodyKind::Puck, index}, {}, {}, {}};
+  auto shape = m.compoundFor(body, pf.in_body, false, info);
   const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
   btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
   // Bullet's sleeping thresholds (0.8 m/s, 1 rad/s) suit metre-sized bodies; a puck rests when

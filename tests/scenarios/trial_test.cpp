@@ -48,12 +48,13 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   ASSERT_TRUE(r.ok) << r.error;
   const auto j = nlohmann::json::parse(std::ifstream(outDir("stress") / "summary.json"));
   EXPECT_EQ(j["nan_count"], 0);
-  EXPECT_LE(j["escaped_pucks"].get<int>(), 1);  // target 0; see the disabled test below
+  EXPECT_EQ(j["escaped_pucks"], 0);
+  EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(), 0.002);  // no puck pressed into the TV
   EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
 }
 
-// The physics issue's target, not met yet (pucks pinned under a skirt reach ~8 mm): disabled so the
-// suite states it; run with --gtest_also_run_disabled_tests.
+// The physics issue's target, not met yet (skirt-puck contacts reported ~8 mm deep, see README
+// "Known shortfalls"): disabled so the suite states it; run with --gtest_also_run_disabled_tests.
 TEST(Trial, DISABLED_CrowdedTrialMeetsThePenetrationTarget) {
   const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"trial.duration", "60"},
                                                                    {"trial.record_rate", "0"}});

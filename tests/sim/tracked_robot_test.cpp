@@ -128,18 +128,19 @@ TEST(TrackedRobot, PuckSqueezedBetweenRobotAndWallDoesNotSinkOrTunnel) {
   const Vec3 p = w.puckPosition(0);
   const double width = w.description().arena.width;
   EXPECT_LT(p.x(), width);
-  EXPECT_GT(p.z(), -0.003);
+  EXPECT_GT(p.z(), -0.0005);
+  EXPECT_LT(w.health().max_puck_screen_penetration, 0.002);
   EXPECT_TRUE(w.health().escaped_pucks.empty());
 }
 
-// Known shortfall (physics issue health target): a puck pinned by the skirt sinks up to ~8 mm into
-// the skirt and ~2 mm into the screen. Kept as a disabled test so the target stays visible and the
-// fix can be checked with --gtest_also_run_disabled_tests.
+// Known shortfall (physics issue health target): a puck pinned between a full-speed robot and the
+// wall ends up ~12 mm deep in the skirt (a light puck between a heavy robot and a static wall
+// converges slowly in Gauss-Seidel). Kept disabled so the target stays visible; check a fix with
+// --gtest_also_run_disabled_tests.
 TEST(TrackedRobot, DISABLED_SqueezedPuckPenetratesLessThan2mm) {
   World w(oneRobot("[1.35, 0.464, 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 5.0));
   runFor(w, 5.0);
   EXPECT_LT(w.health().max_robot_puck_penetration, 0.002);
-  EXPECT_LT(w.health().max_puck_screen_penetration, 0.002);
 }
 
 TEST(TrackedRobot, RestingPucksStayStill) {
