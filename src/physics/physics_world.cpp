@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <numbers>
 
 namespace zt::phys {
 namespace {
@@ -65,30 +66,57 @@ Iso3 planarPose(const Pose2& p, double z) {
   return t;
 }
 
+// Sides of the prism a cylinder collides as (max radial error r(1/cos(pi/N) - 1) = 0.07 mm at
+// r = 69 mm).
+constexpr int kCylinderSides = 48;
+
+// Points of a z-axis cylinder's circumscribed prism: its faces lie on the cylinder.
+std::vector<Vec3> cylinderPrism(double radius, double length) {
+  std::vector<Vec3> pts;
+  const double r = radius / std::cos(std::numbers::pi / kCylinderSides);
+  for (int i = 0; i < kCylinderSides; ++i) {
+    const double a = 2 * std::numbers::pi * (i + 0.5) / kCylinderSides;
+    for (double z : {-0.5 * length, 0.5 * length}) pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
+  }
+  return pts;
+}
+
+// A convex hull of the given points. Every pair a hull meets is polyhedron against polyhedron, and
+// the SAT path measures the raw points, so the points are the surface; the margin only pads GJK.
+std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Vec3>& points, double margin) {
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const Vec3& p : points) hull->addPoint(toBt(p), false);
+  hull->setMargin(static_cast<btScalar>(margin));
+  hull->recalcLocalAabb();
+  return hull;
+}
+
+// Boxes and hulls get polyhedral features and cylinders become prisms, so every robot-puck pair is
+// polyhedron against polyhedron and collides by SAT + face clipping (m_enableSatConvex). Bullet's
+// GJK/EPA misses a flat puck face pressed against the skirt cylinder or a hull until it is 4-8 mm
+// deep (tests/physics: PuckFacePressedOnTheSkirtGivesAContactAtOnce).
 std::unique_ptr<btCollisionShape> makeShape(const desc::CollisionShape& s, double margin) {
-  std::unique_ptr<btCollisionShape> shape;
   switch (s.kind) {
-    case desc::ShapeKind::Box:
-      shape = std::make_unique<btBoxShape>(toBt(s.box_size * 0.5));
-      break;
+    case desc::ShapeKind::Box: {
+      auto box = std::make_unique<btBoxShape>(toBt(s.box_size * 0.5));
+      box->setMargin(static_cast<btScalar>(margin));  // inside the box: its size is kept
+      box->initializePolyhedralFeatures();
+      return box;
+    }
     case desc::ShapeKind::Sphere:
-      shape = std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));
-      break;
-    case desc::ShapeKind::Cylinder:
-      shape = std::make_unique<btCylinderShapeZ>(toBt(Vec3(s.radius, s.radius, s.length * 0.5)));
-      break;
+      return std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));  // margin = radius
+    case desc::ShapeKind::Cylinder: {
+      auto prism = hullShape(cylinderPrism(s.radius, s.length), margin);
+      prism->initializePolyhedralFeatures();
+      return prism;
+    }
     case desc::ShapeKind::ConvexHull: {
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const Vec3& p : s.hull_points) hull->addPoint(toBt(p), false);
-      hull->recalcLocalAabb();
-      hull->optimizeConvexHull();
-      shape = std::move(hull);
-      break;
+      auto hull = hullShape(s.hull_points, margin);
+      hull->initializePolyhedralFeatures();
+      return hull;
     }
   }
-  // Bullet's default 4 cm margin is larger than a puck; spheres keep their radius as margin.
-  if (s.kind != desc::ShapeKind::Sphere) shape->setMargin(static_cast<btScalar>(margin));
-  return shape;
+  return nullptr;
 }
 
 // Principal frame of a body: origin at the COM, axes along the inertia eigenvectors (right-handed).
@@ -192,6 +220,7 @@ struct PhysicsWorld::Impl {
                                   ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
+    world->getDispatchInfo().m_enableSatConvex = true;
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = def.solver_iterations;
     // Conveyor contacts need the solver to keep our friction directions and constrain both.

@@ -83,6 +83,21 @@ TEST(PhysicsWorld, SameStepsGiveTheSameStateHash) {
   EXPECT_NE(a->stateHash(), c->stateHash());
 }
 
+// Bullet's GJK/EPA found no contact for a puck face pressed flat on the skirt cylinder until it
+// was 4-8 mm deep; the SAT path must report it at once, at its true depth, with a level normal.
+TEST(PhysicsWorld, PuckFacePressedOnTheSkirtGivesAContactAtOnce) {
+  for (double overlap : {0.0005, 0.002, 0.004}) {
+    desc::PhysicsDef def;
+    PhysicsWorld w(def, arenaBody());
+    w.addRobot(robotBody(), {}, Pose2{0.5, 0.5, 0.0});
+    const double half = 0.0318 / 2;
+    w.addPuck(puckBody(), Pose2{0.5, 0.5 + zt::testing::kSkirtRadius + half - overlap, 0.0});
+    const StepHealth h = w.step();
+    EXPECT_GT(h.max_robot_puck_penetration, 0.5 * overlap) << overlap;
+    EXPECT_LT(h.max_robot_puck_penetration, overlap + 0.0005) << overlap;
+  }
+}
+
 TEST(PhysicsWorld, RayHitsAWallAtItsDistance) {
   desc::PhysicsDef def;
   PhysicsWorld w(def, arenaBody());

@@ -11,6 +11,7 @@ namespace zt::testing {
 
 inline constexpr double kGauge = 0.085;        // m, track centre to centre
 inline constexpr double kTrackSphereR = 0.004; // m
+inline constexpr double kSkirtRadius = 0.069;   // m
 
 inline desc::CollisionShape box(const std::string& link, Vec3 size, Vec3 centre) {
   desc::CollisionShape s;
@@ -46,20 +47,27 @@ inline desc::BodyDescription robotBody() {
     b.shapes.push_back(sphere("left_track", kTrackSphereR, Vec3(x, kGauge / 2, kTrackSphereR)));
     b.shapes.push_back(sphere("right_track", kTrackSphereR, Vec3(x, -kGauge / 2, kTrackSphereR)));
   }
-  // Skirt: circle r 0.069 plus tangent wedge to 0.119, from z 0.002 to 0.027 (hardware.md §14).
-  desc::CollisionShape skirt;
-  skirt.link = "skirt";
-  skirt.kind = desc::ShapeKind::ConvexHull;
-  const double r = 0.069, apex = 0.119;
-  const double tangent = std::acos(r / apex);
+  // Skirt as urdf/zumo32u4.urdf has it: a cylinder r 0.069 plus the tangent wedge prism to 0.119,
+  // z 0.002..0.027 (hardware.md §14).
+  desc::CollisionShape circle;
+  circle.link = "skirt";
+  circle.kind = desc::ShapeKind::Cylinder;
+  circle.radius = kSkirtRadius;
+  circle.length = 0.025;
+  circle.pose.translation() = Vec3(0, 0, 0.0145);
+  b.shapes.push_back(circle);
+  desc::CollisionShape wedge;
+  wedge.link = "skirt";
+  wedge.kind = desc::ShapeKind::ConvexHull;
+  const double apex = 0.119;
+  const double xt = kSkirtRadius * kSkirtRadius / apex;
+  const double yt = kSkirtRadius * std::sqrt(apex * apex - kSkirtRadius * kSkirtRadius) / apex;
   for (double z : {0.002, 0.027}) {
-    skirt.hull_points.emplace_back(apex, 0, z);
-    for (int i = 0; i <= 48; ++i) {
-      const double a = tangent + (2 * std::numbers::pi - 2 * tangent) * i / 48.0;
-      skirt.hull_points.emplace_back(r * std::cos(a), r * std::sin(a), z);
-    }
+    wedge.hull_points.emplace_back(apex, 0, z);
+    wedge.hull_points.emplace_back(xt, yt, z);
+    wedge.hull_points.emplace_back(xt, -yt, z);
   }
-  b.shapes.push_back(skirt);
+  b.shapes.push_back(wedge);
   return b;
 }
 
