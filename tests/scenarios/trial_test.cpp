@@ -53,15 +53,16 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
 }
 
-// The physics issue's target, not met yet (skirt-puck contacts reported ~8 mm deep, see README
-// "Known shortfalls"): disabled so the suite states it; run with --gtest_also_run_disabled_tests.
+// The physics issue's target on its own world, not met with default settings (0.36 % of steps over
+// 2 mm at 10 solver iterations, 0.107 % at 20; README "Known shortfalls"): disabled so the suite
+// states it; run with --gtest_also_run_disabled_tests (about 1.5 min).
 TEST(Trial, DISABLED_CrowdedTrialMeetsThePenetrationTarget) {
-  const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"trial.duration", "60"},
-                                                                   {"trial.record_rate", "0"}});
+  const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"trial.record_rate", "0"}});
   runTrial(world, outDir("stress_target"));
   const auto j = nlohmann::json::parse(std::ifstream(outDir("stress_target") / "summary.json"));
   EXPECT_EQ(j["escaped_pucks"], 0);
-  EXPECT_LE(j["penetration_p999_m"].get<double>(), 0.002);
+  EXPECT_EQ(j["nan_count"], 0);
+  EXPECT_LE(j["steps_over_2mm_fraction"].get<double>(), 0.001);
 }
 
 }  // namespace
