@@ -66,9 +66,9 @@ Iso3 planarPose(const Pose2& p, double z) {
   return t;
 }
 
-// Sides of the prism a cylinder collides as (max radial error r(1/cos(pi/N) - 1) = 0.07 mm at
-// r = 69 mm).
-constexpr int kCylinderSides = 48;
+// Sides of the prism a cylinder collides as: its faces lie on the cylinder, its edges at most
+// r (1/cos(pi/N) - 1) = 0.33 mm outside it at r = 69 mm. GJK scans every vertex, so sides cost.
+constexpr int kCylinderSides = 32;
 
 // Points of a z-axis cylinder's circumscribed prism: its faces lie on the cylinder.
 std::vector<Vec3> cylinderPrism(double radius, double length) {
@@ -571,10 +571,10 @@ int PhysicsWorld::puckCount() const { return static_cast<int>(impl_->pucks.size(
 
 namespace {
 struct SkipBodyRayCallback : btCollisionWorld::ClosestRayResultCallback {
-  SkipBodyRayCallback(const btVector3& from, const btVector3& to, const btCollisionObject* skip)
+  SkipBodyRayCallback(const btVector3& from, const btVector3& to, const btCollisionObject* skip,
+                      bool exact)
       : ClosestRayResultCallback(from, to), skip_(skip) {
-    // The default subsimplex cast misses and hits early at mm scale (engineering-notes §7).
-    m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+    if (exact) m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
   }
   bool needsCollision(btBroadphaseProxy* proxy) const override {
     if (proxy->m_clientObject == skip_) return false;
@@ -585,10 +585,11 @@ struct SkipBodyRayCallback : btCollisionWorld::ClosestRayResultCallback {
 }  // namespace
 
 std::optional<RayHit> PhysicsWorld::rayCast(const Vec3& from, const Vec3& to,
-                                            std::optional<int> skip_robot) const {
+                                            std::optional<int> skip_robot,
+                                            RayAccuracy accuracy) const {
   const btCollisionObject* skip =
       skip_robot ? impl_->robots.at(static_cast<std::size_t>(*skip_robot)).body : nullptr;
-  SkipBodyRayCallback cb(toBt(from), toBt(to), skip);
+  SkipBodyRayCallback cb(toBt(from), toBt(to), skip, accuracy == RayAccuracy::Exact);
   impl_->world->rayTest(cb.m_rayFromWorld, cb.m_rayToWorld, cb);
   if (!cb.hasHit()) return std::nullopt;
   const auto* info = static_cast<const BodyInfo*>(cb.m_collisionObject->getUserPointer());

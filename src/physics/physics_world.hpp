@@ -75,8 +75,12 @@ class PhysicsWorld {
   int puckCount() const;
 
   // Closest hit along the segment, skipping one robot (the sensor's own body) when given.
+  // Exact uses GJK casts (hits to 0.1 mm; Bullet's default cast misses or hits mm early at this
+  // scale, engineering-notes §7); Fast uses the default cast, for sensors with cm resolution.
+  enum class RayAccuracy { Exact, Fast };
   std::optional<RayHit> rayCast(const Vec3& from, const Vec3& to,
-                                std::optional<int> skip_robot = std::nullopt) const;
+                                std::optional<int> skip_robot = std::nullopt,
+                                RayAccuracy accuracy = RayAccuracy::Exact) const;
 
   // Robot pairs (i < j) with a contact of distance <= 0 in the last step, in contact order.
   const std::vector<std::pair<int, int>>& touchingRobotPairs() const;

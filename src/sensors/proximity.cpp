@@ -14,7 +14,8 @@ double nearestInCone(const phys::PhysicsWorld& world, int robot, const Iso3& sen
   const Vec3 from = sensor.translation();
   for (double a : angles) {
     const Vec3 dir = sensor.linear() * Vec3(std::cos(a), side * std::sin(a), 0.0);
-    if (auto hit = world.rayCast(from, from + dir * range, robot)) {
+    // Counts change in ~5 cm steps of distance: the default ray cast (mm accurate) is enough.
+    if (auto hit = world.rayCast(from, from + dir * range, robot, phys::PhysicsWorld::RayAccuracy::Fast)) {
       nearest = std::min(nearest, hit->distance);
     }
   }
