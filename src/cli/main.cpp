@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,8 +40,8 @@ int runCommand(const RunArgs& a) {
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(a.world).stem() : fs::path(a.out);
   const zt::exp::TrialResult r = zt::exp::runTrial(world, out);
   std::fprintf(stderr, "zumotwin: %s: %.1f s simulated in %.2f s (%.1fx real time) -> %s\n",
-               a.world.c_str(), r.sim_time, r.wall_time, r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0,
-               out.string().c_str());
+               a.world.c_str(), r.sim_time, r.wall_time,
+               r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0, out.string().c_str());
   if (!r.ok) {
     std::fprintf(stderr, "zumotwin: %s: trial failed: %s\n", a.world.c_str(), r.error.c_str());
     return 1;
@@ -60,8 +60,8 @@ int listCommand() {
 
 int benchCommand(const BenchArgs& a) {
   const std::vector<zt::exp::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
-  std::cout << "Real-time factor, one thread, " << a.duration << " s simulated per scene, robots wandering ("
-            << a.world << ")\n\n";
+  std::cout << "Real-time factor, one thread, " << a.duration
+            << " s simulated per scene, robots wandering (" << a.world << ")\n\n";
   const auto rows = zt::exp::runBenchmark(a.world, cases, a.duration);
   zt::exp::printBenchTable(std::cout, rows);
   return 0;

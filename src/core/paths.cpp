@@ -2,7 +2,9 @@
 
 namespace zt {
 
-std::filesystem::path sourceRoot() { return ZUMOTWIN_SOURCE_ROOT; }
+std::filesystem::path sourceRoot() {
+  return ZUMOTWIN_SOURCE_ROOT;
+}
 
 std::filesystem::path resolvePath(const std::string& ref, const std::filesystem::path& referrer) {
   namespace fs = std::filesystem;

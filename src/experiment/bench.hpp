@@ -17,9 +17,9 @@ struct BenchCase {
 struct BenchRow {
   BenchCase scene;
   double sim_seconds = 0.0;
-  double full_rtf = 0.0;   // simulated s per wall s
+  double full_rtf = 0.0;  // simulated s per wall s
   double bare_rtf = 0.0;
-  double overhead = 0.0;   // full wall time / bare wall time
+  double overhead = 0.0;  // full wall time / bare wall time
   double us_per_step = 0.0;
 };
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,8 +42,8 @@ void writeTraceRows(std::ostream& out, const sim::World& w) {
   const double t = w.time();
   for (int i = 0; i < w.robotCount(); ++i) {
     const sim::RobotSnapshot r = w.robot(i);
-    std::snprintf(line, sizeof line, "%.6f,robot,%d,%.9g,%.9g,%.9g,%.9g,%lld,%lld\n", t, i, r.pose.x,
-                  r.pose.y, r.z, r.pose.yaw, static_cast<long long>(r.encoder_left),
+    std::snprintf(line, sizeof line, "%.6f,robot,%d,%.9g,%.9g,%.9g,%.9g,%lld,%lld\n", t, i,
+                  r.pose.x, r.pose.y, r.z, r.pose.yaw, static_cast<long long>(r.encoder_left),
                   static_cast<long long>(r.encoder_right));
     out << line;
   }
@@ -128,7 +128,8 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   }
   result.sim_time = w.time();
   result.state_hash = w.stateHash();
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tracing) trace->commit();
   PartFile summary(out_dir / "summary.json");
   summary.stream() << summaryJson(world, w, result).dump(2) << "\n";

@@ -14,9 +14,9 @@ namespace zt::exp {
 
 struct TrialResult {
   bool ok = true;
-  std::string error;          // why the trial failed (NaN), empty when ok
-  double sim_time = 0.0;      // s
-  double wall_time = 0.0;     // s
+  std::string error;       // why the trial failed (NaN), empty when ok
+  double sim_time = 0.0;   // s
+  double wall_time = 0.0;  // s
   std::uint64_t state_hash = 0;
 };
 

@@ -33,11 +33,14 @@ TrackMotor::TrackMotor(const desc::MotorDef& def, double sprocket_radius) {
   counts_per_metre_ = counts_per_rev / (2.0 * std::numbers::pi * sprocket_radius);
 }
 
-void TrackMotor::command(int speed) { duty_ = std::clamp(speed, -400, 400) / 400.0; }
+void TrackMotor::command(int speed) {
+  duty_ = std::clamp(speed, -400, 400) / 400.0;
+}
 
 void TrackMotor::step(double dt, double load_force) {
   const double drive = stall_force_ * (duty_ - belt_speed_ / free_speed_);
-  belt_speed_ += (drive - load_force) / effective_mass_ * dt;  // dt / tau ~ 0.08: explicit Euler is stable
+  belt_speed_ +=
+      (drive - load_force) / effective_mass_ * dt;  // dt / tau ~ 0.08: explicit Euler is stable
   belt_travel_ += belt_speed_ * dt;
 }
 

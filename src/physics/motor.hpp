@@ -1,13 +1,14 @@
 #pragma once
 // One Zumo track's drive as the robot experiences it: Zumo32U4Motors::setSpeeds(-400..400) sets PWM
-// duty, open loop; a DC gearmotor turns the sprocket. Linear torque-speed curve at the track surface,
+// duty, open loop; a DC gearmotor turns the sprocket. Linear torque-speed curve at the track
+// surface,
 //   F_motor = F_stall * (duty - v / v_free),
 // and a reflected belt/rotor inertia m_eff, so that
 //   m_eff * dv/dt = F_motor(v) - F_load,
 // where F_load is the traction force the ground takes from the track (from the contact solver, one
-// step late). Unloaded this is a first-order lag of time constant tau = m_eff v_free / F_stall toward
-// duty * v_free; loaded (pushing a wall, squeezed) the belt slows and the force is capped by F_stall.
-// No Bullet here: physics/ applies the belt speed as contact surface velocity.
+// step late). Unloaded this is a first-order lag of time constant tau = m_eff v_free / F_stall
+// toward duty * v_free; loaded (pushing a wall, squeezed) the belt slows and the force is capped by
+// F_stall. No Bullet here: physics/ applies the belt speed as contact surface velocity.
 #include <cstdint>
 
 #include "description/world_description.hpp"
@@ -33,11 +34,11 @@ class TrackMotor {
   // belt's driving direction: positive opposes forward belt motion when driving forward).
   void step(double dt, double load_force);
 
-  double beltSpeed() const { return belt_speed_; }     // m/s, track surface relative to the robot
-  double beltTravel() const { return belt_travel_; }   // m, integrated belt motion
+  double beltSpeed() const { return belt_speed_; }    // m/s, track surface relative to the robot
+  double beltTravel() const { return belt_travel_; }  // m, integrated belt motion
   double countsPerMetre() const { return counts_per_metre_; }
-  std::int64_t encoderCounts() const;                  // 12 x ratio per sprocket revolution
-  double duty() const { return duty_; }                // -1..1
+  std::int64_t encoderCounts() const;    // 12 x ratio per sprocket revolution
+  double duty() const { return duty_; }  // -1..1
 
  private:
   double free_speed_;        // m/s

@@ -1,8 +1,8 @@
 #include "physics/physics_world.hpp"
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletDynamicsCommon.h>
 
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,9 @@ namespace {
 enum class Material : std::uint8_t { Screen, Wall, LeftTrack, RightTrack, RobotShell, Puck, Count };
 constexpr int kMaterials = static_cast<int>(Material::Count);
 
-bool isTrack(Material m) { return m == Material::LeftTrack || m == Material::RightTrack; }
+bool isTrack(Material m) {
+  return m == Material::LeftTrack || m == Material::RightTrack;
+}
 
 // Attached to every btCollisionObject as its user pointer.
 struct BodyInfo {
@@ -29,7 +31,9 @@ struct BodyInfo {
   float bottom(int child) const { return child_bottom[clampChild(child)]; }
   float top(int child) const { return child_top[clampChild(child)]; }
   std::size_t clampChild(int child) const {
-    return child < 0 || child >= static_cast<int>(child_bottom.size()) ? 0 : static_cast<std::size_t>(child);
+    return child < 0 || child >= static_cast<int>(child_bottom.size())
+               ? 0
+               : static_cast<std::size_t>(child);
   }
   Material material(int child_index) const {
     if (child_index < 0 || child_index >= static_cast<int>(child_material.size())) {
@@ -43,7 +47,9 @@ btVector3 toBt(const Vec3& v) {
   return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
                    static_cast<btScalar>(v.z()));
 }
-Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+Vec3 toEigen(const btVector3& v) {
+  return Vec3(v.x(), v.y(), v.z());
+}
 
 btTransform toBt(const Iso3& t) {
   const Quat q(t.rotation());
@@ -76,7 +82,8 @@ std::vector<Vec3> cylinderPrism(double radius, double length) {
   const double r = radius / std::cos(std::numbers::pi / kCylinderSides);
   for (int i = 0; i < kCylinderSides; ++i) {
     const double a = 2 * std::numbers::pi * (i + 0.5) / kCylinderSides;
-    for (double z : {-0.5 * length, 0.5 * length}) pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    for (double z : {-0.5 * length, 0.5 * length})
+      pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
   }
   return pts;
 }
@@ -151,9 +158,9 @@ struct PhysicsWorld::Impl {
   struct Robot {
     btRigidBody* body = nullptr;
     Iso3 principal_in_body = Iso3::Identity();
-    btVector3 local_forward;      // body-frame +x in the rigid body's principal frame
+    btVector3 local_forward;  // body-frame +x in the rigid body's principal frame
     double steering_efficiency = 1.0;
-    double contact_left = 0.0;    // m/s, belt speeds as applied at the contacts
+    double contact_left = 0.0;  // m/s, belt speeds as applied at the contacts
     double contact_right = 0.0;
     TrackTraction traction;
   };
@@ -213,18 +220,20 @@ struct PhysicsWorld::Impl {
     // Process-wide Bullet globals, set before any shape or proxy exists (engineering-notes §4).
     gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
     gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
-    // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm, about
-    // 40 um for a puck) leaves no speculative contacts, so a wedge tip moving 3 mm per step would
-    // first be seen mm deep inside a puck.
-    dispatcher.setDispatcherFlags(dispatcher.getDispatcherFlags() &
-                                  ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
+    // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm,
+    // about 40 um for a puck) leaves no speculative contacts, so a wedge tip moving 3 mm per step
+    // would first be seen mm deep inside a puck.
+    dispatcher.setDispatcherFlags(
+        dispatcher.getDispatcherFlags() &
+        ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
     world->getDispatchInfo().m_enableSatConvex = true;
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = def.solver_iterations;
     // Conveyor contacts need the solver to keep our friction directions and constrain both.
-    info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
+    info.m_solverMode |=
+        SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
     // Split impulse acts only below this depth; the -4 cm default never acts at mm scale.
     info.m_splitImpulsePenetrationThreshold = btScalar(-0.0001);
     fillFrictionTable();
@@ -241,9 +250,10 @@ struct PhysicsWorld::Impl {
 
   void fillFrictionTable() {
     for (int a = 0; a < kMaterials; ++a)
-      for (int b = 0; b < kMaterials; ++b) friction[a][b] = static_cast<btScalar>(def.skirt_friction);
-    for (Material m : {Material::LeftTrack, Material::RightTrack, Material::RobotShell,
-                       Material::Puck}) {
+      for (int b = 0; b < kMaterials; ++b)
+        friction[a][b] = static_cast<btScalar>(def.skirt_friction);
+    for (Material m :
+         {Material::LeftTrack, Material::RightTrack, Material::RobotShell, Material::Puck}) {
       setPair(m, Material::Wall, def.wall_friction);
     }
     setPair(Material::Puck, Material::Screen, def.puck_friction);
@@ -269,8 +279,8 @@ struct PhysicsWorld::Impl {
 
   // Merged compound in the principal frame; returns the shape and fills the child materials.
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
-                                               const Iso3& principal_in_body, bool robot,
-                                               BodyInfo& info) {
+                                                const Iso3& principal_in_body, bool robot,
+                                                BodyInfo& info) {
     std::vector<Material>& materials = info.child_material;
     auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.shapes.size()));
     const Iso3 body_in_principal = principal_in_body.inverse();
@@ -299,7 +309,9 @@ struct PhysicsWorld::Impl {
     // One static body per shape: pucks and robots then meet plain boxes, not a compound.
     for (const desc::CollisionShape& s : arena.shapes) {
       BodyInfo info{{BodyKind::Arena, -1},
-                    {s.link == "screen" ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}};
+                    {s.link == "screen" ? Material::Screen : Material::Wall},
+                    {0.0f},
+                    {0.0f}};
       btRigidBody* b = addBody(std::move(info), makeShape(s, def.collision_margin), 0.0,
                                Vec3::Zero(), toBt(s.pose));
       world->addRigidBody(b);
@@ -324,9 +336,11 @@ struct PhysicsWorld::Impl {
         p.m_combinedFriction = friction[static_cast<int>(ma)][static_cast<int>(mb)];
         p.m_combinedRestitution = static_cast<btScalar>(def.restitution);
         if (ma == Material::RobotShell && mb == Material::Puck) {
-          keepShellNormalLevel(p, *m->getBody0(), *a, p.m_index0, *m->getBody1(), *b, p.m_index1, true);
+          keepShellNormalLevel(p, *m->getBody0(), *a, p.m_index0, *m->getBody1(), *b, p.m_index1,
+                               true);
         } else if (mb == Material::RobotShell && ma == Material::Puck) {
-          keepShellNormalLevel(p, *m->getBody1(), *b, p.m_index1, *m->getBody0(), *a, p.m_index0, false);
+          keepShellNormalLevel(p, *m->getBody1(), *b, p.m_index1, *m->getBody0(), *a, p.m_index0,
+                               false);
         }
         recordDepth(*a, *b, ma, mb, -static_cast<double>(p.getDistance()));
         touched = touched || p.getDistance() <= 0;
@@ -349,21 +363,25 @@ struct PhysicsWorld::Impl {
   // the puck into the screen and trap it under the skirt. Such normals are laid level. A puck
   // lower than the part's bottom (a skirt with clearance above the puck) keeps its true normal.
   void keepShellNormalLevel(btManifoldPoint& p, const btCollisionObject& robot_obj,
-                            const BodyInfo& robot, int robot_child, const btCollisionObject& puck_obj,
-                            const BodyInfo& puck, int puck_child, bool robot_is_body0) {
+                            const BodyInfo& robot, int robot_child,
+                            const btCollisionObject& puck_obj, const BodyInfo& puck, int puck_child,
+                            bool robot_is_body0) {
     btVector3 n = p.m_normalWorldOnB;  // from body1 towards body0
     if (std::abs(n.z()) < btScalar(0.2)) return;
     const btTransform& rt = robot_obj.getWorldTransform();
     const btTransform& pt = puck_obj.getWorldTransform();
     const Robot& r = robots[static_cast<std::size_t>(robot.ref.index)];
     const Puck& q = pucks[static_cast<std::size_t>(puck.ref.index)];
-    const btScalar robot_floor = rt.getOrigin().z() - btScalar(r.principal_in_body.translation().z());
-    const btScalar puck_floor = pt.getOrigin().z() - btScalar(q.principal_in_body.translation().z());
+    const btScalar robot_floor =
+        rt.getOrigin().z() - btScalar(r.principal_in_body.translation().z());
+    const btScalar puck_floor =
+        pt.getOrigin().z() - btScalar(q.principal_in_body.translation().z());
     if (puck_floor + puck.top(puck_child) <= robot_floor + robot.bottom(robot_child)) return;
     btVector3 level(n.x(), n.y(), 0);
     if (level.length2() < btScalar(1e-6)) {
       // Straight up or down: push along the line between the two bodies instead.
-      const btVector3 away = robot_is_body0 ? rt.getOrigin() - pt.getOrigin() : pt.getOrigin() - rt.getOrigin();
+      const btVector3 away =
+          robot_is_body0 ? rt.getOrigin() - pt.getOrigin() : pt.getOrigin() - rt.getOrigin();
       level = btVector3(away.x(), away.y(), 0);
       if (level.length2() < btScalar(1e-12)) return;
     }
@@ -533,8 +551,12 @@ StepHealth PhysicsWorld::step() {
   return m.health;
 }
 
-double PhysicsWorld::timeStep() const { return impl_->dt; }
-std::int64_t PhysicsWorld::stepCount() const { return impl_->steps; }
+double PhysicsWorld::timeStep() const {
+  return impl_->dt;
+}
+std::int64_t PhysicsWorld::stepCount() const {
+  return impl_->steps;
+}
 
 Iso3 PhysicsWorld::robotPose(int robot) const {
   const Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
@@ -566,8 +588,12 @@ TrackTraction PhysicsWorld::traction(int robot) const {
   return impl_->robots.at(static_cast<std::size_t>(robot)).traction;
 }
 
-int PhysicsWorld::robotCount() const { return static_cast<int>(impl_->robots.size()); }
-int PhysicsWorld::puckCount() const { return static_cast<int>(impl_->pucks.size()); }
+int PhysicsWorld::robotCount() const {
+  return static_cast<int>(impl_->robots.size());
+}
+int PhysicsWorld::puckCount() const {
+  return static_cast<int>(impl_->pucks.size());
+}
 
 namespace {
 struct SkipBodyRayCallback : btCollisionWorld::ClosestRayResultCallback {

@@ -67,8 +67,8 @@ class PhysicsWorld {
 
   Iso3 robotPose(int robot) const;  // body frame in the arena frame
   Iso3 puckPose(int puck) const;
-  Vec3 robotLinearVelocity(int robot) const;  // m/s, of the body-frame origin
-  Vec3 robotAngularVelocity(int robot) const; // rad/s
+  Vec3 robotLinearVelocity(int robot) const;   // m/s, of the body-frame origin
+  Vec3 robotAngularVelocity(int robot) const;  // rad/s
   Vec3 puckLinearVelocity(int puck) const;
   TrackTraction traction(int robot) const;
   int robotCount() const;

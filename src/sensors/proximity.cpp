@@ -15,7 +15,8 @@ double nearestInCone(const phys::PhysicsWorld& world, int robot, const Iso3& sen
   for (double a : angles) {
     const Vec3 dir = sensor.linear() * Vec3(std::cos(a), side * std::sin(a), 0.0);
     // Counts change in ~5 cm steps of distance: the default ray cast (mm accurate) is enough.
-    if (auto hit = world.rayCast(from, from + dir * range, robot, phys::PhysicsWorld::RayAccuracy::Fast)) {
+    if (auto hit =
+            world.rayCast(from, from + dir * range, robot, phys::PhysicsWorld::RayAccuracy::Fast)) {
       nearest = std::min(nearest, hit->distance);
     }
   }

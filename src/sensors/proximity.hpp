@@ -15,8 +15,8 @@
 namespace zt::sensors {
 
 struct ProximityDef {
-  double range = 0.30;              // m, detection distance at the brightest level (EST, Pololu:
-                                    // "up to about 30 cm" for a reflective object)
+  double range = 0.30;  // m, detection distance at the brightest level (EST, Pololu:
+                        // "up to about 30 cm" for a reflective object)
   std::array<double, 3> ray_angles{0.09, 0.35, 0.61};  // rad, left cone; mirrored for the right
 };
 

@@ -10,8 +10,8 @@
 namespace zt::sim {
 namespace {
 
-constexpr double kGap = 0.005;     // m, free space kept between placed bodies
-constexpr int kAttempts = 5000;    // random tries per body before giving up
+constexpr double kGap = 0.005;   // m, free space kept between placed bodies
+constexpr int kAttempts = 5000;  // random tries per body before giving up
 
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -54,7 +54,8 @@ void addShapeOutline(const desc::CollisionShape& s, std::vector<Eigen::Vector2d>
       for (int i = 0; i < 16; ++i) {
         const double a = 2 * std::numbers::pi * i / 16.0;
         const double r = s.radius / std::cos(std::numbers::pi / 16.0);  // circumscribed
-        for (double z : {-0.5 * s.length, 0.5 * s.length}) add(Vec3(r * std::cos(a), r * std::sin(a), z));
+        for (double z : {-0.5 * s.length, 0.5 * s.length})
+          add(Vec3(r * std::cos(a), r * std::sin(a), z));
       }
       break;
     case desc::ShapeKind::ConvexHull:
@@ -119,7 +120,8 @@ struct Placer {
                          rng.uniform(margin, world.arena.height - margin),
                          rng.uniform(-std::numbers::pi, std::numbers::pi)};
         const Polygon poly = placed(shape, pose);
-        if (!insideScreen(poly, world.arena.width, world.arena.height, margin) || !fits(poly)) continue;
+        if (!insideScreen(poly, world.arena.width, world.arena.height, margin) || !fits(poly))
+          continue;
         occupied.push_back(occupiedBy(poly));
         poses.push_back(pose);
         done = true;

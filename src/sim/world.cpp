@@ -58,17 +58,22 @@ double Health::depthQuantile(double q) const {
 }
 
 World::World(const desc::WorldDescription& world, phys::Mode mode)
-    : desc_(world), physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)) {
-  steps_per_control_ = std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
+    : desc_(world),
+      physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)) {
+  steps_per_control_ =
+      std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
   const Placement placement = placeBodies(world);
   const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
     physics_->addRobot(world.robots.body, world.robots.drive, placement.robots[i]);
-    const auto seed = deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), "wander");
-    auto r = std::unique_ptr<Robot>(new Robot{
-        phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
-        phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
-        makeController(world.robots.controller, seed), prox ? prox->pose : Iso3::Identity(), {}});
+    const auto seed =
+        deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), "wander");
+    auto r = std::unique_ptr<Robot>(
+        new Robot{phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
+                  phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
+                  makeController(world.robots.controller, seed),
+                  prox ? prox->pose : Iso3::Identity(),
+                  {}});
     robots_.push_back(std::move(r));
   }
   for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
@@ -117,8 +122,10 @@ void World::step() {
 void World::recordHealth(const phys::StepHealth& h) {
   ++health_.steps;
   health_.max_penetration = std::max(health_.max_penetration, h.max_penetration);
-  health_.max_robot_puck_penetration = std::max(health_.max_robot_puck_penetration, h.max_robot_puck_penetration);
-  health_.max_puck_screen_penetration = std::max(health_.max_puck_screen_penetration, h.max_puck_screen_penetration);
+  health_.max_robot_puck_penetration =
+      std::max(health_.max_robot_puck_penetration, h.max_robot_puck_penetration);
+  health_.max_puck_screen_penetration =
+      std::max(health_.max_puck_screen_penetration, h.max_puck_screen_penetration);
   const double depth = std::max(h.max_robot_puck_penetration, h.max_puck_screen_penetration);
   health_.step_depths.push_back(static_cast<float>(depth));
   if (depth > kPenetrationLimit) ++health_.steps_over_2mm;
@@ -133,13 +140,21 @@ void World::recordHealth(const phys::StepHealth& h) {
   }
 }
 
-double World::time() const { return static_cast<double>(physics_->stepCount()) * physics_->timeStep(); }
-std::int64_t World::stepCount() const { return physics_->stepCount(); }
+double World::time() const {
+  return static_cast<double>(physics_->stepCount()) * physics_->timeStep();
+}
+std::int64_t World::stepCount() const {
+  return physics_->stepCount();
+}
 std::int64_t World::totalSteps() const {
   return static_cast<std::int64_t>(std::llround(desc_.trial.duration * desc_.physics.rate));
 }
-int World::robotCount() const { return static_cast<int>(robots_.size()); }
-int World::puckCount() const { return physics_->puckCount(); }
+int World::robotCount() const {
+  return static_cast<int>(robots_.size());
+}
+int World::puckCount() const {
+  return physics_->puckCount();
+}
 
 RobotSnapshot World::robot(int i) const {
   const Robot& r = *robots_.at(static_cast<std::size_t>(i));
@@ -157,12 +172,15 @@ Pose2 World::puckPose(int i) const {
   return {pose.translation().x(), pose.translation().y(), yawOf(Quat(pose.rotation()))};
 }
 
-Vec3 World::puckPosition(int i) const { return physics_->puckPose(i).translation(); }
+Vec3 World::puckPosition(int i) const {
+  return physics_->puckPose(i).translation();
+}
 
 std::uint64_t World::stateHash() const {
   std::uint64_t h = physics_->stateHash();
   for (const auto& r : robots_) {
-    for (double v : {r->left.beltSpeed(), r->right.beltSpeed(), r->left.beltTravel(), r->right.beltTravel()}) {
+    for (double v :
+         {r->left.beltSpeed(), r->right.beltSpeed(), r->left.beltTravel(), r->right.beltTravel()}) {
       std::uint64_t bits;
       static_assert(sizeof bits == sizeof v);
       std::memcpy(&bits, &v, sizeof v);

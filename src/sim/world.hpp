@@ -21,22 +21,22 @@ namespace zt::sim {
 // 99.9 % of steps).
 struct Health {
   std::int64_t steps = 0;
-  double max_penetration = 0.0;               // m, any pair, any step
-  double max_robot_puck_penetration = 0.0;    // m
-  double max_puck_screen_penetration = 0.0;   // m
-  std::int64_t steps_over_2mm = 0;            // steps whose robot-puck or puck-screen depth > 2 mm
-  std::vector<float> step_depths;             // m, per step max(robot-puck, puck-screen) depth
-  std::set<int> escaped_pucks;                // left the screen area or fell below it
-  int nan_count = 0;                          // non-finite body states seen (the trial stops)
-  double depthQuantile(double q) const;       // m, e.g. q = 0.999
+  double max_penetration = 0.0;              // m, any pair, any step
+  double max_robot_puck_penetration = 0.0;   // m
+  double max_puck_screen_penetration = 0.0;  // m
+  std::int64_t steps_over_2mm = 0;           // steps whose robot-puck or puck-screen depth > 2 mm
+  std::vector<float> step_depths;            // m, per step max(robot-puck, puck-screen) depth
+  std::set<int> escaped_pucks;               // left the screen area or fell below it
+  int nan_count = 0;                         // non-finite body states seen (the trial stops)
+  double depthQuantile(double q) const;      // m, e.g. q = 0.999
 };
 
 struct RobotSnapshot {
   Pose2 pose;
-  double z = 0.0;                  // m, body-frame origin height (0 when level on the screen)
-  std::int64_t encoder_left = 0;   // counts, unwrapped
+  double z = 0.0;                 // m, body-frame origin height (0 when level on the screen)
+  std::int64_t encoder_left = 0;  // counts, unwrapped
   std::int64_t encoder_right = 0;
-  ctl::MotorCommand command;       // last setSpeeds
+  ctl::MotorCommand command;  // last setSpeeds
 };
 
 class World {
@@ -44,9 +44,9 @@ class World {
   explicit World(const desc::WorldDescription& world, phys::Mode mode = phys::Mode::Full);
   ~World();
 
-  void step();                      // one physics step
+  void step();  // one physics step
   bool failed() const { return health_.nan_count > 0; }
-  double time() const;              // s, steps * dt
+  double time() const;  // s, steps * dt
   std::int64_t stepCount() const;
   std::int64_t totalSteps() const;  // steps in trial.duration
 
@@ -56,7 +56,7 @@ class World {
   // Belt speeds (m/s, left and right) that the last physics step was given.
   std::pair<double, double> beltSpeedsUsed(int i) const;
   Pose2 puckPose(int i) const;
-  Vec3 puckPosition(int i) const;   // m, z included
+  Vec3 puckPosition(int i) const;  // m, z included
   const Health& health() const { return health_; }
   std::uint64_t stateHash() const;  // physics state and motor states
   const phys::PhysicsWorld& physics() const { return *physics_; }

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "core/rng.hpp"
+
+#include <gtest/gtest.h>
 
 namespace zt {
 

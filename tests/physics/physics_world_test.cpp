@@ -69,7 +69,8 @@ TEST(PhysicsWorld, RestingPuckStaysStill) {
   PhysicsWorld w(def, arenaBody());
   w.addPuck(puckBody(), Pose2{0.5, 0.5, 0.3});
   double max_depth = 0;
-  for (int i = 0; i < 500; ++i) max_depth = std::max(max_depth, w.step().max_puck_screen_penetration);
+  for (int i = 0; i < 500; ++i)
+    max_depth = std::max(max_depth, w.step().max_puck_screen_penetration);
   EXPECT_NEAR(w.puckPose(0).translation().x(), 0.5, 1e-5);
   EXPECT_NEAR(w.puckPose(0).translation().z(), 0.0, 5e-4);
   EXPECT_LT(max_depth, 5e-4);

@@ -9,8 +9,8 @@
 
 namespace zt::testing {
 
-inline constexpr double kGauge = 0.085;        // m, track centre to centre
-inline constexpr double kTrackSphereR = 0.004; // m
+inline constexpr double kGauge = 0.085;         // m, track centre to centre
+inline constexpr double kTrackSphereR = 0.004;  // m
 inline constexpr double kSkirtRadius = 0.069;   // m
 
 inline desc::CollisionShape box(const std::string& link, Vec3 size, Vec3 centre) {
@@ -86,8 +86,10 @@ inline desc::BodyDescription arenaBody(double w = 1.649, double h = 0.928) {
   b.name = "test_arena";
   b.shapes.push_back(box("screen", Vec3(w, h, 0.02), Vec3(w / 2, h / 2, -0.01)));
   const double t = 0.02, wall_h = 0.03;
-  b.shapes.push_back(box("wall_south", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, -t / 2, wall_h / 2)));
-  b.shapes.push_back(box("wall_north", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, h + t / 2, wall_h / 2)));
+  b.shapes.push_back(
+      box("wall_south", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, -t / 2, wall_h / 2)));
+  b.shapes.push_back(
+      box("wall_north", Vec3(w + 2 * t, t, wall_h), Vec3(w / 2, h + t / 2, wall_h / 2)));
   b.shapes.push_back(box("wall_west", Vec3(t, h, wall_h), Vec3(-t / 2, h / 2, wall_h / 2)));
   b.shapes.push_back(box("wall_east", Vec3(t, h, wall_h), Vec3(w + t / 2, h / 2, wall_h / 2)));
   return b;

@@ -19,8 +19,10 @@ struct Result {
 };
 
 Result zumotwin(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("zt_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>" + err_file.string();
+  const fs::path err_file =
+      fs::temp_directory_path() / ("zt_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd =
+      std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>" + err_file.string();
   const int status = std::system(cmd.c_str());
   std::ifstream in(err_file);
   std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -102,11 +104,12 @@ TEST(Cli, UrdfWithoutTheExpectedFrameIsBadInput) {
 
 TEST(Cli, UnreadableMeshIsBadInput) {
   const auto mesh = writeFile("broken.obj", "this is not a mesh\nv 1 2\nf 9 9 9\n");
-  const auto u = writeFile("broken_mesh.urdf",
-                           "<robot name=\"p\"><link name=\"puck\"><inertial><mass value=\"0.004\"/>"
-                           "<inertia ixx=\"1e-7\" iyy=\"1e-7\" izz=\"1e-7\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
-                           "</inertial><collision><geometry><mesh filename=\"" + mesh.string() +
-                               "\"/></geometry></collision></link></robot>");
+  const auto u =
+      writeFile("broken_mesh.urdf",
+                "<robot name=\"p\"><link name=\"puck\"><inertial><mass value=\"0.004\"/>"
+                "<inertia ixx=\"1e-7\" iyy=\"1e-7\" izz=\"1e-7\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+                "</inertial><collision><geometry><mesh filename=\"" +
+                    mesh.string() + "\"/></geometry></collision></link></robot>");
   const auto w = writeFile("broken_mesh.yaml", "pucks:\n  urdf: " + u.string() + "\n");
   const Result r = zumotwin("run " + w.string());
   EXPECT_EQ(r.code, 2) << r.err;
@@ -116,7 +119,8 @@ TEST(Cli, UnreadableMeshIsBadInput) {
 TEST(Cli, RunWritesSummaryAndTraceAndNoPartFiles) {
   const fs::path out = scratch("run_out");
   fs::remove_all(out);
-  const Result r = zumotwin("run worlds/line.yaml --set trial.duration=2 --seed 3 --out " + out.string());
+  const Result r =
+      zumotwin("run worlds/line.yaml --set trial.duration=2 --seed 3 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "summary.json"));
   ASSERT_TRUE(fs::exists(out / "trace.csv"));
@@ -139,9 +143,10 @@ TEST(Cli, ListPrintsEveryKeyTheIssueNames) {
   ASSERT_EQ(std::system((std::string(ZUMOTWIN_EXE) + " list > " + out.string()).c_str()), 0);
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const char* key : {"arena.tv", "robots.count", "robots.urdf", "robots.poses", "robots.controller",
-                          "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
-                          "trial.duration", "trial.seed", "physics.rate"}) {
+  for (const char* key :
+       {"arena.tv", "robots.count", "robots.urdf", "robots.poses", "robots.controller",
+        "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance", "trial.duration",
+        "trial.seed", "physics.rate"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
 }

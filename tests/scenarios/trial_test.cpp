@@ -1,4 +1,6 @@
 // Whole trials from world files, headless: determinism of the written trace and numerical health.
+#include "experiment/trial.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 #include <sstream>
 
 #include "description/world_loader.hpp"
-#include "experiment/trial.hpp"
 
 namespace zt::exp {
 namespace {
@@ -26,7 +27,8 @@ fs::path outDir(const std::string& name) {
 }
 
 TEST(Trial, SameSeedGivesABitIdenticalTraceTwiceAndAfterAnotherTrial) {
-  const auto world = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "6"}, {"trial.record_rate", "25"}});
+  const auto world =
+      desc::loadWorld("worlds/line.yaml", {{"trial.duration", "6"}, {"trial.record_rate", "25"}});
   auto other = world;
   other.trial.seed = 1234;
   runTrial(world, outDir("a"));
@@ -49,7 +51,8 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   const auto j = nlohmann::json::parse(std::ifstream(outDir("stress") / "summary.json"));
   EXPECT_EQ(j["nan_count"], 0);
   EXPECT_EQ(j["escaped_pucks"], 0);
-  EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(), 0.002);  // no puck pressed into the TV
+  EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(),
+            0.002);                                        // no puck pressed into the TV
   EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
 }
 

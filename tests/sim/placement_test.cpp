@@ -9,7 +9,8 @@ namespace zt::sim {
 namespace {
 
 TEST(Placement, RandomBodiesDoNotOverlapAndKeepTheWallDistance) {
-  const auto world = desc::loadWorld("worlds/line.yaml", {{"robots.count", "16"}, {"pucks.count", "100"}});
+  const auto world =
+      desc::loadWorld("worlds/line.yaml", {{"robots.count", "16"}, {"pucks.count", "100"}});
   const Placement p = placeBodies(world);
   ASSERT_EQ(p.robots.size(), 16u);
   ASSERT_EQ(p.pucks.size(), 100u);
@@ -35,8 +36,9 @@ TEST(Placement, SameSeedSamePlacementOtherSeedOther) {
 }
 
 TEST(Placement, OverlappingGivenPosesAreAnInputError) {
-  const auto w = desc::loadWorld("worlds/line.yaml",
-                                 {{"robots.count", "2"}, {"robots.poses", "[[0.5, 0.5, 0], [0.55, 0.5, 0]]"}});
+  const auto w =
+      desc::loadWorld("worlds/line.yaml",
+                      {{"robots.count", "2"}, {"robots.poses", "[[0.5, 0.5, 0], [0.55, 0.5, 0]]"}});
   EXPECT_THROW(placeBodies(w), InputError);
 }
 

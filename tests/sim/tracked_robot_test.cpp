@@ -32,9 +32,13 @@ void runFor(World& w, double seconds) {
   for (long long i = 0; i < steps; ++i) w.step();
 }
 
-double beltSpeedFor(int command) { return command / 400.0 * phys::gearboxFor(75).free_speed; }
+double beltSpeedFor(int command) {
+  return command / 400.0 * phys::gearboxFor(75).free_speed;
+}
 
-double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+double wrap(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
+}
 
 TEST(TrackedRobot, DrivesStraightAtCommandedSpeed) {
   World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200));
@@ -108,9 +112,9 @@ TEST(TrackedRobot, PushesAPuckAheadOfTheWedge) {
   runFor(w, 2.5);
   const Pose2 robot = w.robot(0).pose;
   const Pose2 puck = w.puckPose(0);
-  EXPECT_GT(puck.x, 0.5 + 0.4);                  // carried along, ~0.8 m of robot travel
-  EXPECT_GT(puck.x, robot.x + 0.1);              // still in front of the wedge (apex at 0.119 m)
-  EXPECT_NEAR(puck.y, robot.y, 0.06);            // kept on the wedge, not shed sideways far
+  EXPECT_GT(puck.x, 0.5 + 0.4);        // carried along, ~0.8 m of robot travel
+  EXPECT_GT(puck.x, robot.x + 0.1);    // still in front of the wedge (apex at 0.119 m)
+  EXPECT_NEAR(puck.y, robot.y, 0.06);  // kept on the wedge, not shed sideways far
 }
 
 TEST(TrackedRobot, CannotPassThroughTheArenaWall) {
