@@ -1,7 +1,7 @@
 # Firmware-like controllers: Readings in, MotorCommand out. The code must be what a Zumo 32U4's
 # ATmega32U4 could run, so it depends on the C++ standard library only and builds without
 # exceptions or RTTI.
-set(ZT_CONTROL_SOURCES constant.cpp scripted.cpp wander.cpp)
+set(ZT_CONTROL_SOURCES constant.cpp scripted.cpp wander.cpp drive.cpp oc2.cpp)
 set(ZT_CONTROL_FIRMWARE_OPTIONS -fno-exceptions -fno-rtti)
 
 add_library(zt_control ${ZT_CONTROL_SOURCES})

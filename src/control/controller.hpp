@@ -13,6 +13,19 @@ struct Readings {
   std::int16_t encoder_right = 0;    // counts
   std::uint8_t prox_left_leds = 0;   // 0..6, Zumo32U4ProximitySensors::countsFrontWithLeftLeds()
   std::uint8_t prox_right_leds = 0;  // 0..6, countsFrontWithRightLeds()
+
+  // Orbital Construction 2.0 inputs (paper §III), produced by the sensor layer, not by controllers.
+  // Scalar-field values, calibrated 0..1 (0 = black, the goal band; 1 = the brightest calibrated
+  // value), i.e. Zumo32U4LineSensors::readCalibrated() / 1000 on the modified phototransistors:
+  float left = 0;    // L: the left outer phototransistor, read through a fixed-length queue (an
+                     // older reading, standing in for a sensor further back)
+  float centre = 0;  // C: mean of the two middle phototransistors, current reading
+  float right = 0;   // R: the right outer phototransistor, through a queue like L
+  // Pixy blocks (paper §II): a block is on the left if x - w/2 < W/2, on the right if
+  // x + w/2 > W/2; one block may be on both sides.
+  bool puck_left = false;    // a "puck" block in the left half of the image
+  bool robot_left = false;   // a "robot" block in the left half of the image
+  bool robot_right = false;  // a "robot" block in the right half of the image
 };
 
 // Zumo32U4Motors::setSpeeds(left, right): -400..400 each, clamped by the motor model.

@@ -1,6 +1,7 @@
 #pragma once
-// Parameters of the calibration controllers, as plain structs the world file maps onto
-// (robots.controller.*). Units: motor commands are Zumo32U4Motors::setSpeeds units (-400..400).
+// Parameters of the controllers (calibration controllers, Orbital Construction 2.0), as plain
+// structs the world file maps onto (robots.controller.*). Units: motor commands are
+// Zumo32U4Motors::setSpeeds units (-400..400).
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,64 @@ struct WanderParams {
   double turn_max = 1.2;           // s, longest turn-away
   double random_turn_rate = 0.2;   // 1/s, Poisson rate of spontaneous turns in the open
   std::uint64_t seed = 0;          // set per robot by the simulator: deriveSeed(.., robot, "wander")
+};
+
+// What the firmware knows about its own drive, to turn a (v, omega) twist into setSpeeds
+// (drive.hpp). Calibration constants only: the simulator's motor and contact models are not visible
+// from here.
+struct DriveCalibration {
+  double gauge = 0.085;               // m, track centre-to-centre (hardware.md §2: RadonUlzer
+                                      // WHEEL_BASE 85, Pet-Mk-IV wheel_axis_width 0.085)
+  double steering_efficiency = 0.77;  // 0..1, share of the track-speed difference that becomes yaw
+                                      // (skid-steer slip; the twin's robots.drive default)
+  double full_speed = 0.65;           // m/s, belt speed at setSpeeds +-400 (75:1 HP gearmotors on
+                                      // 4 x NiMH under load, hardware.md §3 and §15)
+};
+
+// Orbital Construction 2.0 (Vardy & Ibrahim, Algorithm 1), oc2.hpp. SI units, omega > 0 turns left.
+struct Oc2Params {
+  // Orderings (bits of Algorithm 1 lines 5-16) in which the robot veers left: for a puck seen on
+  // the left (PUCK_MASK), and to align with the field (ALIGN_MASK). Bits 0..5; higher bits are
+  // unused.
+  std::uint8_t puck_mask = 13;   // bits {0, 2, 3}: paper §III, best of the 64 x 64 sweep
+  std::uint8_t align_mask = 18;  // bits {1, 4}: paper §III
+  // Speeds. The turn keeps the 2D simulator's curvature omega/v = 0.125 rad / 2 px = 36.1 rad/m
+  // (peer-2d-simulator.md §1, §4), and v_max makes one 50 Hz control tick (the default
+  // robots.control_rate) one simulator step: 2 px x 1.729 mm/px x 50 Hz = 0.173 m/s and
+  // 0.125 rad x 50 Hz = 6.25 rad/s (3.5 mm and 7.2 deg of bang-bang turning per decision, as in the
+  // simulator where the masks were tuned). Feasible on the tracks: the track-speed half-difference
+  // is omega * gauge / (2 * steering_efficiency) = 0.345 m/s, so the outer track runs at 0.518 m/s
+  // (setSpeeds 319 of 400 at 0.65 m/s full speed, 20 % headroom) and the inner one backwards at
+  // -0.172 m/s (-106). Straight driving at v_max is 27 % duty.
+  double v_max = 0.173;         // m/s, forward speed of the veer actions
+  double omega_max = 6.25;      // rad/s, turn rate of the veer actions
+  double slow_fraction = 0.25;  // of v_max, the "go slowly forwards" action (paper line 25)
+  // "R indicates black" (line 17) means right < black_threshold. The goal band is exactly 0 in the
+  // field and calibrated black reads ~0 (the RC timeout); 0.05 sits above calibration noise and the
+  // 8-bit field step (1/255), and below every field value outside the band except the last
+  // 0.05 x d_max = 3.6 cm before the corners farthest from the goal (f = 1 - d/d_max, §9.4),
+  // where veering left away from the corner is harmless.
+  double black_threshold = 0.05;  // calibrated 0..1
+  // Recovery (lines 1-4): if none of L, C, R has moved by more than recovery_change (max - min)
+  // over the last recovery_window, start (or restart) the recovery timer of recovery_duration;
+  // while it runs, reverse with a (v, omega) drawn once per recovery. Unpublished; defaults EST:
+  bool recovery = true;            // false drops lines 1-4, as the 2D simulator does (§5)
+  double recovery_window = 2.0;    // s; a robot moving at v_max covers 0.35 m (5 skirt radii) in
+                                   // it, a jam costs at most 2 s of a 240 s trial; 100 ticks at
+                                   // 50 Hz, clamped to kOc2HistoryTicks - 1 ticks (oc2.hpp)
+  double recovery_change = 0.02;   // calibrated 0..1; 5 steps of the 8-bit field, above the 1/1000
+                                   // readCalibrated step and sensor noise (EST ~0.01), while the
+                                   // field's gradient (1/d_max = 1.4 per m) changes a reading by
+                                   // 0.02 within 15 mm of travel up or down it
+  double recovery_duration = 0.5;  // s; with the speeds below the robot backs 43-87 mm (mean
+                                   // 65 mm, the 2D simulator's disabled backup was 20 steps of
+                                   // 2 px = 69 mm, controllers.hpp @ c37c73a)
+  double recovery_speed_min = 0.0865;  // m/s, reverse speed magnitude, uniform in [min, max]:
+  double recovery_speed_max = 0.173;   //   0.5 v_max .. v_max (the disabled backup used -v_max)
+  double recovery_omega_min = -3.125;  // rad/s, uniform in [min, max]: +-omega_max / 2, a heading
+  double recovery_omega_max = 3.125;   //   change of up to +-90 deg over the recovery
+  DriveCalibration drive;              // (v, omega) -> setSpeeds
+  std::uint64_t seed = 0;              // set per robot by the simulator; drives the recovery draws
 };
 
 }  // namespace zt::ctl

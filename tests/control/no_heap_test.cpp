@@ -7,6 +7,7 @@
 #include <new>
 
 #include "control/constant.hpp"
+#include "control/oc2.hpp"
 #include "control/scripted.hpp"
 #include "control/wander.hpp"
 
@@ -67,6 +68,29 @@ std::size_t allocationsDuring(Controller& controller) {
   return g_allocations - before;
 }
 
+// OC 2.0 through all its branches: changing field readings with every camera combination, and
+// frozen stretches long enough to start recoveries (and to wrap the history ring).
+std::size_t oc2AllocationsDuring(Oc2Controller& controller, bool branches_seen[7]) {
+  const std::size_t before = g_allocations;
+  for (long k = 0; k < 100000; ++k) {
+    Readings readings;
+    readings.time = 0.02 * static_cast<double>(k);
+    readings.dt = 0.02;
+    const bool frozen = (k / 1000) % 3 == 2;
+    const long j = frozen ? 0 : k;
+    readings.left = static_cast<float>((j * 7) % 11) / 10.0f;
+    readings.centre = static_cast<float>((j * 3) % 13) / 12.0f;
+    readings.right = static_cast<float>((j * 5) % 17) / 16.0f;
+    readings.puck_left = (k / 2) % 2 == 1;
+    readings.robot_left = (k / 4) % 2 == 1;
+    readings.robot_right = (k / 8) % 2 == 1;
+    const MotorCommand command = controller.update(readings);
+    g_sink = g_sink + command.left - command.right;
+    branches_seen[static_cast<int>(controller.lastBranch())] = true;
+  }
+  return g_allocations - before;
+}
+
 TEST(Controllers, ControllersDoNotAllocateInUpdate) {
   ConstantController constant(ConstantParams{.left = 100, .right = 100});
   ScriptedParams script;
@@ -84,6 +108,15 @@ TEST(Controllers, ControllersDoNotAllocateInUpdate) {
   EXPECT_EQ(allocationsDuring(constant), 0u);
   EXPECT_EQ(allocationsDuring(scripted), 0u);
   EXPECT_EQ(allocationsDuring(wander), 0u);
+  Oc2Params oc2_params;
+  oc2_params.seed = 5;
+  Oc2Controller oc2(oc2_params);
+  EXPECT_EQ(allocationsDuring(oc2), 0u);
+  bool branches_seen[7] = {};
+  EXPECT_EQ(oc2AllocationsDuring(oc2, branches_seen), 0u);
+  for (int b = 1; b < 7; ++b) {
+    EXPECT_TRUE(branches_seen[b]) << "branch " << oc2BranchName(static_cast<Oc2Branch>(b));
+  }
 }
 
 }  // namespace
