@@ -277,6 +277,21 @@ struct PhysicsWorld::Impl {
     return raw;
   }
 
+  struct Placed {
+    btRigidBody* body;
+    Iso3 principal_in_body;
+  };
+
+  // A robot or puck: one compound rigid body in its principal-inertia frame, body frame at pose.
+  Placed addDynamicBody(const desc::BodyDescription& body, BodyRef ref, const Pose2& pose,
+                        double z) {
+    const PrincipalFrame pf = principalFrame(body);
+    BodyInfo info{ref, {}, {}, {}};
+    auto shape = compoundFor(body, pf.in_body, ref.kind == BodyKind::Robot, info);
+    const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
+    return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start), pf.in_body};
+  }
+
   // Merged compound in the principal frame; returns the shape and fills the child materials.
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
                                                 const Iso3& principal_in_body, bool robot,
@@ -494,22 +509,18 @@ PhysicsWorld::~PhysicsWorld() = default;
 int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveDef& drive,
                            const Pose2& pose, double z) {
   Impl& m = *impl_;
-  const PrincipalFrame pf = principalFrame(body);
   const int index = static_cast<int>(m.robots.size());
-  BodyInfo info{{BodyKind::Robot, index}, {}, {}, {}};
-  auto shape = m.compoundFor(body, pf.in_body, true, info);
-  const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
-  btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
-  rb->setActivationState(DISABLE_DEACTIVATION);  // motors can start at any tick
-  m.world->addRigidBody(rb);
+  const Impl::Placed placed = m.addDynamicBody(body, {BodyKind::Robot, index}, pose, z);
+  placed.body->setActivationState(DISABLE_DEACTIVATION);  // motors can start at any tick
+  m.world->addRigidBody(placed.body);
   for (Material t : {Material::LeftTrack, Material::RightTrack}) {
     m.setPair(t, Material::Screen, drive.track_friction);
     m.setPair(t, Material::Puck, drive.track_friction);
   }
   Impl::Robot r;
-  r.body = rb;
-  r.principal_in_body = pf.in_body;
-  r.local_forward = toBt(Vec3(pf.in_body.linear().transpose() * Vec3::UnitX()));
+  r.body = placed.body;
+  r.principal_in_body = placed.principal_in_body;
+  r.local_forward = toBt(Vec3(placed.principal_in_body.linear().transpose() * Vec3::UnitX()));
   r.steering_efficiency = drive.steering_efficiency;
   m.robots.push_back(r);
   return index;
@@ -517,18 +528,14 @@ int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveD
 
 int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, double z) {
   Impl& m = *impl_;
-  const PrincipalFrame pf = principalFrame(body);
   const int index = static_cast<int>(m.pucks.size());
-  BodyInfo info{{BodyKind::Puck, index}, {}, {}, {}};
-  auto shape = m.compoundFor(body, pf.in_body, false, info);
-  const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
-  btRigidBody* rb = m.addBody(std::move(info), std::move(shape), body.mass, pf.moments, start);
+  const Impl::Placed placed = m.addDynamicBody(body, {BodyKind::Puck, index}, pose, z);
   // Bullet's sleeping thresholds (0.8 m/s, 1 rad/s) suit metre-sized bodies; a puck rests when
   // it moves less than 5 mm/s and turns less than 0.05 rad/s.
-  rb->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
-  if (!m.def.sleeping) rb->setActivationState(DISABLE_DEACTIVATION);
-  m.world->addRigidBody(rb);
-  m.pucks.push_back({rb, pf.in_body});
+  placed.body->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
+  if (!m.def.sleeping) placed.body->setActivationState(DISABLE_DEACTIVATION);
+  m.world->addRigidBody(placed.body);
+  m.pucks.push_back({placed.body, placed.principal_in_body});
   return index;
 }
 
