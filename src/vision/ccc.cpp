@@ -1,0 +1,134 @@
+#include "vision/ccc.hpp"
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "vision/blob_assembler.hpp"
+#include "vision/box_merge.hpp"
+
+namespace zt::vision {
+
+namespace {
+
+constexpr int kMaxBlobs = 100;  // blobs.h MAX_BLOBS: setParams() clamps "Max blocks" to it
+
+// Runtime boxes by signature slot (id - 1); an empty slot never matches.
+class PixelClassifier {
+ public:
+  PixelClassifier(const std::vector<Signature>& signatures, float min_brightness)
+      : min_c_(brightnessThreshold(min_brightness)) {
+    for (const Signature& s : signatures) {
+      if (s.id < 1 || s.id > kNumSignatures) {
+        throw std::invalid_argument("detectBlocks: signature id " + std::to_string(s.id) +
+                                    " is outside 1..7");
+      }
+      auto& slot = boxes_[static_cast<std::size_t>(s.id - 1)];
+      if (slot) {
+        throw std::invalid_argument("detectBlocks: signature id " + std::to_string(s.id) +
+                                    " appears twice");
+      }
+      slot = runtimeBox(s);
+    }
+  }
+
+  // 0 for no hit, else the lowest id whose box holds the pixel's chroma.
+  int classify(Rgba8 p) const {
+    if (brightnessOf(p) < min_c_) return 0;
+    const Chroma c = chromaOf(p);
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+      if (boxes_[i] && boxes_[i]->containsStrictly(c)) return static_cast<int>(i) + 1;
+    }
+    return 0;
+  }
+
+ private:
+  int min_c_;
+  std::array<std::optional<ChromaBox>, kNumSignatures> boxes_;
+};
+
+using Assemblers = std::vector<BlobAssembler>;  // by signature slot, id - 1
+
+// Step 2 for one row: turns the row's hits into runs and hands them to their assemblers.
+void assembleRow(const ImageRgba8& img, int y, const PixelClassifier& classifier, int gap,
+                 Assemblers& assemblers) {
+  int run_sig = 0;  // signature of the open run, 0 = none
+  Run run{y, 0, 0};
+  int prev_sig = 0;
+  int prev_x = 0;
+  const auto close = [&] {
+    if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
+    run_sig = 0;
+  };
+  for (int x = 0; x < img.width; ++x) {
+    const int sig = classifier.classify(img.at(x, y));
+    if (sig == 0) continue;
+    const bool extends = sig == prev_sig && x - prev_x <= gap;  // implies run_sig == sig
+    if (!extends) {
+      close();
+      run_sig = sig;
+      run.start = x;
+    }
+    run.end = x;
+    prev_sig = sig;
+    prev_x = x;
+  }
+  close();
+}
+
+// Step 4 for one signature: appends its surviving blobs' boxes to `boxes`.
+void selectBlobs(int sig, const std::vector<AssembledBlob>& blobs, const CccParams& params,
+                 std::size_t max_total, std::vector<Box>& boxes) {
+  const std::size_t per_sig =
+      static_cast<std::size_t>(std::max(params.max_blocks_per_signature, 0));
+  for (std::size_t k = 0; k < blobs.size() && k < per_sig && boxes.size() < max_total; ++k) {
+    const AssembledBlob& b = blobs[k];
+    if (b.area < params.min_block_area) continue;
+    if (params.drop_one_line_blobs && b.bottom - b.top <= 1) continue;
+    boxes.push_back(Box{sig, b.left, b.right, b.top, b.bottom});
+  }
+}
+
+Block toBlock(const Box& b) {
+  const int width = b.right - b.left;
+  const int height = b.bottom - b.top;
+  return Block{b.signature, b.left + width / 2, b.top + height / 2, width, height};
+}
+
+}  // namespace
+
+std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
+                                const CccParams& params) {
+  if (!img.valid()) {
+    throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
+  }
+  const PixelClassifier classifier(signatures, params.min_brightness);
+  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  for (int y = 0; y < img.height; ++y)
+    assembleRow(img, y, classifier, params.run_merge_gap, assemblers);
+
+  const std::size_t max_total =
+      static_cast<std::size_t>(std::clamp(params.max_blocks, 0, kMaxBlobs));
+  std::vector<Box> boxes;
+  for (int sig = 1; sig <= kNumSignatures; ++sig) {
+    const std::size_t first = boxes.size();
+    selectBlobs(sig, assemblers[static_cast<std::size_t>(sig - 1)].finish(), params, max_total,
+                boxes);
+    const std::span<Box> own(boxes.begin() + static_cast<std::ptrdiff_t>(first), boxes.end());
+    // Repeated as blobify() does: a box grown by one pass may now reach a box it missed.
+    while (mergeNearbyBoxes(own, params.merge_distance) > 0) {
+    }
+  }
+  removeEnclosedBoxes(boxes);
+
+  std::vector<Block> blocks;
+  for (const Box& b : boxes) {
+    if (b.signature != 0) blocks.push_back(toBlock(b));
+  }
+  return blocks;
+}
+
+}  // namespace zt::vision

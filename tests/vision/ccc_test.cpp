@@ -1,0 +1,217 @@
+#include "vision/ccc.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "test_images.hpp"
+
+namespace zt::vision {
+namespace {
+
+using test::greenSignature;
+using test::greyFrame;
+using test::kGreen;
+using test::kRed;
+using test::paint;
+using test::redSignature;
+
+// The block a rectangle covering columns x..x+w-1 and rows y..y+h-1 gives (inclusive edges).
+Block blockOf(int sig, int x, int y, int w, int h) {
+  return Block{sig, x + (w - 1) / 2, y + (h - 1) / 2, w - 1, h - 1};
+}
+
+std::vector<Block> byX(std::vector<Block> blocks) {
+  std::sort(blocks.begin(), blocks.end(), [](const Block& a, const Block& b) { return a.x < b.x; });
+  return blocks;
+}
+
+TEST(DetectBlocks, SingleRedRectangleGivesOneBlockWithTheExactBox) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 100, 50, 40, 30, kRed);
+  const std::vector<Block> blocks = detectBlocks(img, {redSignature()});
+  ASSERT_EQ(blocks.size(), 1u);
+  // Columns 100..139, rows 50..79: width 139 - 100 = 39, x = 100 + 39 / 2 = 119; y = 50 + 14.
+  EXPECT_EQ(blocks[0], (Block{1, 119, 64, 39, 29}));
+}
+
+TEST(DetectBlocks, BlockAtTheImageCornersUsesPixyCoordinates) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 0, 0, 320, 200, kRed);
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{Block{1, 159, 99, 319, 199}}));
+}
+
+TEST(DetectBlocks, TwoSameColourRectanglesFivePixelsApartMergeIntoOneBox) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 50, 40, 20, 20, kRed);  // columns 50..69
+  paint(img, 75, 40, 20, 20, kRed);  // columns 75..94: five empty columns between
+  const std::vector<Block> blocks = detectBlocks(img, {redSignature()});
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0], blockOf(1, 50, 40, 45, 20));
+}
+
+TEST(DetectBlocks, TwoSameColourRectanglesNinePixelsApartStayTwo) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 50, 40, 20, 20, kRed);
+  paint(img, 79, 40, 20, 20, kRed);  // columns 79..98: nine empty columns between
+  EXPECT_EQ(byX(detectBlocks(img, {redSignature()})),
+            (std::vector<Block>{blockOf(1, 50, 40, 20, 20), blockOf(1, 79, 40, 20, 20)}));
+}
+
+TEST(DetectBlocks, BoxesMergeUpToSevenBetweenFacingEdges) {
+  for (const int gap_columns : {6, 7}) {  // facing edges 7 and 8 apart
+    ImageRgba8 img = greyFrame();
+    paint(img, 50, 40, 20, 20, kRed);
+    paint(img, 70 + gap_columns, 40, 20, 20, kRed);
+    EXPECT_EQ(detectBlocks(img, {redSignature()}).size(), gap_columns == 6 ? 1u : 2u)
+        << gap_columns << " empty columns";
+  }
+}
+
+TEST(DetectBlocks, VerticallyStackedBoxesMergeAcrossASmallRowGap) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 50, 20, 20, 20, kRed);  // rows 20..39
+  paint(img, 50, 45, 20, 20, kRed);  // rows 45..64, five empty rows between
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{blockOf(1, 50, 20, 20, 45)}));
+}
+
+// An L (columns 100..149, rows 50..99) whose box holds a separate square. The square's runs
+// never overlap the L's runs on the row above, so it stays its own blob until box removal.
+void paintLWithSquare(ImageRgba8& img, Rgba8 square) {
+  paint(img, 100, 50, 5, 50, kRed);
+  paint(img, 100, 95, 50, 5, kRed);
+  paint(img, 120, 60, 15, 15, square);
+}
+
+TEST(DetectBlocks, BoxFullyInsideAnotherOfTheSameSignatureIsRemoved) {
+  ImageRgba8 img = greyFrame();
+  paintLWithSquare(img, kRed);
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{blockOf(1, 100, 50, 50, 50)}));
+  // Alone, the square is detected: it was removed for lying inside the L's box.
+  paint(img, 100, 50, 5, 50, test::kGrey);
+  paint(img, 100, 95, 50, 5, test::kGrey);
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{blockOf(1, 120, 60, 15, 15)}));
+}
+
+TEST(DetectBlocks, BoxInsideABoxOfAnotherSignatureIsRemovedToo) {
+  // The firmware's combine() does not compare signatures.
+  ImageRgba8 img = greyFrame();
+  paintLWithSquare(img, kGreen);
+  EXPECT_EQ(detectBlocks(img, {redSignature(), greenSignature()}),
+            (std::vector<Block>{blockOf(1, 100, 50, 50, 50)}));
+}
+
+TEST(DetectBlocks, BlobUnderTheMinimumAreaIsDropped) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 20, 20, 4, 4, kRed);   // 16 px < 20
+  paint(img, 200, 20, 5, 4, kRed);  // 20 px: kept
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{blockOf(1, 200, 20, 5, 4)}));
+}
+
+TEST(DetectBlocks, OneLineTallBlobIsDropped) {
+  for (const int rows : {1, 2, 3}) {  // bottom - top = rows - 1; the firmware drops <= 1
+    ImageRgba8 img = greyFrame();
+    paint(img, 50, 100, 60, rows, kRed);
+    EXPECT_EQ(detectBlocks(img, {redSignature()}).size(), rows == 3 ? 1u : 0u) << rows << " rows";
+    CccParams keep;
+    keep.drop_one_line_blobs = false;
+    EXPECT_EQ(detectBlocks(img, {redSignature()}, keep).size(), 1u) << rows << " rows";
+  }
+}
+
+TEST(DetectBlocks, BlocksOrderBySignatureThenArea) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 10, 10, 60, 60, kGreen);  // signature 2, the largest
+  paint(img, 100, 10, 10, 10, kRed);   // signature 1, small
+  paint(img, 200, 10, 30, 30, kRed);   // signature 1, large
+  paint(img, 100, 120, 20, 20, kGreen);
+  EXPECT_EQ(detectBlocks(img, {greenSignature(), redSignature()}),
+            (std::vector<Block>{blockOf(1, 200, 10, 30, 30), blockOf(1, 100, 10, 10, 10),
+                                blockOf(2, 10, 10, 60, 60), blockOf(2, 100, 120, 20, 20)}));
+}
+
+TEST(DetectBlocks, DarkPixelsBelowMinBrightnessAreIgnoredEvenWithTheRightChroma) {
+  // Both patches have the red signature's chroma (u ~ 0.56, v = 0); only their brightness differs.
+  ImageRgba8 img = greyFrame();
+  paint(img, 20, 20, 30, 30, Rgba8{53, 11, 11, 255});   // R+G+B = 75 < 76 = trunc(765 * 0.1)
+  paint(img, 200, 20, 30, 30, Rgba8{54, 11, 11, 255});  // R+G+B = 76: bright enough
+  EXPECT_EQ(detectBlocks(img, {redSignature()}), (std::vector<Block>{blockOf(1, 200, 20, 30, 30)}));
+}
+
+TEST(DetectBlocks, RunsBridgeUpToFourMissingPixels) {
+  // Three rows of dots: every 5th column joins one run per row (area 3 x 31 = 93 >= 20); every
+  // 6th column leaves one-pixel runs stacked into columns of area 3, all below the minimum area.
+  for (const int step : {5, 6}) {
+    ImageRgba8 img = greyFrame();
+    for (int x = 100; x <= 130; x += step) paint(img, x, 50, 1, 3, kRed);
+    const std::vector<Block> blocks = detectBlocks(img, {redSignature()});
+    if (step == 5) {
+      EXPECT_EQ(blocks, (std::vector<Block>{blockOf(1, 100, 50, 31, 3)}));
+    } else {
+      EXPECT_TRUE(blocks.empty()) << blocks.size() << " blocks";
+    }
+  }
+}
+
+TEST(DetectBlocks, AnotherSignaturesPixelEndsARunButAMissedPixelDoesNot) {
+  // A 9 x 3 red bar whose middle column is green (or, for the red-only list, a miss).
+  ImageRgba8 img = greyFrame();
+  paint(img, 100, 50, 9, 3, kRed);
+  paint(img, 104, 50, 1, 3, kGreen);
+  CccParams params;
+  params.min_block_area = 13;  // the whole bar (9 x 3 = 27 px) passes, a half (4 x 3) does not
+  EXPECT_TRUE(detectBlocks(img, {redSignature(), greenSignature()}, params).empty());
+  EXPECT_EQ(detectBlocks(img, {redSignature()}, params),
+            (std::vector<Block>{blockOf(1, 100, 50, 9, 3)}));
+}
+
+TEST(DetectBlocks, LowerSignatureIdWinsAPixelInsideTwoBoxes) {
+  ImageRgba8 img = greyFrame();
+  paint(img, 50, 50, 20, 20, kRed);
+  Signature wide_red = redSignature(5);
+  wide_red.u_min = 0.3f;
+  wide_red.u_max = 0.9f;
+  wide_red.range = 1.0f;  // wider still would take the grey background in too
+  EXPECT_EQ(detectBlocks(img, {wide_red, redSignature(3)}),
+            (std::vector<Block>{blockOf(3, 50, 50, 20, 20)}));
+}
+
+TEST(DetectBlocks, PerSignatureAndTotalLimitsCapTheBlocks) {
+  ImageRgba8 img = greyFrame();
+  for (int i = 0; i < 25; ++i) paint(img, 5 + 60 * (i % 5), 5 + 40 * (i / 5), 8, 8, kRed);
+  paint(img, 5, 190, 60, 8, kGreen);  // rows 190..197
+  const std::vector<Signature> sigs{redSignature(), greenSignature()};
+  const std::vector<Block> all = detectBlocks(img, sigs);
+  ASSERT_EQ(all.size(), 21u);  // 20 red (MAX_BLOBS_PER_MODEL) + 1 green
+  EXPECT_EQ(std::count_if(all.begin(), all.end(), [](const Block& b) { return b.signature == 1; }),
+            20);
+  CccParams few;
+  few.max_blocks = 3;
+  const std::vector<Block> capped = detectBlocks(img, sigs, few);
+  ASSERT_EQ(capped.size(), 3u);  // all red: signature 1 fills the total cap first
+  for (const Block& b : capped) EXPECT_EQ(b.signature, 1);
+  few.max_blocks = 1000;  // clamped to MAX_BLOBS = 100
+  few.max_blocks_per_signature = 1000;
+  EXPECT_EQ(detectBlocks(img, sigs, few).size(), 26u);
+}
+
+TEST(DetectBlocks, RejectsBadSignatureIdsAndBrokenImages) {
+  const ImageRgba8 img = greyFrame(32, 20);
+  EXPECT_THROW(detectBlocks(img, {redSignature(0)}), std::invalid_argument);
+  EXPECT_THROW(detectBlocks(img, {redSignature(8)}), std::invalid_argument);
+  EXPECT_THROW(detectBlocks(img, {redSignature(1), greenSignature(1)}), std::invalid_argument);
+  ImageRgba8 broken = img;
+  broken.rgba.pop_back();
+  EXPECT_THROW(detectBlocks(broken, {redSignature()}), std::invalid_argument);
+}
+
+TEST(DetectBlocks, EmptyImageOrNoSignaturesGiveNoBlocks) {
+  EXPECT_TRUE(detectBlocks(ImageRgba8{}, {redSignature()}).empty());
+  ImageRgba8 img = greyFrame();
+  paint(img, 10, 10, 30, 30, kRed);
+  EXPECT_TRUE(detectBlocks(img, {}).empty());
+}
+
+}  // namespace
+}  // namespace zt::vision
