@@ -4,9 +4,10 @@ add_library(zt_description
   body_description.cpp
   key_registry.cpp
   mesh.cpp
+  signature_file.cpp
   urdf_loader.cpp
   world_loader.cpp)
-# control/params.hpp (header-only) is reached through zt_core's include directory, src/.
+# control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
 target_link_libraries(zt_description
   PUBLIC zt_core
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp)

@@ -1,4 +1,4 @@
-#include "vision/signature_file.hpp"
+#include "description/signature_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,11 +8,13 @@
 
 #include "core/error.hpp"
 
-namespace zt::vision {
+namespace zt::desc {
 namespace {
 
+using vision::Signature;
+
 std::filesystem::path scratch(const std::string& name) {
-  return std::filesystem::path(::testing::TempDir()) / ("zt_vision_" + name);
+  return std::filesystem::path(::testing::TempDir()) / ("zt_sigfile_" + name);
 }
 
 std::filesystem::path writeText(const std::string& name, const std::string& text) {
@@ -117,4 +119,4 @@ TEST(SignatureFile, MissingFileThrowsInputError) {
 }
 
 }  // namespace
-}  // namespace zt::vision
+}  // namespace zt::desc
