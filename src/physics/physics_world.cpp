@@ -221,8 +221,8 @@ struct PhysicsWorld::Impl {
     gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
     gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
     // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm,
-    // about 40 um for a puck) leaves no speculative contacts, so a wedge tip moving 3 mm per step
-    // would first be seen mm deep inside a puck.
+    // about 40 um for a puck) drops a contact point as soon as the bodies part by a hair, so
+    // resting and pushing contacts would be rebuilt every step instead of persisting.
     dispatcher.setDispatcherFlags(
         dispatcher.getDispatcherFlags() &
         ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
