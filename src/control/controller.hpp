@@ -16,7 +16,8 @@ struct Readings {
 
   // Orbital Construction 2.0 inputs (paper §III), produced by the sensor layer, not by controllers.
   // Scalar-field values, calibrated 0..1 (0 = black, the goal band; 1 = the brightest calibrated
-  // value), i.e. Zumo32U4LineSensors::readCalibrated() / 1000 on the modified phototransistors:
+  // value), i.e. 1 - Zumo32U4LineSensors::readCalibrated() / 1000 on the modified phototransistors
+  // (readCalibrated gives 1000 for the darkest; sensors/phototransistor.hpp):
   float left = 0;    // L: the left outer phototransistor, read through a fixed-length queue (an
                      // older reading, standing in for a sensor further back)
   float centre = 0;  // C: mean of the two middle phototransistors, current reading

@@ -1,13 +1,14 @@
-# description/: URDF (urdfdom), meshes (assimp) and world files (yaml-cpp) -> plain Def structs.
-# The three parsers are private: no public header includes them.
+# description/: URDF (urdfdom), meshes (assimp), world files (yaml-cpp) and field images (libpng) ->
+# plain Def structs. The four parsers are private: no public header includes them.
 add_library(zt_description
   body_description.cpp
   key_registry.cpp
   mesh.cpp
+  png_file.cpp
   signature_file.cpp
   urdf_loader.cpp
   world_loader.cpp)
 # control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
 target_link_libraries(zt_description
   PUBLIC zt_core
-  PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp)
+  PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG)

@@ -257,6 +257,51 @@ KeySpec pathKey(std::string key, std::string meaning, Ref ref) {
   return s;
 }
 
+// An image path: any string, "" meaning none; resolved later relative to the world file.
+template <class Ref>
+KeySpec imagePathKey(std::string key, std::string meaning, Ref ref) {
+  KeySpec s;
+  s.info = KeyInfo{key, "string", "-", "", std::move(meaning)};
+  s.apply = [key, ref](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
+    if (n.IsNull()) {
+      ref(w).clear();
+      return;
+    }
+    if (!n.IsScalar()) ctx.fail(key, "a path to a PNG image, or \"\" for none, got " + shown(n));
+    ref(w) = n.Scalar();
+  };
+  s.format = [ref](const WorldDescription& w) { return formatValue(ref(w)); };
+  return s;
+}
+
+// A list of exactly `count` distinct non-empty names (URDF frame names, checked against the URDF
+// later).
+template <class Ref>
+KeySpec namesKey(std::string key, std::string meaning, Ref ref, std::size_t count) {
+  KeySpec s;
+  s.info = KeyInfo{key, "list", "-", "", std::move(meaning)};
+  s.apply = [key, ref, count](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
+    const std::string want = "a list of " + std::to_string(count) + " distinct URDF frame names";
+    if (!n.IsSequence() || n.size() != count) ctx.fail(key, want + ", got " + shown(n));
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar() || n[i].Scalar().empty())
+        ctx.fail(key, want + ", got " + shown(n[i]) + " as an item");
+      if (std::find(names.begin(), names.end(), n[i].Scalar()) != names.end()) {
+        ctx.fail(key, want + ", got " + n[i].Scalar() + " twice");
+      }
+      names.push_back(n[i].Scalar());
+    }
+    ref(w) = std::move(names);
+  };
+  s.format = [ref](const WorldDescription& w) {
+    std::string out = "[";
+    for (const std::string& name : ref(w)) out += (out.size() > 1 ? ", " : "") + formatValue(name);
+    return out + "]";
+  };
+  return s;
+}
+
 std::string index(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
 
 template <class Ref>
@@ -453,6 +498,20 @@ std::vector<KeySpec> buildTable() {
                       "height, with the arena origin at the screen's bottom-left corner",
                       ZT_FIELD(arena.tv)));
 
+  t.push_back(imagePathKey(
+      "arena.field",
+      "PNG image shown full-screen on the TV (grey, RGB or RGBA, any size, stretched over "
+      "the active area, its bottom-left pixel at the arena origin); \"\" = uniformly white",
+      ZT_FIELD(arena.field)));
+  t.push_back(numberKey("arena.gamma", "-", "Display gamma: luminance grows as (grey / 255)^gamma",
+                        ZT_FIELD(arena.gamma), above(0)));
+  t.push_back(numberKey("arena.peak_luminance", "cd/m^2", "Screen luminance of a full-white pixel",
+                        ZT_FIELD(arena.peak_luminance), above(0)));
+  t.push_back(
+      numberKey("arena.black_luminance", "cd/m^2",
+                "Screen luminance of a black pixel (backlight leakage); below arena.peak_luminance",
+                ZT_FIELD(arena.black_luminance), atLeast(0)));
+
   t.push_back(numberKey("robots.count", "-", "Number of Zumo 32U4 robots in the arena", ZT_FIELD(robots.count),
                         atLeast(0)));
   t.push_back(pathKey("robots.urdf",
@@ -520,6 +579,43 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("robots.drive.sprocket_radius", "m",
                         "Effective drive sprocket radius that converts belt speed into encoder counts",
                         ZT_FIELD(robots.drive.sprocket_radius), above(0)));
+
+  t.push_back(namesKey(
+      "robots.phototransistors.sensors",
+      "Robot URDF frames (z toward the screen) of the four phototransistors, left to right: L "
+      "(outer left), the two middle ones averaged into C, R (outer right)",
+      ZT_FIELD(robots.phototransistors.sensors), 4));
+  t.push_back(numberKey("robots.phototransistors.half_angle", "rad",
+                        "Acceptance half-angle of each phototransistor's cone of view",
+                        ZT_FIELD(robots.phototransistors.half_angle),
+                        Range{0, 1.5707963267948966, true, true, {}}));
+  t.push_back(
+      numberKey("robots.phototransistors.rays", "-",
+                "Cosine-weighted directions (a fixed spiral pattern) sampled in each sensor's cone",
+                ZT_FIELD(robots.phototransistors.rays), closed(1, 1024)));
+  t.push_back(numberKey("robots.phototransistors.responsivity", "A/lx",
+                        "Photocurrent per lux of illuminance on the phototransistor",
+                        ZT_FIELD(robots.phototransistors.responsivity), above(0)));
+  t.push_back(numberKey("robots.phototransistors.capacitance", "F",
+                        "Capacitor the photocurrent discharges in the RC read",
+                        ZT_FIELD(robots.phototransistors.capacitance), above(0)));
+  t.push_back(numberKey("robots.phototransistors.voltage_swing", "V",
+                        "Voltage the capacitor discharges before the pin reads low (V_dd - V_IL)",
+                        ZT_FIELD(robots.phototransistors.voltage_swing), above(0)));
+  t.push_back(numberKey(
+      "robots.phototransistors.timeout", "s",
+      "Read timeout: a darker sensor reports this (Zumo32U4LineSensors: 2000 us); at most "
+      "0.065535 s (a uint16 in us)",
+      ZT_FIELD(robots.phototransistors.timeout), openClosed(0, 0.065535)));
+  t.push_back(numberKey(
+      "robots.phototransistors.noise", "s",
+      "Standard deviation of the Gaussian noise on each read time, seeded per robot and sensor",
+      ZT_FIELD(robots.phototransistors.noise), atLeast(0)));
+  t.push_back(numberKey(
+      "robots.phototransistors.queue_length", "ticks",
+      "Control ticks by which L and R lag (a fixed-length queue standing in for sensors further "
+      "back); 0 = no delay",
+      ZT_FIELD(robots.phototransistors.queue_length), closed(0, 10000)));
 
   t.push_back(numberKey("pucks.count", "-", "Number of pucks (LEGO bricks) in the arena", ZT_FIELD(pucks.count),
                         atLeast(0)));

@@ -6,8 +6,9 @@
 #include <variant>
 #include <vector>
 
-#include "core/pose.hpp"
 #include "control/params.hpp"
+#include "core/image.hpp"
+#include "core/pose.hpp"
 #include "description/body_description.hpp"
 
 namespace zt::desc {
@@ -34,6 +35,30 @@ struct ArenaDef {
   BodyDescription body;  // loaded
   double width = 1.649;  // m, screen active area along x (from the URDF's "screen" link)
   double height = 0.928; // m, along y
+  std::string field;     // PNG shown full-screen (core/arena_image.hpp); "" = uniformly white
+  double gamma = 2.2;    // display gamma: luminance ~ (grey / 255)^gamma
+  double peak_luminance = 300.0;  // cd/m^2, full white (hardware.md 11, EST)
+  double black_luminance = 0.3;   // cd/m^2, full black (contrast ~1000:1, hardware.md 11, EST)
+  ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
+};
+
+// The four modified front sensors (Rohm RPM-075PT phototransistors on the DN1/DN2/DN4/DN5 lines,
+// hardware.md 5, 12), read by RC discharge timing as Zumo32U4LineSensors does with emitters off.
+struct PhototransistorDef {
+  // Frame names in the robot URDF, left to right: outer left (L), the two middle ones (C), outer
+  // right (R).
+  std::vector<std::string> sensors{"line_sensor_dn1", "line_sensor_dn2", "line_sensor_dn4",
+                                   "line_sensor_dn5"};
+  // rad, 60 deg acceptance half-angle (hardware.md 12, EST)
+  double half_angle = 1.0471975511965976;
+  int rays = 16;                // cosine-weighted directions sampled in the cone
+  double responsivity = 2e-7;   // A/lx, photocurrent per illuminance (hardware.md 12, EST)
+  double capacitance = 2.2e-9;  // F, RC timing capacitor (hardware.md 5, EST)
+  double voltage_swing = 3.5;   // V, V_dd - V_IL discharged before the pin reads low
+  double timeout = 0.002;       // s, read timeout (Zumo32U4LineSensors default 2000 us)
+  double noise = 5e-6;          // s, standard deviation of the read time (EST)
+  int queue_length = 6;         // control ticks L and R lag behind (~20 mm at 0.173 m/s,
+                                // 50 Hz; hardware.md 5, EST)
 };
 
 struct RobotsDef {
@@ -46,6 +71,7 @@ struct RobotsDef {
   ControllerDef controller = ctl::WanderParams{};
   MotorDef motor;
   DriveDef drive;
+  PhototransistorDef phototransistors;
   BodyDescription body;  // loaded
 };
 

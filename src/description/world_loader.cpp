@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
+#include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
 #include "description/urdf_loader.hpp"
 
@@ -147,6 +148,12 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
                                  detail::formatNumber(w.robots.control_rate) + " Hz), got " +
                                  detail::formatNumber(w.physics.rate) + " Hz");
   }
+  if (!(w.arena.black_luminance < w.arena.peak_luminance)) {
+    ctx.fail("arena.black_luminance", "a number below arena.peak_luminance (" +
+                                          detail::formatNumber(w.arena.peak_luminance) +
+                                          " cd/m^2), got " +
+                                          detail::formatNumber(w.arena.black_luminance));
+  }
   checkPoseCount(w.robots.poses, w.robots.count, "robots", "robot", ctx);
   checkPoseCount(w.pucks.poses, w.pucks.count, "pucks", "puck", ctx);
   if (const auto* wander = std::get_if<ctl::WanderParams>(&w.robots.controller)) {
@@ -167,6 +174,17 @@ void checkInside(const std::vector<Pose2>& poses, const std::string& key, const 
                "a position inside the arena, x in [0, " + detail::formatNumber(arena.width) + "] m and y in [0, " +
                    detail::formatNumber(arena.height) + "] m, got (" + detail::formatNumber(p.x) + ", " +
                    detail::formatNumber(p.y) + ")");
+    }
+  }
+}
+
+// Each phototransistor named in the world must be a frame (link) of the robot URDF.
+void checkSensorFrames(const WorldDescription& w, const ParseContext& ctx) {
+  for (const std::string& name : w.robots.phototransistors.sensors) {
+    if (w.robots.body.findFrame(name) == nullptr) {
+      ctx.fail("robots.phototransistors.sensors", "frame names of the robot URDF (" +
+                                                      w.robots.body.source_file + "), got " + name +
+                                                      ", which it has no link for");
     }
   }
 }
@@ -211,6 +229,9 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   w.arena.width = area.width;
   w.arena.height = area.height;
   w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
+  checkSensorFrames(w, ctx);
+  if (!w.arena.field.empty())
+    w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);

@@ -45,6 +45,8 @@ struct World::Robot {
   phys::TrackMotor right;
   std::unique_ptr<ctl::Controller> controller;
   Iso3 proximity_in_body = Iso3::Identity();
+  sensors::Phototransistors phototransistors;
+  sensors::FieldReading field;  // last read
   ctl::MotorCommand command;
   std::pair<double, double> belts_used{0.0, 0.0};
 };
@@ -59,7 +61,8 @@ double Health::depthQuantile(double q) const {
 
 World::World(const desc::WorldDescription& world, phys::Mode mode)
     : desc_(world),
-      physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)) {
+      physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)),
+      screen_(std::make_unique<sensors::TvScreen>(desc_.arena)) {
   steps_per_control_ =
       std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
   const Placement placement = placeBodies(world);
@@ -73,6 +76,8 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
                   phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
                   makeController(world.robots.controller, seed),
                   prox ? prox->pose : Iso3::Identity(),
+                  sensors::Phototransistors(world, static_cast<int>(i)),
+                  {},
                   {}});
     robots_.push_back(std::move(r));
   }
@@ -87,8 +92,10 @@ void World::controlTick() {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = *robots_[i];
     const int id = static_cast<int>(i);
+    const Iso3 pose = physics_->robotPose(id);
     const sensors::ProximityReading prox =
-        sensors::readProximity(*physics_, id, physics_->robotPose(id), r.proximity_in_body, {});
+        sensors::readProximity(*physics_, id, pose, r.proximity_in_body, {});
+    r.field = r.phototransistors.read(*physics_, *screen_, pose);
     ctl::Readings in;
     in.time = time();
     in.dt = control_dt;
@@ -96,6 +103,9 @@ void World::controlTick() {
     in.encoder_right = sensors::encoderRegister(r.right.encoderCounts());
     in.prox_left_leds = prox.left_leds;
     in.prox_right_leds = prox.right_leds;
+    in.left = r.field.left;
+    in.centre = r.field.centre;
+    in.right = r.field.right;
     r.command = r.controller->update(in);
     r.left.command(r.command.left);
     r.right.command(r.command.right);
@@ -165,6 +175,10 @@ RobotSnapshot World::robot(int i) const {
 
 std::pair<double, double> World::beltSpeedsUsed(int i) const {
   return robots_.at(static_cast<std::size_t>(i))->belts_used;
+}
+
+const sensors::FieldReading& World::fieldReading(int i) const {
+  return robots_.at(static_cast<std::size_t>(i))->field;
 }
 
 Pose2 World::puckPose(int i) const {

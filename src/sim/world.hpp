@@ -14,6 +14,7 @@
 #include "description/world_description.hpp"
 #include "physics/motor.hpp"
 #include "physics/physics_world.hpp"
+#include "sensors/phototransistor.hpp"
 
 namespace zt::sim {
 
@@ -61,6 +62,8 @@ class World {
   std::uint64_t stateHash() const;  // physics state and motor states
   const phys::PhysicsWorld& physics() const { return *physics_; }
   const desc::WorldDescription& description() const { return desc_; }
+  // The phototransistor reading robot i's controller got at the last control tick.
+  const sensors::FieldReading& fieldReading(int i) const;
 
  private:
   struct Robot;
@@ -69,6 +72,7 @@ class World {
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
+  std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
   Health health_;

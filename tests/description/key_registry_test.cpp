@@ -34,14 +34,18 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
   std::set<std::string> keys;
   for (const KeyInfo& k : worldKeys()) keys.insert(k.key);
   for (const char* k :
-       {"arena.tv", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
+       {"arena.tv", "arena.field", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
         "robots.controller",
         "robots.controller.type", "robots.controller.left", "robots.controller.right", "robots.controller.steps",
         "robots.controller.cruise", "robots.controller.turn", "robots.controller.obstacle_level",
         "robots.controller.turn_min", "robots.controller.turn_max", "robots.controller.random_turn_rate",
         "robots.motor.gear_ratio", "robots.motor.free_speed", "robots.motor.stall_force",
         "robots.motor.time_constant", "robots.drive.track_friction", "robots.drive.steering_efficiency",
-        "robots.drive.sprocket_radius", "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
+        "robots.drive.sprocket_radius", "robots.phototransistors.sensors", "robots.phototransistors.half_angle",
+        "robots.phototransistors.rays", "robots.phototransistors.responsivity",
+        "robots.phototransistors.capacitance", "robots.phototransistors.voltage_swing",
+        "robots.phototransistors.timeout", "robots.phototransistors.noise", "robots.phototransistors.queue_length",
+        "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
         "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "physics.rate",
         "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
         "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
