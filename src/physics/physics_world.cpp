@@ -629,6 +629,48 @@ std::optional<RayHit> PhysicsWorld::rayCast(const Vec3& from, const Vec3& to,
   return RayHit{static_cast<double>(cb.m_closestHitFraction) * (to - from).norm(), info->ref};
 }
 
+namespace {
+// A robot's broadphase box is wide (its wedge swings round with it), so a compound counts only
+// when one of its children's boxes reaches into the query box.
+bool childReaches(const btCollisionObject& obj, const btVector3& lo, const btVector3& hi) {
+  const auto* compound = dynamic_cast<const btCompoundShape*>(obj.getCollisionShape());
+  if (compound == nullptr) return true;
+  for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+    btVector3 child_lo, child_hi;
+    compound->getChildShape(i)->getAabb(obj.getWorldTransform() * compound->getChildTransform(i),
+                                        child_lo, child_hi);
+    if (TestAabbAgainstAabb2(lo, hi, child_lo, child_hi)) return true;
+  }
+  return false;
+}
+
+struct AnyBodyNear : btBroadphaseAabbCallback {
+  AnyBodyNear(const btCollisionObject* skip, const btVector3& lo, const btVector3& hi)
+      : skip_(skip), lo_(lo), hi_(hi) {}
+  bool process(const btBroadphaseProxy* proxy) override {
+    const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    const auto* info = static_cast<const BodyInfo*>(obj->getUserPointer());
+    const bool ignored = obj == skip_ || (info->ref.kind == BodyKind::Arena &&
+                                          info->child_material.front() == Material::Screen);
+    found = found || (!ignored && childReaches(*obj, lo_, hi_));
+    return !found;  // stop at the first body
+  }
+  const btCollisionObject* skip_;
+  btVector3 lo_;
+  btVector3 hi_;
+  bool found = false;
+};
+}  // namespace
+
+bool PhysicsWorld::anyBodyNear(const Vec3& lo, const Vec3& hi,
+                               std::optional<int> skip_robot) const {
+  const btCollisionObject* skip =
+      skip_robot ? impl_->robots.at(static_cast<std::size_t>(*skip_robot)).body : nullptr;
+  AnyBodyNear cb(skip, toBt(lo), toBt(hi));
+  impl_->broadphase.aabbTest(toBt(lo), toBt(hi), cb);
+  return cb.found;
+}
+
 const std::vector<std::pair<int, int>>& PhysicsWorld::touchingRobotPairs() const {
   return impl_->touching;
 }

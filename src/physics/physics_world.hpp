@@ -82,6 +82,10 @@ class PhysicsWorld {
                                 std::optional<int> skip_robot = std::nullopt,
                                 RayAccuracy accuracy = RayAccuracy::Exact) const;
 
+  // True when some body other than the screen (and the skipped robot) has a broadphase box that
+  // overlaps [lo, hi]: a cheap test before casting rays that would hit nothing.
+  bool anyBodyNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
+
   // Robot pairs (i < j) with a contact of distance <= 0 in the last step, in contact order.
   const std::vector<std::pair<int, int>>& touchingRobotPairs() const;
 
