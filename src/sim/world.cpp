@@ -87,26 +87,33 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
 
 World::~World() = default;
 
+// What robot i's firmware would read at this tick: encoders, front proximity, field sensors.
+ctl::Readings World::sense(int i, double control_dt) {
+  Robot& r = *robots_[static_cast<std::size_t>(i)];
+  const Iso3 pose = physics_->robotPose(i);
+  const sensors::ProximityReading prox =
+      sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {});
+  r.field = r.phototransistors.read(*physics_, *screen_, pose);
+  ctl::Readings in;
+  in.time = time();
+  in.dt = control_dt;
+  in.encoder_left = sensors::encoderRegister(r.left.encoderCounts());
+  in.encoder_right = sensors::encoderRegister(r.right.encoderCounts());
+  in.prox_left_leds = prox.left_leds;
+  in.prox_right_leds = prox.right_leds;
+  in.left = r.field.left;
+  in.centre = r.field.centre;
+  in.right = r.field.right;
+  return in;
+}
+
+// Every control tick: sense -> control -> command the motors, robot by robot. All robots sense the
+// same physics state: nothing moves until the next physics step.
 void World::controlTick() {
   const double control_dt = steps_per_control_ * physics_->timeStep();
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    Robot& r = *robots_[i];
-    const int id = static_cast<int>(i);
-    const Iso3 pose = physics_->robotPose(id);
-    const sensors::ProximityReading prox =
-        sensors::readProximity(*physics_, id, pose, r.proximity_in_body, {});
-    r.field = r.phototransistors.read(*physics_, *screen_, pose);
-    ctl::Readings in;
-    in.time = time();
-    in.dt = control_dt;
-    in.encoder_left = sensors::encoderRegister(r.left.encoderCounts());
-    in.encoder_right = sensors::encoderRegister(r.right.encoderCounts());
-    in.prox_left_leds = prox.left_leds;
-    in.prox_right_leds = prox.right_leds;
-    in.left = r.field.left;
-    in.centre = r.field.centre;
-    in.right = r.field.right;
-    r.command = r.controller->update(in);
+  for (int i = 0; i < robotCount(); ++i) {
+    Robot& r = *robots_[static_cast<std::size_t>(i)];
+    r.command = r.controller->update(sense(i, control_dt));
     r.left.command(r.command.left);
     r.right.command(r.command.right);
   }

@@ -67,6 +67,7 @@ class World {
 
  private:
   struct Robot;
+  ctl::Readings sense(int i, double control_dt);
   void controlTick();
   void recordHealth(const phys::StepHealth& h);
 
