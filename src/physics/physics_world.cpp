@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <deque>
 #include <numbers>
 
@@ -213,7 +212,6 @@ struct PhysicsWorld::Impl {
   std::vector<Puck> pucks;
 
   StepHealth health;
-  std::vector<std::pair<int, int>> touching;
 
   Impl(const desc::PhysicsDef& physics, Mode mode) : def(physics), bare(mode == Mode::Bare) {
     dt = 1.0 / def.rate;
@@ -335,7 +333,6 @@ struct PhysicsWorld::Impl {
 
   void prepareContacts() {
     health = StepHealth{};
-    touching.clear();
     const int n = dispatcher.getNumManifolds();
     for (int i = 0; i < n; ++i) {
       btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
@@ -343,7 +340,6 @@ struct PhysicsWorld::Impl {
       if (contacts == 0) continue;
       const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
       const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
-      bool touched = false;
       for (int j = 0; j < contacts; ++j) {
         btManifoldPoint& p = m->getContactPoint(j);
         const Material ma = a->material(p.m_index0);
@@ -358,16 +354,11 @@ struct PhysicsWorld::Impl {
                                false);
         }
         recordDepth(*a, *b, ma, mb, -static_cast<double>(p.getDistance()));
-        touched = touched || p.getDistance() <= 0;
         if (isTrack(ma) && !isTrack(mb) && b->ref.kind != BodyKind::Robot) {
           driveBelt(p, robots[static_cast<std::size_t>(a->ref.index)], ma, true);
         } else if (isTrack(mb) && !isTrack(ma) && a->ref.kind != BodyKind::Robot) {
           driveBelt(p, robots[static_cast<std::size_t>(b->ref.index)], mb, false);
         }
-      }
-      if (touched && a->ref.kind == BodyKind::Robot && b->ref.kind == BodyKind::Robot) {
-        touching.emplace_back(std::min(a->ref.index, b->ref.index),
-                              std::max(a->ref.index, b->ref.index));
       }
     }
   }
@@ -669,10 +660,6 @@ bool PhysicsWorld::anyBodyNear(const Vec3& lo, const Vec3& hi,
   AnyBodyNear cb(skip, toBt(lo), toBt(hi));
   impl_->broadphase.aabbTest(toBt(lo), toBt(hi), cb);
   return cb.found;
-}
-
-const std::vector<std::pair<int, int>>& PhysicsWorld::touchingRobotPairs() const {
-  return impl_->touching;
 }
 
 std::uint64_t PhysicsWorld::stateHash() const {

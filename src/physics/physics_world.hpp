@@ -86,9 +86,6 @@ class PhysicsWorld {
   // overlaps [lo, hi]: a cheap test before casting rays that would hit nothing.
   bool anyBodyNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
 
-  // Robot pairs (i < j) with a contact of distance <= 0 in the last step, in contact order.
-  const std::vector<std::pair<int, int>>& touchingRobotPairs() const;
-
   // FNV-1a over the bits of every body's transform and velocities: equal hashes, equal states.
   std::uint64_t stateHash() const;
 
