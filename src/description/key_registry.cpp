@@ -359,23 +359,38 @@ const std::string& typeOf() {
   ctx.fail(key, "a key of the " + type + " controller (" + detail::controllerKeyNames(type) + ")");
 }
 
-// One field of one controller's parameter struct, e.g. robots.controller.cruise (wander).
-template <class P, class M>
-KeySpec controllerKey(std::string name, std::string unit, std::string meaning, M P::*member, Range range) {
+// One field of one controller's parameter struct, e.g. robots.controller.cruise (wander), reached
+// by `field(params)` (nested structs included, e.g. robots.controller.drive.gauge of oc2).
+template <class P, class Field>
+KeySpec controllerKeyAt(std::string name, std::string unit, std::string meaning, Field field, Range range) {
+  using M = std::remove_cvref_t<decltype(field(std::declval<P&>()))>;
   const std::string key = kControllerPrefix + name;
   KeySpec s;
   s.info = KeyInfo{key, typeName<M>(), std::move(unit), "", typeOf<P>() + " controller: " + meaning};
   s.controller = typeOf<P>();
-  s.apply = [key, member, range](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
+  s.apply = [key, field, range](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
     P* p = std::get_if<P>(&w.robots.controller);
     if (p == nullptr) wrongController(key, w, ctx);
-    p->*member = readNumber<M>(n, key, range, ctx);
+    if constexpr (std::is_same_v<M, bool>) {
+      if (!plainScalar(n) || (n.Scalar() != "true" && n.Scalar() != "false"))
+        ctx.fail(key, "true or false, got " + shown(n));
+      field(*p) = n.Scalar() == "true";
+    } else {
+      field(*p) = readNumber<M>(n, key, range, ctx);
+    }
   };
-  s.format = [member](const WorldDescription& w) {
+  s.format = [field](const WorldDescription& w) {
     const P* p = std::get_if<P>(&w.robots.controller);
-    return formatValue(p != nullptr ? p->*member : P{}.*member);
+    P defaults{};
+    return formatValue(p != nullptr ? field(const_cast<P&>(*p)) : field(defaults));
   };
   return s;
+}
+
+template <class P, class M>
+KeySpec controllerKey(std::string name, std::string unit, std::string meaning, M P::*member, Range range) {
+  return controllerKeyAt<P>(std::move(name), std::move(unit), std::move(meaning),
+                            [member](P& p) -> M& { return p.*member; }, range);
 }
 
 KeySpec stepsKey() {
@@ -432,7 +447,8 @@ KeySpec controllerTypeKey() {
   KeySpec s;
   s.info = KeyInfo{key, "string", "-", "",
                    "Which controller every robot runs: constant (fixed motor commands), scripted (timed "
-                   "commands) or wander (drive, turn away from obstacles); a different type starts from that "
+                   "commands), wander (drive, turn away from obstacles) or oc2 (Orbital Construction 2.0, "
+                   "Algorithm 1 of the paper); a different type starts from that "
                    "type's default parameters"};
   s.apply = [key](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
     const auto& types = detail::controllerTypes();
@@ -451,7 +467,7 @@ KeySpec controllerMapKey() {
   const std::string key(detail::kControllerKey);
   KeySpec s;
   s.info = KeyInfo{key, "map", "-", "",
-                   "The controller every robot runs, as one map: `type` (constant, scripted or wander) and that "
+                   "The controller every robot runs, as one map: `type` (constant, scripted, wander or oc2) and that "
                    "type's robots.controller.* parameters; keys left out take the type's defaults (no type: wander)"};
   s.apply = [key](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
     if (!n.IsNull() && !n.IsMap()) {
@@ -490,6 +506,7 @@ KeySpec controllerMapKey() {
 std::vector<KeySpec> buildTable() {
   using ctl::ConstantParams;
   using ctl::WanderParams;
+  using ctl::Oc2Params;
   const Range speed = closed(-kMaxSpeed, kMaxSpeed);
   std::vector<KeySpec> t;
 
@@ -555,6 +572,47 @@ std::vector<KeySpec> buildTable() {
   t.push_back(controllerKey("random_turn_rate", "1/s",
                             "rate of spontaneous turns in open space (Poisson process); 0 = turn only at obstacles",
                             &WanderParams::random_turn_rate, atLeast(0)));
+  t.push_back(controllerKey("puck_mask", "bits",
+                            "PUCK_MASK: orderings (bits 0..5 of Algorithm 1) in which a puck seen on the left "
+                            "makes the robot veer left to gather it",
+                            &Oc2Params::puck_mask, closed(0, 63)));
+  t.push_back(controllerKey("align_mask", "bits",
+                            "ALIGN_MASK: orderings in which the robot veers left to align with the field",
+                            &Oc2Params::align_mask, closed(0, 63)));
+  t.push_back(controllerKey("v_max", "m/s", "forward speed of the veer actions", &Oc2Params::v_max, above(0)));
+  t.push_back(controllerKey("omega_max", "rad/s", "turn rate of the veer actions", &Oc2Params::omega_max,
+                            above(0)));
+  t.push_back(controllerKey("slow_fraction", "-", "share of v_max for the 'go slowly forwards' fallback",
+                            &Oc2Params::slow_fraction, closed(0, 1)));
+  t.push_back(controllerKey("black_threshold", "-",
+                            "calibrated field value (0..1) below which R 'indicates black' (the goal band)",
+                            &Oc2Params::black_threshold, closed(0, 1)));
+  t.push_back(controllerKeyAt<Oc2Params>("recovery", "-", "run Algorithm 1's recovery (lines 1-4)",
+                                         [](Oc2Params& p) -> bool& { return p.recovery; }, Range{}));
+  t.push_back(controllerKey("recovery_window", "s",
+                            "recovery starts when no field reading moved more than recovery_change over this window",
+                            &Oc2Params::recovery_window, above(0)));
+  t.push_back(controllerKey("recovery_change", "-", "calibrated change (max - min) that counts as moving",
+                            &Oc2Params::recovery_change, atLeast(0)));
+  t.push_back(controllerKey("recovery_duration", "s", "how long a recovery reverses",
+                            &Oc2Params::recovery_duration, above(0)));
+  t.push_back(controllerKey("recovery_speed_min", "m/s", "smallest reverse speed of a recovery (uniform draw)",
+                            &Oc2Params::recovery_speed_min, atLeast(0)));
+  t.push_back(controllerKey("recovery_speed_max", "m/s", "largest reverse speed of a recovery (uniform draw)",
+                            &Oc2Params::recovery_speed_max, atLeast(0)));
+  t.push_back(controllerKey("recovery_omega_min", "rad/s", "smallest turn rate of a recovery (uniform draw)",
+                            &Oc2Params::recovery_omega_min, Range{}));
+  t.push_back(controllerKey("recovery_omega_max", "rad/s", "largest turn rate of a recovery (uniform draw)",
+                            &Oc2Params::recovery_omega_max, Range{}));
+  t.push_back(controllerKeyAt<Oc2Params>(
+      "drive.gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
+      [](Oc2Params& p) -> double& { return p.drive.gauge; }, above(0)));
+  t.push_back(controllerKeyAt<Oc2Params>(
+      "drive.steering_efficiency", "-", "firmware's share of the track speed difference that becomes yaw",
+      [](Oc2Params& p) -> double& { return p.drive.steering_efficiency; }, Range{0, 1, true, false, {}}));
+  t.push_back(controllerKeyAt<Oc2Params>(
+      "drive.full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
+      [](Oc2Params& p) -> double& { return p.drive.full_speed; }, above(0)));
   t.push_back(numberKey("robots.motor.gear_ratio", "-",
                         "Nominal gearbox ratio (:1) of the Pololu HP micro metal gearmotors: 50, 75 or 100; sets "
                         "free_speed and stall_force when those are 0",
@@ -743,11 +801,12 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, c
 }
 
 const std::vector<std::string>& controllerTypes() {
-  static const std::vector<std::string> names{"constant", "scripted", "wander"};
-  static_assert(std::variant_size_v<ControllerDef> == 3);
+  static const std::vector<std::string> names{"constant", "scripted", "wander", "oc2"};
+  static_assert(std::variant_size_v<ControllerDef> == 4);
   static_assert(std::is_same_v<std::variant_alternative_t<0, ControllerDef>, ctl::ConstantParams>);
   static_assert(std::is_same_v<std::variant_alternative_t<1, ControllerDef>, ctl::ScriptedParams>);
   static_assert(std::is_same_v<std::variant_alternative_t<2, ControllerDef>, ctl::WanderParams>);
+  static_assert(std::is_same_v<std::variant_alternative_t<3, ControllerDef>, ctl::Oc2Params>);
   return names;
 }
 

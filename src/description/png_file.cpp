@@ -6,9 +6,12 @@
 #include <png.h>
 
 #include <cstring>
+#include <stdexcept>
+#include <vector>
 
 #include "core/error.hpp"
 #include "description/detail/key_table.hpp"
+#include "description/image_file.hpp"
 
 namespace zt::desc::detail {
 
@@ -41,4 +44,55 @@ ImageRgba8 readPng(const std::filesystem::path& file, const std::string& key) {
   return img;
 }
 
+namespace {
+
+void writeWithFormat(const std::filesystem::path& file, const ImageRgba8& image,
+                     png_uint_32 format) {
+  if (!image.valid() || image.width <= 0 || image.height <= 0)
+    throw std::runtime_error(file.string() + ": refusing to write an empty image");
+  std::vector<std::uint8_t> packed;
+  const int channels = PNG_IMAGE_SAMPLE_CHANNELS(format);
+  packed.reserve(static_cast<std::size_t>(image.width) * image.height * channels);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+    for (int c = 0; c < channels; ++c) packed.push_back(image.rgba[i + c]);
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = format;
+  const std::filesystem::path part = file.string() + ".part";
+  if (png_image_write_to_file(&png, part.string().c_str(), 0, packed.data(), 0, nullptr) == 0) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw std::runtime_error(file.string() + ": cannot write PNG: " + why);
+  }
+  std::filesystem::rename(part, file);
+}
+
+bool opaqueImage(const ImageRgba8& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4)
+    if (image.rgba[i] != 255) return false;
+  return true;
+}
+
+}  // namespace
+
 }  // namespace zt::desc::detail
+
+namespace zt::desc {
+
+ImageRgba8 readPngFile(const std::filesystem::path& file, const std::string& key) {
+  return detail::readPng(file, key);
+}
+
+void writePngFile(const std::filesystem::path& file, const ImageRgba8& image) {
+  detail::writeWithFormat(file, image,
+                          detail::opaqueImage(image) ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA);
+}
+
+void writeGreyPngFile(const std::filesystem::path& file, const ImageRgba8& image) {
+  detail::writeWithFormat(file, image, PNG_FORMAT_GRAY);
+}
+
+}  // namespace zt::desc

@@ -15,7 +15,8 @@ namespace zt::desc {
 
 // Controller parameters are the controller library's own plain structs (control/params.hpp), so the
 // world file maps onto exactly what the firmware-like code receives.
-using ControllerDef = std::variant<ctl::ConstantParams, ctl::ScriptedParams, ctl::WanderParams>;
+using ControllerDef =
+    std::variant<ctl::ConstantParams, ctl::ScriptedParams, ctl::WanderParams, ctl::Oc2Params>;
 
 struct MotorDef {
   int gear_ratio = 75;           // nominal 50, 75 or 100 (:1, Pololu HP micro metal gearmotor)

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#include <variant>
 
 #include "control/constant.hpp"
+#include "control/oc2.hpp"
 #include "control/scripted.hpp"
 #include "control/wander.hpp"
 #include "core/rng.hpp"
@@ -29,10 +31,15 @@ std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
           return std::make_unique<ctl::ConstantController>(params);
         } else if constexpr (std::is_same_v<T, ctl::ScriptedParams>) {
           return std::make_unique<ctl::ScriptedController>(params);
-        } else {
+        } else if constexpr (std::is_same_v<T, ctl::WanderParams>) {
           ctl::WanderParams seeded = params;
           seeded.seed = seed;
           return std::make_unique<ctl::WanderController>(seeded);
+        } else {
+          static_assert(std::is_same_v<T, ctl::Oc2Params>);
+          ctl::Oc2Params seeded = params;
+          seeded.seed = seed;
+          return std::make_unique<ctl::Oc2Controller>(seeded);
         }
       },
       def);
@@ -69,8 +76,11 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
   const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
     physics_->addRobot(world.robots.body, world.robots.drive, placement.robots[i]);
+    // The controller's random stream is named after it ("wander" kept for unchanged traces).
+    const char* stream =
+        std::holds_alternative<ctl::Oc2Params>(world.robots.controller) ? "oc2" : "wander";
     const auto seed =
-        deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), "wander");
+        deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), stream);
     auto r = std::unique_ptr<Robot>(
         new Robot{phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
                   phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),

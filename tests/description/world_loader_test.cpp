@@ -161,7 +161,7 @@ TEST(WorldLoader, PoseOutsideTheArenaIsRejectedWithItsIndex) {
 TEST(WorldLoader, UnknownControllerTypeIsRejected) {
   const InputError e = worldError("unknown_controller.yaml");
   EXPECT_EQ(e.field(), "robots.controller.type");
-  EXPECT_EQ(e.expected(), "one of constant, scripted, wander, got spiral");
+  EXPECT_EQ(e.expected(), "one of constant, scripted, wander, oc2, got spiral");
 }
 
 TEST(WorldLoader, ControllerKeyOfAnotherTypeIsRejected) {

@@ -1,0 +1,20 @@
+#pragma once
+// One `zumotwin` subcommand: each lives in its own <name>_command.cpp with an add<Name>Command()
+// that declares its flags on the app and returns what to run once they are parsed. main.cpp lists
+// the add functions and owns the exit codes (0 ok, 2 bad input, 1 internal error or failed run).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+
+namespace zt::cli {
+
+struct Command {
+  CLI::App* app = nullptr;   // the subcommand, to ask whether it was given
+  std::function<int()> run;  // runs it; may throw zt::InputError (exit 2)
+};
+
+Command addRunCommand(CLI::App& app);
+Command addListCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
+
+}  // namespace zt::cli
