@@ -605,13 +605,13 @@ std::vector<KeySpec> buildTable() {
   t.push_back(controllerKey("recovery_omega_max", "rad/s", "largest turn rate of a recovery (uniform draw)",
                             &Oc2Params::recovery_omega_max, Range{}));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
+      "gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
       [](Oc2Params& p) -> double& { return p.drive.gauge; }, above(0)));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.steering_efficiency", "-", "firmware's share of the track speed difference that becomes yaw",
+      "steering_efficiency", "-", "firmware's share of the track speed difference that becomes yaw",
       [](Oc2Params& p) -> double& { return p.drive.steering_efficiency; }, Range{0, 1, true, false, {}}));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
+      "full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
       [](Oc2Params& p) -> double& { return p.drive.full_speed; }, above(0)));
   t.push_back(numberKey("robots.motor.gear_ratio", "-",
                         "Nominal gearbox ratio (:1) of the Pololu HP micro metal gearmotors: 50, 75 or 100; sets "
