@@ -8,7 +8,8 @@ PACKAGES=(
   libbullet-dev libbullet-extras-dev   # physics (float libraries; see src/physics/README.md)
   liburdfdom-dev                       # URDF parsing
   libassimp-dev                        # meshes
-  libosmesa6-dev                       # off-screen GL (render/, later issue)
+  libosmesa6-dev                       # off-screen GL (render/)
+  ffmpeg                               # `zumotwin render --video` (MP4 of a trial)
   libeigen3-dev                        # math
   libyaml-cpp-dev                      # world files
   libcli11-dev                         # command line

@@ -16,5 +16,8 @@ struct Command {
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addRenderBenchCommand(CLI::App& app);
+Command addTeachCommand(CLI::App& app);
 
 }  // namespace zt::cli

@@ -13,9 +13,9 @@ int main(int argc, char** argv) {
   CLI::App app{"zumotwin: a 3-D rigid-body digital twin of a Zumo 32U4 swarm on a TV"};
   app.require_subcommand(1);
   const std::vector<zt::cli::Command> commands{
-      zt::cli::addRunCommand(app),
-      zt::cli::addListCommand(app),
-      zt::cli::addBenchCommand(app),
+      zt::cli::addRunCommand(app),         zt::cli::addListCommand(app),
+      zt::cli::addBenchCommand(app),       zt::cli::addRenderCommand(app),
+      zt::cli::addRenderBenchCommand(app), zt::cli::addTeachCommand(app),
   };
 
   try {

@@ -1,0 +1,557 @@
+// OSMesa backend of the Renderer: one core-profile GL context per Renderer, every mesh in its own
+// VBO/IBO uploaded once, one small shader (lit / emissive screen / flat label colour), colour and
+// label passes into cached framebuffer objects, read back with one glReadPixels each.
+#define GL_GLEXT_PROTOTYPES 1
+#include "render/renderer.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include "core/arena_image.hpp"
+#include "render/lens_warp.hpp"
+
+namespace zt::render {
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_nrm;
+uniform mat4 u_mvp;
+uniform mat4 u_model;
+out vec3 v_nrm;
+out vec2 v_arena;
+void main() {
+  v_arena = (u_model * vec4(a_pos, 1.0)).xy;
+  v_nrm = mat3(u_model) * a_nrm;
+  gl_Position = u_mvp * vec4(a_pos, 1.0);
+}
+)";
+
+// u_mode: 0 = lit by the room, 1 = the emissive TV screen, 2 = flat colour (label ids).
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_nrm;
+in vec2 v_arena;
+uniform int u_mode;
+uniform vec4 u_rgba;
+uniform vec3 u_to_light;
+uniform float u_ambient;
+uniform float u_directional;
+uniform float u_inv_gamma;
+uniform sampler2D u_field;
+uniform vec4 u_uv_map;
+uniform float u_black;
+out vec4 o_colour;
+void main() {
+  if (u_mode == 2) { o_colour = u_rgba; return; }
+  if (u_mode == 1) {
+    vec2 uv = vec2(u_uv_map.x * v_arena.x + u_uv_map.y, u_uv_map.z * v_arena.y + u_uv_map.w);
+    vec3 c = texture(u_field, uv).rgb;
+    o_colour = vec4(vec3(u_black) + (1.0 - u_black) * c, 1.0);
+    return;
+  }
+  float lambert = max(dot(normalize(v_nrm), u_to_light), 0.0);
+  vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
+  o_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
+}
+)";
+
+using Mat4f = Eigen::Matrix4f;
+
+enum class Shading { Lit, Screen, Transparent };
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLsizei index_count = 0;
+};
+
+struct DrawItem {
+  GpuMesh mesh;
+  Eigen::Matrix4d visual_pose;  // visual frame in the body frame
+  std::array<float, 4> rgba{};
+  Shading shading = Shading::Lit;
+  bool marker = false;  // the robot's "marker" link: its own label id
+};
+
+enum class BodyKind { Arena, Robot, Puck };
+
+struct Fbo {
+  GLuint fbo = 0, colour = 0, depth = 0;
+};
+
+struct Pass {
+  Eigen::Matrix4d view_proj;  // arena frame -> clip
+  int width = 0, height = 0;
+  bool labels = false;
+  int skip_robot = -1;
+};
+
+void checkShader(GLuint shader, const char* what) {
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return;
+  std::array<char, 1024> log{};
+  glGetShaderInfoLog(shader, log.size(), nullptr, log.data());
+  throw std::runtime_error(std::string("render: ") + what + " shader: " + log.data());
+}
+
+GLuint compile(GLenum type, const char* source, const char* what) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  checkShader(s, what);
+  return s;
+}
+
+// OpenGL eye coordinates look along -z with y up; the pixy_optical frame looks along +z with
+// y down.
+Eigen::Matrix4d opticalToEye() {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m(1, 1) = -1.0;
+  m(2, 2) = -1.0;
+  return m;
+}
+
+// Projection of a PinholeIntrinsics camera (image row 0 at the top = NDC y +1, i.e. the LAST row
+// glReadPixels returns; the read-back is flipped).
+Eigen::Matrix4d pinholeProjection(const PinholeIntrinsics& p, double n, double f) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = 2.0 * p.fx / p.width;
+  m(0, 2) = 1.0 - 2.0 * p.cx / p.width;
+  m(1, 1) = 2.0 * p.fy / p.height;
+  m(1, 2) = 2.0 * p.cy / p.height - 1.0;
+  m(2, 2) = -(f + n) / (f - n);
+  m(2, 3) = -2.0 * f * n / (f - n);
+  m(3, 2) = -1.0;
+  return m;
+}
+
+Eigen::Matrix4d orthographic(double l, double r, double b, double t, double n, double f) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m(0, 0) = 2.0 / (r - l);
+  m(0, 3) = -(r + l) / (r - l);
+  m(1, 1) = 2.0 / (t - b);
+  m(1, 3) = -(t + b) / (t - b);
+  m(2, 2) = -2.0 / (f - n);
+  m(2, 3) = -(f + n) / (f - n);
+  return m;
+}
+
+std::uint32_t labelOf(BodyKind kind, int index, bool marker) {
+  switch (kind) {
+    case BodyKind::Arena:
+      return kLabelArena;
+    case BodyKind::Robot:
+      return (marker ? kLabelMarker : kLabelRobot) + static_cast<std::uint32_t>(index);
+    case BodyKind::Puck:
+      return kLabelPuck + static_cast<std::uint32_t>(index);
+  }
+  return kLabelNothing;
+}
+
+using LensKey = std::tuple<int, double, double, int, int, int>;
+LensKey keyOf(const LensDef& d, int sub) {
+  return {static_cast<int>(d.model), d.h_fov, d.v_fov, d.width, d.height, sub};
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  const RenderOptions& opt;
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> dummy_buffer = std::vector<std::uint8_t>(8 * 8 * 4, 0);
+  GLuint program = 0;
+  struct Uniforms {
+    GLint mvp, model, mode, rgba, to_light, ambient, directional, inv_gamma, field, uv_map, black;
+  } u{};
+  std::vector<DrawItem> arena, robot, puck;
+  GLuint field_texture = 0;
+  bool field_uploaded = false;
+  const ImageRgba8* field_ptr = nullptr;
+  std::uint64_t field_version = 0;
+  std::array<float, 4> uv_map{};
+  float black_level = 0.0f;
+  const ImageRgba8& description_field;
+  double arena_w, arena_h;
+  Eigen::AlignedBox3d arena_bounds;
+  std::map<std::pair<int, int>, Fbo> fbos;
+  struct Warp {
+    PinholeIntrinsics pinhole;
+    WarpTable table;
+  };
+  std::map<LensKey, Warp> warps;
+  std::vector<std::uint8_t> readback;
+
+  Impl(const desc::WorldDescription& world, const RenderOptions& o)
+      : opt(o),
+        description_field(world.arena.field_image),
+        arena_w(world.arena.width),
+        arena_h(world.arena.height) {
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
+    ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (ctx == nullptr) throw std::runtime_error("render: OSMesaCreateContextAttribs failed");
+    makeCurrent();
+    buildProgram();
+    arena = upload(world.arena.body, /*is_arena=*/true);
+    robot = upload(world.robots.body, false);
+    puck = upload(world.pucks.body, false);
+    arena_bounds = boundsOf(world.arena.body);
+    const double black_rel = world.arena.black_luminance / world.arena.peak_luminance;
+    black_level =
+        static_cast<float>(std::pow(std::clamp(black_rel, 0.0, 1.0), 1.0 / world.arena.gamma));
+    glGenTextures(1, &field_texture);
+  }
+
+  ~Impl() {
+    if (ctx == nullptr) return;
+    makeCurrent();
+    for (auto* items : {&arena, &robot, &puck})
+      for (DrawItem& d : *items) {
+        glDeleteBuffers(1, &d.mesh.vbo);
+        glDeleteBuffers(1, &d.mesh.ibo);
+        glDeleteVertexArrays(1, &d.mesh.vao);
+      }
+    for (auto& [size, f] : fbos) {
+      glDeleteFramebuffers(1, &f.fbo);
+      glDeleteRenderbuffers(1, &f.colour);
+      glDeleteRenderbuffers(1, &f.depth);
+    }
+    glDeleteTextures(1, &field_texture);
+    glDeleteProgram(program);
+    OSMesaDestroyContext(ctx);
+  }
+
+  void makeCurrent() {
+    if (!OSMesaMakeCurrent(ctx, dummy_buffer.data(), GL_UNSIGNED_BYTE, 8, 8))
+      throw std::runtime_error("render: OSMesaMakeCurrent failed");
+  }
+
+  void buildProgram() {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, "vertex");
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, "fragment");
+    program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) throw std::runtime_error("render: shader program does not link");
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
+    u = {loc("u_mvp"),      loc("u_model"),   loc("u_mode"),        loc("u_rgba"),
+         loc("u_to_light"), loc("u_ambient"), loc("u_directional"), loc("u_inv_gamma"),
+         loc("u_field"),    loc("u_uv_map"),  loc("u_black")};
+  }
+
+  static GpuMesh uploadMesh(const desc::Mesh& m) {
+    GpuMesh g;
+    std::vector<float> interleaved;
+    const std::size_t n = m.positions.size() / 3;
+    interleaved.reserve(n * 6);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) interleaved.push_back(m.positions[i * 3 + k]);
+      for (int k = 0; k < 3; ++k)
+        interleaved.push_back(m.normals.size() == m.positions.size() ? m.normals[i * 3 + k]
+                                                                     : (k == 2 ? 1.0f : 0.0f));
+    }
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                 interleaved.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                 m.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+    g.index_count = static_cast<GLsizei>(m.indices.size());
+    return g;
+  }
+
+  static std::vector<DrawItem> upload(const desc::BodyDescription& body, bool is_arena) {
+    std::vector<DrawItem> items;
+    for (const desc::Visual& v : body.visuals) {
+      if (v.mesh.indices.empty()) continue;
+      DrawItem d;
+      d.mesh = uploadMesh(v.mesh);
+      d.visual_pose = v.pose.matrix();
+      d.rgba = v.rgba;
+      d.marker = !is_arena && v.link == "marker";
+      if (is_arena && v.link == "screen")
+        d.shading = Shading::Screen;
+      else if (v.rgba[3] < 1.0f)
+        d.shading = Shading::Transparent;
+      items.push_back(d);
+    }
+    return items;
+  }
+
+  static Eigen::AlignedBox3d boundsOf(const desc::BodyDescription& body) {
+    Eigen::AlignedBox3d box;
+    for (const desc::Visual& v : body.visuals)
+      for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
+        box.extend(v.pose *
+                   Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
+    return box;
+  }
+
+  // The TV texture: uploaded only when the shown image (pointer or version) changes.
+  void updateField(const SceneState& s) {
+    const ImageRgba8* img = s.field != nullptr ? s.field : &description_field;
+    const std::uint64_t version = s.field != nullptr ? s.field_version : 0;
+    if (field_uploaded && img == field_ptr && version == field_version) return;
+    static const ImageRgba8 white = ImageRgba8::filled(1, 1, Rgba8{255, 255, 255, 255});
+    const ImageRgba8& shown = img->width > 0 && img->height > 0 ? *img : white;
+    if (!shown.valid()) throw std::invalid_argument("render: field image buffer/size mismatch");
+    glBindTexture(GL_TEXTURE_2D, field_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Row 0 of the image (its top) becomes texture row t = 0, so t = pixel row / height.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, shown.width, shown.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, shown.rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Texture coordinates from core/arena_image (affine in x and y): pixel = a * x + b.
+    const PixelPos p0 = arenaToPixel(0.0, 0.0, arena_w, arena_h, shown.width, shown.height);
+    const PixelPos p1 = arenaToPixel(1.0, 1.0, arena_w, arena_h, shown.width, shown.height);
+    uv_map = {
+        static_cast<float>((p1.x - p0.x) / shown.width), static_cast<float>(p0.x / shown.width),
+        static_cast<float>((p1.y - p0.y) / shown.height), static_cast<float>(p0.y / shown.height)};
+    field_uploaded = true;
+    field_ptr = img;
+    field_version = version;
+  }
+
+  const Fbo& framebuffer(int w, int h) {
+    auto it = fbos.find({w, h});
+    if (it != fbos.end()) return it->second;
+    Fbo f;
+    glGenFramebuffers(1, &f.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
+    glGenRenderbuffers(1, &f.colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, f.colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.colour);
+    glGenRenderbuffers(1, &f.depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, f.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("render: incomplete framebuffer " + std::to_string(w) + "x" +
+                               std::to_string(h));
+    return fbos.emplace(std::pair{w, h}, f).first->second;
+  }
+
+  void drawItem(const DrawItem& d, const Eigen::Matrix4d& body, const Pass& pass,
+                std::uint32_t label) {
+    const Eigen::Matrix4d model = body * d.visual_pose;
+    const Mat4f mvp = (pass.view_proj * model).cast<float>();
+    const Mat4f modelf = model.cast<float>();
+    glUniformMatrix4fv(u.mvp, 1, GL_FALSE, mvp.data());
+    glUniformMatrix4fv(u.model, 1, GL_FALSE, modelf.data());
+    if (pass.labels) {
+      glUniform1i(u.mode, 2);
+      glUniform4f(u.rgba, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
+                  float((label >> 16) & 0xFF) / 255.0f, 1.0f);
+    } else {
+      glUniform1i(u.mode, d.shading == Shading::Screen ? 1 : 0);
+      glUniform4f(u.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+    }
+    glBindVertexArray(d.mesh.vao);
+    glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+
+  // Fixed order: arena, robots by index, pucks by index; opaque parts first, then (colour pass
+  // only) the transparent ones, blended, without depth writes.
+  void drawScene(const SceneState& s, const Pass& pass, bool transparent) {
+    auto draw = [&](const std::vector<DrawItem>& items, const Eigen::Matrix4d& body, BodyKind kind,
+                    int index) {
+      for (const DrawItem& d : items)
+        if ((d.shading == Shading::Transparent) == transparent)
+          drawItem(d, body, pass, labelOf(kind, index, d.marker));
+    };
+    draw(arena, Eigen::Matrix4d::Identity(), BodyKind::Arena, 0);
+    for (std::size_t i = 0; i < s.robots.size(); ++i)
+      if (static_cast<int>(i) != pass.skip_robot)
+        draw(robot, s.robots[i].matrix(), BodyKind::Robot, static_cast<int>(i));
+    for (std::size_t i = 0; i < s.pucks.size(); ++i)
+      draw(puck, s.pucks[i].matrix(), BodyKind::Puck, static_cast<int>(i));
+  }
+
+  // One pass into a w x h framebuffer; returns the pixels top row first.
+  const std::vector<std::uint8_t>& renderPass(const SceneState& s, const Pass& pass) {
+    makeCurrent();
+    if (!pass.labels) updateField(s);
+    const Fbo& f = framebuffer(pass.width, pass.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
+    glViewport(0, 0, pass.width, pass.height);
+    glDisable(GL_DITHER);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    const Lighting& L = opt.lighting;
+    if (pass.labels)
+      glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    else
+      glClearColor(L.background.r / 255.0f, L.background.g / 255.0f, L.background.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(program);
+    const Vec3 to_light = -L.direction.normalized();
+    glUniform3f(u.to_light, float(to_light.x()), float(to_light.y()), float(to_light.z()));
+    glUniform1f(u.ambient, L.ambient);
+    glUniform1f(u.directional, L.directional);
+    glUniform1f(u.inv_gamma, 1.0f / L.encoding_gamma);
+    glUniform1f(u.black, black_level);
+    glUniform4f(u.uv_map, uv_map[0], uv_map[1], uv_map[2], uv_map[3]);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, field_texture);
+    glUniform1i(u.field, 0);
+    drawScene(s, pass, false);
+    if (!pass.labels) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      drawScene(s, pass, true);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
+    glBindVertexArray(0);
+    const std::size_t row = static_cast<std::size_t>(pass.width) * 4;
+    readback.resize(row * static_cast<std::size_t>(pass.height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+    for (int y = 0; y < pass.height / 2; ++y)
+      std::swap_ranges(readback.begin() + static_cast<std::ptrdiff_t>(y * row),
+                       readback.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                       readback.begin() + static_cast<std::ptrdiff_t>((pass.height - 1 - y) * row));
+    return readback;
+  }
+
+  Pass cameraPass(const Iso3& camera_in_arena, const PinholeIntrinsics& p, bool labels,
+                  int skip_robot) const {
+    const Eigen::Matrix4d view = opticalToEye() * camera_in_arena.inverse().matrix();
+    return {pinholeProjection(p, opt.near_clip, opt.far_clip) * view, p.width, p.height, labels,
+            skip_robot};
+  }
+
+  const Warp& warpFor(const Lens& lens, int sub) {
+    const LensKey key = keyOf(lens.def(), sub);
+    auto it = warps.find(key);
+    if (it != warps.end()) return it->second;
+    Warp w;
+    w.pinhole = pinholeFor(lens, sub);
+    if (lens.def().model == LensModel::Equidistant) w.table = warpTable(lens, sub, w.pinhole);
+    return warps.emplace(key, std::move(w)).first->second;
+  }
+};
+
+Renderer::Renderer(const desc::WorldDescription& world, const RenderOptions& options)
+    : options_(options) {
+  if (options_.supersample < 1 || options_.supersample > 4)
+    throw std::invalid_argument("render: supersample must be 1..4");
+  impl_ = std::make_unique<Impl>(world, options_);
+}
+
+Renderer::~Renderer() = default;
+
+ImageRgba8 Renderer::renderCamera(const SceneState& s, const Iso3& camera_in_arena,
+                                  const LensDef& lens_def, LabelImage* labels, int skip_robot) {
+  const std::string problem = Lens::validate(lens_def);
+  if (!problem.empty()) throw std::invalid_argument("render: lens: " + problem);
+  const Lens lens(lens_def);
+  const int ss = options_.supersample;
+  const bool warped = lens_def.model == LensModel::Equidistant;
+
+  const Impl::Warp& colour_warp = impl_->warpFor(lens, ss);
+  const auto& pixels = impl_->renderPass(
+      s, impl_->cameraPass(camera_in_arena, colour_warp.pinhole, false, skip_robot));
+  ImageRgba8 fine;
+  if (warped) {
+    fine = warpBilinear(pixels, colour_warp.pinhole, colour_warp.table);
+  } else {
+    fine.width = colour_warp.pinhole.width;
+    fine.height = colour_warp.pinhole.height;
+    fine.rgba = pixels;
+  }
+  ImageRgba8 out = averageDown(fine, ss);
+
+  if (labels != nullptr) {
+    const Impl::Warp& label_warp = impl_->warpFor(lens, 1);
+    const auto& ids_rgba = impl_->renderPass(
+        s, impl_->cameraPass(camera_in_arena, label_warp.pinhole, true, skip_robot));
+    std::vector<std::uint32_t> ids(ids_rgba.size() / 4);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      ids[i] = std::uint32_t{ids_rgba[i * 4]} | (std::uint32_t{ids_rgba[i * 4 + 1]} << 8) |
+               (std::uint32_t{ids_rgba[i * 4 + 2]} << 16);
+    labels->width = lens_def.width;
+    labels->height = lens_def.height;
+    labels->ids = warped ? warpNearest(ids, label_warp.pinhole, label_warp.table) : std::move(ids);
+  }
+  return out;
+}
+
+ImageRgba8 Renderer::renderOverhead(const SceneState& s, int width_px) {
+  if (width_px < 1) throw std::invalid_argument("render: overhead width must be >= 1 px");
+  const Eigen::AlignedBox3d& b = impl_->arena_bounds;
+  const double w = b.sizes().x(), h = b.sizes().y();
+  const int ss = options_.supersample;
+  const int height_px = std::max(1, static_cast<int>(std::lround(width_px * h / w)));
+  // Eye 1 m above the highest arena part, looking straight down (-z): eye x, y = arena x, y.
+  const double eye_z = b.max().z() + 1.0;
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view(2, 3) = -eye_z;
+  const Pass pass{orthographic(b.min().x(), b.max().x(), b.min().y(), b.max().y(), 0.0,
+                               eye_z - b.min().z() + 0.01) *
+                      view,
+                  width_px * ss, height_px * ss, false, -1};
+  ImageRgba8 fine;
+  fine.width = pass.width;
+  fine.height = pass.height;
+  fine.rgba = impl_->renderPass(s, pass);
+  return averageDown(fine, ss);
+}
+
+Iso3 pixyCameraPose(const desc::BodyDescription& robot, const Iso3& robot_in_arena) {
+  const desc::Frame* f = robot.findFrame("pixy_optical");
+  if (f == nullptr)
+    throw std::invalid_argument("render: robot " + robot.name + " has no pixy_optical frame");
+  return robot_in_arena * f->pose;
+}
+
+}  // namespace zt::render
