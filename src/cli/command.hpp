@@ -16,5 +16,6 @@ struct Command {
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addFieldCommand(CLI::App& app);
 
 }  // namespace zt::cli

@@ -5,6 +5,7 @@ add_library(zt_description
   key_registry.cpp
   mesh.cpp
   png_file.cpp
+  shape_loader.cpp
   signature_file.cpp
   urdf_loader.cpp
   world_loader.cpp)
