@@ -520,6 +520,11 @@ std::vector<KeySpec> buildTable() {
       "PNG image shown full-screen on the TV (grey, RGB or RGBA, any size, stretched over "
       "the active area, its bottom-left pixel at the arena origin); \"\" = uniformly white",
       ZT_FIELD(arena.field)));
+  t.push_back(imagePathKey(
+      "arena.eval",
+      "PNG goal mask for the goal metric (worlds/fields/*/eval.png): red < 128 is goal; the same pixel "
+      "size as arena.field, stretched over the screen like it; \"\" = no goal metric",
+      ZT_FIELD(arena.eval)));
   t.push_back(numberKey("arena.gamma", "-", "Display gamma: luminance grows as (grey / 255)^gamma",
                         ZT_FIELD(arena.gamma), above(0)));
   t.push_back(numberKey("arena.peak_luminance", "cd/m^2", "Screen luminance of a full-white pixel",
@@ -701,6 +706,12 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("trial.record_rate", "Hz",
                         "Rows per body per second written to trace.csv; 0 = no trace",
                         ZT_FIELD(trial.record_rate), atLeast(0)));
+  t.push_back(numberKey("trial.metric_rate", "Hz",
+                        "Rows per second of metrics.csv (pucks on the goal of arena.eval)",
+                        ZT_FIELD(trial.metric_rate), above(0)));
+  t.push_back(numberKey("trial.stuck_contact_time", "s",
+                        "Two robots touching each other for longer than this count as one stuck event",
+                        ZT_FIELD(trial.stuck_contact_time), above(0)));
 
   t.push_back(numberKey("physics.rate", "Hz",
                         "Fixed physics step rate; a trial takes a whole number of steps",

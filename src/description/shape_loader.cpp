@@ -27,7 +27,7 @@ class ShapeReader {
   }
 
   double number(const YAML::Node& n, const std::string& key, const std::string& expected) const {
-    if (n.IsScalar() && n.Tag() != "!") {
+    if (n.IsDefined() && n.IsScalar() && n.Tag() != "!") {
       try {
         const double v = n.as<double>();
         if (std::isfinite(v)) return v;
@@ -38,7 +38,9 @@ class ShapeReader {
   }
 
   ShapePoint point(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 2) fail(key, "a point [x, y] in m, got " + shown(n));
+    if (!n.IsDefined() || !n.IsSequence() || n.size() != 2) {
+      fail(key, "a point [x, y] in m, got " + shown(n));
+    }
     return ShapePoint{number(n[0], key, "a point [x, y] in m (numbers)"),
                       number(n[1], key, "a point [x, y] in m (numbers)")};
   }
@@ -107,7 +109,7 @@ ShapePrimitive readPrimitive(const YAML::Node& n, const std::string& key, const 
     r.fail(key, "a map {type: segment|polyline|polygon|circle, ...}, got " + ShapeReader::shown(n));
   const YAML::Node type_node = n["type"];
   const std::optional<ShapeType> type =
-      type_node.IsScalar() ? typeNamed(type_node.Scalar()) : std::nullopt;
+      type_node.IsDefined() && type_node.IsScalar() ? typeNamed(type_node.Scalar()) : std::nullopt;
   if (!type) {
     r.fail(key + ".type",
            "one of segment, polyline, polygon, circle, got " + ShapeReader::shown(type_node));
@@ -185,10 +187,10 @@ ShapeDescription loadShape(const std::filesystem::path& file, int width_px_overr
   const ShapeReader r(s.file);
   const YAML::Node root = readShapeFile(file);
   if (!root.IsMap()) r.fail("file", "a YAML map with a `shapes` list");
-  static const std::set<std::string> kTop{"tv", "size", "resolution", "shapes"};
+  static const std::set<std::string> kTop{"tv", "size", "resolution", "exponent", "shapes"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.as<std::string>();
-    if (kTop.count(k) == 0) r.fail(k, "a shape file key (tv, size, resolution, shapes)");
+    if (kTop.count(k) == 0) r.fail(k, "a shape file key (tv, size, resolution, exponent, shapes)");
   }
   readArenaSize(root, file, r, s);
 
@@ -210,8 +212,10 @@ ShapeDescription loadShape(const std::filesystem::path& file, int width_px_overr
   s.height_px =
       std::max(1, static_cast<int>(std::lround(s.width_px * s.arena_height / s.arena_width)));
 
+  if (root["exponent"]) s.exponent = r.positive(root["exponent"], "exponent");
+
   const YAML::Node shapes = root["shapes"];
-  if (!shapes.IsSequence() || shapes.size() == 0) {
+  if (!shapes.IsDefined() || !shapes.IsSequence() || shapes.size() == 0) {
     r.fail("shapes", "a non-empty list of primitives (segment, polyline, polygon, circle), got " +
                          ShapeReader::shown(shapes));
   }

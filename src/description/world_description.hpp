@@ -41,6 +41,10 @@ struct ArenaDef {
   double peak_luminance = 300.0;  // cd/m^2, full white (hardware.md 11, EST)
   double black_luminance = 0.3;   // cd/m^2, full black (contrast ~1000:1, hardware.md 11, EST)
   ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
+  // PNG goal mask for the metric (same pixel size as `field`, same stretch over the screen): a
+  // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)
+  std::string eval;
+  ImageRgba8 eval_image;          // loaded from `eval`; empty when `eval` is ""
 };
 
 // The four modified front sensors (Rohm RPM-075PT phototransistors on the DN1/DN2/DN4/DN5 lines,
@@ -89,6 +93,10 @@ struct TrialDef {
   std::uint64_t seed = 1;
   std::uint64_t index = 0;           // trial number within an experiment (seed derivation)
   double record_rate = 10.0;         // Hz, rows per body in trace.csv; 0 = no trace
+  double metric_rate = 1.0;          // Hz, rows of metrics.csv (goal metric, needs arena.eval)
+  // s, two robots in contact for longer than this count as one stuck event: the OC2 recovery
+  // window (2 s), and over 3x a brush-past (two 0.1 m skirts passing at v_max take ~0.6 s)
+  double stuck_contact_time = 2.0;
 };
 
 struct PhysicsDef {

@@ -189,6 +189,18 @@ void checkSensorFrames(const WorldDescription& w, const ParseContext& ctx) {
   }
 }
 
+// The eval mask is scored in the field image's pixels: a different size would shift the goal.
+void checkEvalSize(const WorldDescription& w, const ParseContext& ctx) {
+  const ImageRgba8& f = w.arena.field_image;
+  const ImageRgba8& e = w.arena.eval_image;
+  if (w.arena.field.empty() || (f.width == e.width && f.height == e.height)) return;
+  auto size = [](const ImageRgba8& i) {
+    return std::to_string(i.width) + " x " + std::to_string(i.height) + " px";
+  };
+  ctx.fail("arena.eval", "an image of the size of arena.field (" + w.arena.field + ", " + size(f) +
+                             "), got " + w.arena.eval + ", " + size(e));
+}
+
 }  // namespace
 
 Override parseOverride(const std::string& text) {
@@ -232,6 +244,10 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   checkSensorFrames(w, ctx);
   if (!w.arena.field.empty())
     w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
+  if (!w.arena.eval.empty()) {
+    w.arena.eval_image = detail::readPng(resolvePath(w.arena.eval, file), "arena.eval");
+    checkEvalSize(w, ctx);
+  }
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);

@@ -55,6 +55,22 @@ void writeTraceRows(std::ostream& out, const sim::World& w) {
   }
 }
 
+void writeMetricsRow(std::ostream& out, double t, const sim::GoalCount& g) {
+  char line[120];
+  std::snprintf(line, sizeof line, "%.6f,%d,%d,%.9g\n", t, g.touching, g.wholly, g.proportion());
+  out << line;
+}
+
+nlohmann::json stuckJson(const sim::StuckStats& s) {
+  nlohmann::json per_robot = nlohmann::json::array();
+  for (const sim::RobotStuck& r : s.robots) {
+    per_robot.push_back({{"recovery_episodes", r.recovery_episodes},
+                         {"recovery_time", r.recovery_time},
+                         {"stuck_events", r.stuck_events}});
+  }
+  return per_robot;
+}
+
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
   s << std::hex << std::setw(16) << std::setfill('0') << v;
@@ -95,6 +111,14 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   j["steps_over_2mm_fraction"] =
       h.steps > 0 ? static_cast<double>(h.steps_over_2mm) / static_cast<double>(h.steps) : 0.0;
   j["nan_count"] = h.nan_count;
+  const std::optional<sim::GoalCount> goal = w.goalCount();
+  j["pucks_in_goal"] = goal ? nlohmann::json(goal->touching) : nlohmann::json(nullptr);
+  j["pucks_wholly_in_goal"] = goal ? nlohmann::json(goal->wholly) : nlohmann::json(nullptr);
+  j["proportion_in_goal"] = goal ? nlohmann::json(goal->proportion()) : nlohmann::json(nullptr);
+  j["stuck_events"] = w.stuck().stuck_events;
+  j["recovery_episodes"] = w.stuck().recoveryEpisodes();
+  j["recovery_time"] = w.stuck().recoveryTime();
+  j["stuck_per_robot"] = stuckJson(w.stuck());
   j["state_hash"] = hex(r.state_hash);
   return j;
 }
@@ -104,6 +128,7 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
 TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_dir) {
   fs::create_directories(out_dir);
   fs::remove(out_dir / "summary.json");  // an old summary must not outlive a new, unfinished run
+  fs::remove(out_dir / "metrics.csv");   // nor old scores a run without arena.eval would not write
   const auto start = std::chrono::steady_clock::now();
   sim::World w(world);
   const bool tracing = world.trial.record_rate > 0;
@@ -115,13 +140,25 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
     steps_per_record =
         std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.record_rate));
   }
+  const bool scoring = w.goalCount().has_value();
+  std::optional<PartFile> metrics;
+  std::int64_t steps_per_metric = 1;
+  if (scoring) {
+    metrics.emplace(out_dir / "metrics.csv");
+    metrics->stream() << "time,pucks_in_goal,pucks_wholly_in_goal,proportion_in_goal\n";
+    steps_per_metric =
+        std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.metric_rate));
+  }
   const std::int64_t total = w.totalSteps();
   TrialResult result;
   for (std::int64_t s = 0; s < total && !w.failed(); ++s) {
     if (tracing && s % steps_per_record == 0) writeTraceRows(trace->stream(), w);
+    if (scoring && s % steps_per_metric == 0)
+      writeMetricsRow(metrics->stream(), w.time(), *w.goalCount());
     w.step();
   }
   if (tracing && !w.failed()) writeTraceRows(trace->stream(), w);
+  if (scoring && !w.failed()) writeMetricsRow(metrics->stream(), w.time(), *w.goalCount());
   if (w.failed()) {
     result.ok = false;
     result.error = "non-finite body state at step " + std::to_string(w.stepCount());
@@ -131,6 +168,7 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tracing) trace->commit();
+  if (scoring) metrics->commit();
   PartFile summary(out_dir / "summary.json");
   summary.stream() << summaryJson(world, w, result).dump(2) << "\n";
   summary.commit();

@@ -1,7 +1,8 @@
 #pragma once
 // One trial from a loaded world to files on disk:
 //   DIR/trace.csv     poses of every robot and puck at trial.record_rate, written as the run goes
-//   DIR/summary.json  final state, health figures, timing (written last)
+//   DIR/metrics.csv   pucks on the arena.eval goal at trial.metric_rate (only with arena.eval)
+//   DIR/summary.json  final state, goal metric, stuck counts, health figures, timing (last)
 // Every file is written under a ".part" name and renamed when complete, so a killed run never
 // leaves a folder that looks finished.
 #include <cstdint>

@@ -66,13 +66,28 @@ double distanceToGoal(const desc::ShapeDescription& shape, double x, double y) {
   return d;
 }
 
-std::uint8_t fieldGrey(double d, double d_max) {
+double fieldValue(double d, double d_max, double exponent) {
+  if (d <= 0.0) return 0.0;
+  return 1.0 - std::pow(std::min(d / d_max, 1.0), exponent);
+}
+
+std::uint8_t fieldGrey(double d, double d_max, double exponent) {
   if (d <= 0.0) return 0;
-  const double f = 1.0 - d / d_max;
+  const double f = fieldValue(d, d_max, exponent);
   return static_cast<std::uint8_t>(std::clamp(std::lround(255.0 * f), 1L, 255L));
 }
 
-FieldImages generateField(const desc::ShapeDescription& shape) {
+std::uint8_t greyForReading(double f, const GreyResponse& response) {
+  // Nearest by bisection over the increasing table, searched from grey 1: 0 marks the goal only.
+  const auto first = response.begin() + 1;
+  const auto it = std::lower_bound(first, response.end(), f);
+  if (it == response.end()) return 255;
+  if (it == first) return 1;
+  const auto below = it - 1;
+  return static_cast<std::uint8_t>((f - *below <= *it - f ? below : it) - response.begin());
+}
+
+FieldImages generateField(const desc::ShapeDescription& shape, const GreyResponse* response) {
   const int w = shape.width_px;
   const int h = shape.height_px;
   std::vector<double> dist(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
@@ -92,7 +107,12 @@ FieldImages generateField(const desc::ShapeDescription& shape) {
     for (int col = 0; col < w; ++col) {
       const double d = dist[static_cast<std::size_t>(row) * w + col];
       // A goal covering every pixel centre has d_max = 0: all black, no gradient to follow.
-      const std::uint8_t g = out.d_max > 0.0 ? fieldGrey(d, out.d_max) : 0;
+      std::uint8_t g = 0;
+      if (out.d_max > 0.0 && d > 0.0) {
+        g = response != nullptr
+                ? greyForReading(fieldValue(d, out.d_max, shape.exponent), *response)
+                : fieldGrey(d, out.d_max, shape.exponent);
+      }
       const std::uint8_t e = d <= 0.0 ? 0 : 255;
       out.goal_pixels += d <= 0.0 ? 1 : 0;
       out.field.set(col, row, Rgba8{g, g, g, 255});

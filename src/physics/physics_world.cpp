@@ -662,6 +662,33 @@ bool PhysicsWorld::anyBodyNear(const Vec3& lo, const Vec3& hi,
   return cb.found;
 }
 
+std::vector<std::pair<int, int>> PhysicsWorld::touchingRobotPairs() const {
+  // Walks the manifolds Bullet kept from the last step (a few per body): cheap enough for every
+  // control tick, and computed only when asked, so the step itself pays nothing.
+  std::vector<std::pair<int, int>> pairs;
+  btCollisionDispatcher& dispatcher = impl_->dispatcher;
+  const int n = dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
+    const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
+    if (a == nullptr || b == nullptr || a->ref.kind != BodyKind::Robot ||
+        b->ref.kind != BodyKind::Robot)
+      continue;
+    bool touching = false;
+    for (int j = 0; j < m->getNumContacts() && !touching; ++j) {
+      touching = m->getContactPoint(j).getDistance() <= 0;
+    }
+    if (touching) {
+      pairs.emplace_back(std::min(a->ref.index, b->ref.index),
+                         std::max(a->ref.index, b->ref.index));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 std::uint64_t PhysicsWorld::stateHash() const {
   std::uint64_t h = 0xCBF29CE484222325ull;
   for (const auto& b : impl_->bodies) {

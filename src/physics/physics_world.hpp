@@ -86,6 +86,10 @@ class PhysicsWorld {
   // overlaps [lo, hi]: a cheap test before casting rays that would hit nothing.
   bool anyBodyNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
 
+  // Robot pairs (i < j, sorted) whose bodies had a contact point at distance <= 0 in the last
+  // step. Computed from Bullet's manifolds when called (no cost to step()).
+  std::vector<std::pair<int, int>> touchingRobotPairs() const;
+
   // FNV-1a over the bits of every body's transform and velocities: equal hashes, equal states.
   std::uint64_t stateHash() const;
 

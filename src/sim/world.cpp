@@ -51,11 +51,13 @@ struct World::Robot {
   phys::TrackMotor left;
   phys::TrackMotor right;
   std::unique_ptr<ctl::Controller> controller;
+  const ctl::Oc2Controller* oc2 = nullptr;  // the same controller when it is OC2 (for its branch)
   Iso3 proximity_in_body = Iso3::Identity();
   sensors::Phototransistors phototransistors;
   sensors::FieldReading field;  // last read
   ctl::MotorCommand command;
   std::pair<double, double> belts_used{0.0, 0.0};
+  bool recovering_before = false;  // the last control tick was a recovery tick
 };
 
 double Health::depthQuantile(double q) const {
@@ -85,12 +87,18 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
         new Robot{phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
                   phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
                   makeController(world.robots.controller, seed),
+                  nullptr,
                   prox ? prox->pose : Iso3::Identity(),
                   sensors::Phototransistors(world, static_cast<int>(i)),
                   {},
                   {}});
+    if (std::holds_alternative<ctl::Oc2Params>(world.robots.controller)) {
+      r->oc2 = static_cast<const ctl::Oc2Controller*>(r->controller.get());
+    }
     robots_.push_back(std::move(r));
   }
+  stuck_.robots.resize(robots_.size());
+  puck_footprint_ = footprint(world.pucks.body);
   for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
   health_.step_depths.reserve(static_cast<std::size_t>(totalSteps()));
 }
@@ -127,6 +135,56 @@ void World::controlTick() {
     r.left.command(r.command.left);
     r.right.command(r.command.right);
   }
+  recordStuck(control_dt);
+}
+
+// Recovery episodes from each OC2 controller's branch; robot-robot contact runs from the physics
+// manifolds of the last step. A contact run broken for one control tick starts again.
+void World::recordStuck(double control_dt) {
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const Robot& r = *robots_[i];
+    if (r.oc2 == nullptr) continue;
+    RobotStuck& s = stuck_.robots[i];
+    const bool recovering = r.oc2->lastBranch() == ctl::Oc2Branch::kRecovery;
+    if (recovering && !r.recovering_before) ++s.recovery_episodes;
+    if (recovering) s.recovery_time += control_dt;
+    robots_[i]->recovering_before = recovering;
+  }
+  const double now = time();
+  const std::vector<std::pair<int, int>> touching = physics_->touchingRobotPairs();
+  std::erase_if(contacts_, [&](const auto& c) {
+    return !std::binary_search(touching.begin(), touching.end(), c.first);
+  });
+  for (const auto& pair : touching) {
+    auto [it, fresh] = contacts_.try_emplace(pair, now, false);
+    auto& [since, counted] = it->second;
+    if (fresh || counted || now - since <= desc_.trial.stuck_contact_time) continue;
+    counted = true;
+    ++stuck_.stuck_events;
+    ++stuck_.robots[static_cast<std::size_t>(pair.first)].stuck_events;
+    ++stuck_.robots[static_cast<std::size_t>(pair.second)].stuck_events;
+  }
+}
+
+std::optional<GoalCount> World::goalCount() const {
+  const ImageRgba8& mask = desc_.arena.eval_image;
+  if (desc_.arena.eval.empty() || mask.width <= 0) return std::nullopt;
+  std::vector<Polygon> footprints;
+  footprints.reserve(static_cast<std::size_t>(puckCount()));
+  for (int i = 0; i < puckCount(); ++i) footprints.push_back(placed(puck_footprint_, puckPose(i)));
+  return countOnGoal(footprints, mask, desc_.arena.width, desc_.arena.height);
+}
+
+int StuckStats::recoveryEpisodes() const {
+  int n = 0;
+  for (const RobotStuck& r : robots) n += r.recovery_episodes;
+  return n;
+}
+
+double StuckStats::recoveryTime() const {
+  double t = 0.0;
+  for (const RobotStuck& r : robots) t += r.recovery_time;
+  return t;
 }
 
 void World::step() {

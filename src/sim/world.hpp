@@ -5,7 +5,9 @@
 //   every physics step (physics.rate):        belts -> Bullet step -> motors take their load
 // Built fresh from the description for every trial (Bullet is only deterministic that way).
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "physics/motor.hpp"
 #include "physics/physics_world.hpp"
 #include "sensors/phototransistor.hpp"
+#include "sim/goal_metric.hpp"
 
 namespace zt::sim {
 
@@ -38,6 +41,22 @@ struct RobotSnapshot {
   std::int64_t encoder_left = 0;  // counts, unwrapped
   std::int64_t encoder_right = 0;
   ctl::MotorCommand command;  // last setSpeeds
+};
+
+// Getting stuck (the paper's hardware notes: "robots stuck together" is the main failure), counted
+// at every control tick.
+struct RobotStuck {
+  int recovery_episodes = 0;   // runs of consecutive OC2 recovery ticks (Algorithm 1 lines 3-4)
+  double recovery_time = 0.0;  // s, control ticks spent in recovery x the control interval
+  int stuck_events = 0;        // robot-robot stuck events this robot was part of
+};
+
+struct StuckStats {
+  int stuck_events = 0;  // robot pairs in contact continuously for > trial.stuck_contact_time,
+                         // one per uninterrupted contact
+  std::vector<RobotStuck> robots;
+  int recoveryEpisodes() const;
+  double recoveryTime() const;  // s, summed over robots
 };
 
 class World {
@@ -64,12 +83,16 @@ class World {
   const desc::WorldDescription& description() const { return desc_; }
   // The phototransistor reading robot i's controller got at the last control tick.
   const sensors::FieldReading& fieldReading(int i) const;
+  const StuckStats& stuck() const { return stuck_; }
+  // Pucks on the arena.eval goal mask now; nullopt without arena.eval.
+  std::optional<GoalCount> goalCount() const;
 
  private:
   struct Robot;
   ctl::Readings sense(int i, double control_dt);
   void controlTick();
   void recordHealth(const phys::StepHealth& h);
+  void recordStuck(double control_dt);
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
@@ -77,6 +100,10 @@ class World {
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
   Health health_;
+  StuckStats stuck_;
+  // Robot pairs touching at the last control tick -> (time contact began, s; already counted).
+  std::map<std::pair<int, int>, std::pair<double, bool>> contacts_;
+  Polygon puck_footprint_;  // body frame, m
 };
 
 }  // namespace zt::sim

@@ -34,7 +34,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
   std::set<std::string> keys;
   for (const KeyInfo& k : worldKeys()) keys.insert(k.key);
   for (const char* k :
-       {"arena.tv", "arena.field", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
+       {"arena.tv", "arena.field", "arena.eval", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
         "robots.controller",
         "robots.controller.type", "robots.controller.left", "robots.controller.right", "robots.controller.steps",
         "robots.controller.cruise", "robots.controller.turn", "robots.controller.obstacle_level",
@@ -53,7 +53,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
         "robots.phototransistors.capacitance", "robots.phototransistors.voltage_swing",
         "robots.phototransistors.timeout", "robots.phototransistors.noise", "robots.phototransistors.queue_length",
         "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
-        "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "physics.rate",
+        "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "trial.metric_rate", "trial.stuck_contact_time", "physics.rate",
         "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
         "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
         "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping"}) {

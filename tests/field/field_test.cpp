@@ -21,6 +21,7 @@ ShapeDescription tenByFive(std::vector<ShapePrimitive> primitives) {
   s.arena_height = 0.5;
   s.width_px = 10;
   s.height_px = 5;
+  s.exponent = 1.0;  // f = 1 - d/d_max: easy numbers by hand
   s.primitives = std::move(primitives);
   return s;
 }
@@ -53,6 +54,29 @@ TEST(Field, SegmentFieldIsZeroInTheGoalAndOneMinusDOverDmaxOutside) {
   // The farthest pixel keeps grey 1: 0 marks the goal only.
   EXPECT_EQ(grey(f.field, 0, 0), 1);
   EXPECT_EQ(grey(f.field, 9, 4), 1);
+}
+
+TEST(Field, TheExponentBendsTheFallOff) {
+  EXPECT_DOUBLE_EQ(fieldValue(0.0, 1.0, 3.0), 0.0);
+  EXPECT_DOUBLE_EQ(fieldValue(0.5, 1.0, 3.0), 0.875);  // 1 - 0.5^3
+  EXPECT_DOUBLE_EQ(fieldValue(0.5, 1.0, 1.0), 0.5);
+  EXPECT_EQ(fieldGrey(0.5, 1.0, 3.0), 223);  // 255 x 0.875 = 223.1
+  ShapeDescription s = tenByFive({segment(0.3, 0.25, 0.7, 0.25, 0.08)});
+  s.exponent = 3.0;
+  // (0.05, 0.25): d / d_max = 0.21 / 0.28016: 255 (1 - 0.7496^3) = 147.6 -> 148.
+  EXPECT_EQ(grey(generateField(s).field, 0, 2), 148);
+}
+
+TEST(Field, AResponseStoresTheGreyWhoseReadingIsTheFieldValue) {
+  GreyResponse square{};  // a sensor reading (grey / 255)^2
+  for (int g = 0; g < 256; ++g) square[static_cast<std::size_t>(g)] = (g / 255.0) * (g / 255.0);
+  EXPECT_EQ(greyForReading(0.25, square), 127);  // 127 reads 0.24804, 128 reads 0.25196
+  EXPECT_EQ(greyForReading(1.0, square), 255);
+  EXPECT_EQ(greyForReading(0.0, square), 1);  // never 0 outside the goal
+  const FieldImages f = generateField(tenByFive({segment(0.3, 0.25, 0.7, 0.25, 0.08)}), &square);
+  // (0.05, 0.25): f = 1 - 0.21 / 0.28016 = 0.2504 -> grey 127.6 -> 128.
+  EXPECT_EQ(grey(f.field, 0, 2), 128);
+  EXPECT_EQ(grey(f.field, 4, 2), 0);
 }
 
 TEST(Field, OnlyGoalPixelsAreBlackAndTheEvalMaskMatchesThem) {

@@ -136,6 +136,50 @@ TEST(Cli, RunWritesSummaryAndTraceAndNoPartFiles) {
   EXPECT_EQ(j["robots"][0]["pose"].size(), 3u);
   EXPECT_EQ(j["robots"][0]["encoders"].size(), 2u);
   EXPECT_EQ(j["pucks"].size(), 40u);
+  ASSERT_TRUE(fs::exists(out / "metrics.csv"));  // line.yaml has arena.eval
+  for (const char* key :
+       {"pucks_in_goal", "pucks_wholly_in_goal", "proportion_in_goal", "stuck_events",
+        "recovery_episodes", "recovery_time", "stuck_per_robot"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["stuck_per_robot"].size(), 4u);
+}
+
+TEST(Cli, FieldWritesTheFieldAndTheEvalMask) {
+  const fs::path out = scratch("field_out");
+  fs::remove_all(out);
+  const Result r = zumotwin("field worlds/fields/line/shape.yaml --width 96 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "field.png"));
+  EXPECT_TRUE(fs::exists(out / "eval.png"));
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part");
+}
+
+TEST(Cli, BadShapesAreBadInput) {
+  const auto one =
+      writeFile("one_point.yaml", "shapes: [{type: polyline, points: [[0.1, 0.1]], width: 0.1}]\n");
+  expectInputError("field " + one.string() + " --out " + scratch("f1").string(), one.string(),
+                   "shapes[0].points");
+  const auto type = writeFile("spiral.yaml", "shapes: [{type: spiral, center: [0.5, 0.5]}]\n");
+  expectInputError("field " + type.string() + " --out " + scratch("f2").string(), type.string(),
+                   "shapes[0].type");
+  const auto neg = writeFile("negative_width.yaml",
+                             "shapes: [{type: segment, from: [0, 0], to: [1, 0], width: -0.1}]\n");
+  expectInputError("field " + neg.string() + " --out " + scratch("f3").string(), neg.string(),
+                   "shapes[0].width");
+}
+
+TEST(Cli, FieldAndEvalOfDifferentSizesAreBadInput) {
+  const fs::path small = scratch("small_field");
+  ASSERT_EQ(zumotwin("field worlds/fields/line/shape.yaml --width 48 --out " + small.string()).code,
+            0);
+  const auto w = writeFile("mismatch.yaml", "arena:\n  field: " + (small / "field.png").string() +
+                                                "\n  eval: worlds/fields/line/eval.png\n");
+  const Result r = zumotwin("run " + w.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("zumotwin: " + w.string() + ": arena.eval: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("field.png"), std::string::npos) << r.err;  // names both images
+  EXPECT_NE(r.err.find("eval.png"), std::string::npos) << r.err;
 }
 
 TEST(Cli, ListPrintsEveryKeyTheIssueNames) {

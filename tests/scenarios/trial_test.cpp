@@ -40,6 +40,36 @@ TEST(Trial, SameSeedGivesABitIdenticalTraceTwiceAndAfterAnotherTrial) {
   EXPECT_NE(a, slurp(outDir("other") / "trace.csv"));
 }
 
+TEST(Trial, MetricsCsvIsIdenticalForTheSameSeedAndSampledAtTheMetricRate) {
+  const auto world = desc::loadWorld(
+      "worlds/line.yaml",
+      {{"trial.duration", "4"}, {"trial.record_rate", "0"}, {"trial.metric_rate", "2"}});
+  runTrial(world, outDir("metrics_a"));
+  runTrial(world, outDir("metrics_b"));
+  const std::string a = slurp(outDir("metrics_a") / "metrics.csv");
+  EXPECT_EQ(a, slurp(outDir("metrics_b") / "metrics.csv"));
+  std::istringstream lines(a);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "time,pucks_in_goal,pucks_wholly_in_goal,proportion_in_goal");
+  int rows = 0;
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, 9);  // t = 0, 0.5, ..., 4 s
+  const auto j = nlohmann::json::parse(std::ifstream(outDir("metrics_a") / "summary.json"));
+  EXPECT_GE(j["pucks_in_goal"].get<int>(), j["pucks_wholly_in_goal"].get<int>());
+  EXPECT_DOUBLE_EQ(j["proportion_in_goal"].get<double>(), j["pucks_in_goal"].get<int>() / 40.0);
+}
+
+TEST(Trial, WithoutAnEvalMaskThereIsNoMetricsCsv) {
+  auto world = desc::loadWorld(
+      "worlds/line.yaml",
+      {{"trial.duration", "1"}, {"trial.record_rate", "0"}, {"arena.eval", "\"\""}});
+  runTrial(world, outDir("no_eval"));
+  EXPECT_FALSE(fs::exists(outDir("no_eval") / "metrics.csv"));
+  const auto j = nlohmann::json::parse(std::ifstream(outDir("no_eval") / "summary.json"));
+  EXPECT_TRUE(j["pucks_in_goal"].is_null());
+}
+
 TEST(Trial, CrowdedTrialStaysHealthy) {
   // A scaled-down stress world: 12 robots, 80 pucks, 20 s of wandering and pushing.
   const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"robots.count", "12"},

@@ -1,2 +1,3 @@
-zt_add_test(sim_test SOURCES tracked_robot_test.cpp placement_test.cpp field_readings_test.cpp LIBS zt_sim PNG::PNG)
+zt_add_test(sim_test SOURCES tracked_robot_test.cpp placement_test.cpp field_readings_test.cpp goal_metric_test.cpp
+            stuck_test.cpp LIBS zt_sim PNG::PNG)
 target_include_directories(sim_test PRIVATE ${ZUMOTWIN_SOURCE_ROOT}/tests)

@@ -17,7 +17,8 @@ desc::WorldDescription onHalfField(const std::string& pose) {
                           {"robots.poses", "[" + pose + "]"},
                           {"robots.controller", "{type: constant, left: 0, right: 0}"},
                           {"pucks.count", "0"},
-                          {"arena.field", png.string()}});
+                          {"arena.field", png.string()},
+                          {"arena.eval", "\"\""}});  // line.yaml's goal mask is 960 x 540
 }
 
 TEST(FieldReadings, TheControlTickReadsCentreAndQueuedSidesFromTheScreen) {

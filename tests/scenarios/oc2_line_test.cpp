@@ -1,0 +1,92 @@
+// Orbital Construction 2.0 on the shipped line field (worlds/fields/line): whole worlds, headless.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "description/world_loader.hpp"
+#include "sim/world.hpp"
+
+namespace zt::sim {
+namespace {
+
+// The line's centre (worlds/fields/line/shape.yaml).
+constexpr double kLineX = 0.8245;  // m
+constexpr double kLineY = 0.464;   // m
+
+// Distance (m) from (x, y) to the goal region of worlds/fields/line/shape.yaml.
+double distanceToLine(double x, double y) {
+  const double t = std::clamp((x - 0.5497) / (1.0993 - 0.5497), 0.0, 1.0);
+  return std::max(0.0, std::hypot(x - (0.5497 + t * (1.0993 - 0.5497)), y - kLineY) - 0.05035);
+}
+
+struct Circulation {
+  double clockwise_speed = 0.0;  // m/s, mean velocity component clockwise about the line's centre
+  double near_fraction = 0.0;    // of samples within 0.15 m of the goal region
+};
+
+// Sampled every 0.2 s for `seconds`.
+Circulation circulation(World& w, double seconds) {
+  const int steps_per_sample = static_cast<int>(std::lround(0.2 * w.description().physics.rate));
+  const auto samples = std::llround(seconds / 0.2);
+  Pose2 last = w.robot(0).pose;
+  double sum = 0.0;
+  int near = 0;
+  for (long long k = 0; k < samples; ++k) {
+    for (int i = 0; i < steps_per_sample; ++i) w.step();
+    const Pose2 p = w.robot(0).pose;
+    const double cx = last.x - kLineX;
+    const double cy = last.y - kLineY;
+    const double r = std::hypot(cx, cy);
+    const double vx = (p.x - last.x) / 0.2;
+    const double vy = (p.y - last.y) / 0.2;
+    if (r > 0.0) sum += (vx * cy - vy * cx) / r;  // > 0: clockwise seen from above
+    near += distanceToLine(p.x, p.y) < 0.15 ? 1 : 0;
+    last = p;
+  }
+  return {sum / static_cast<double>(samples),
+          static_cast<double>(near) / static_cast<double>(samples)};
+}
+
+// With no puck or robot in view (no Pixy), one OC2 robot climbs the field to the line and then
+// circulates around it clockwise seen from above (paper §III, Fig. vectors), from any start.
+// Measured (worlds/fields/README.md): 0.018-0.049 m/s clockwise, 97-99 % of the time within
+// 0.15 m of the goal, over six starts of 120 s.
+TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
+  for (const char* pose : {"[[0.8245, 0.2, 0.0]]", "[[0.2, 0.2, -1.0]]", "[[1.5, 0.8, 0.5]]"}) {
+    const auto d = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
+                                                        {"robots.poses", pose},
+                                                        {"pucks.count", "0"},
+                                                        {"trial.duration", "120"},
+                                                        {"trial.record_rate", "0"}});
+    World w(d);
+    const Circulation c = circulation(w, 120.0);
+    EXPECT_GT(c.clockwise_speed, 0.01) << pose;
+    EXPECT_GT(c.near_fraction, 0.9) << pose;
+    EXPECT_FALSE(w.failed());
+  }
+}
+
+// The scenario: 1 robot and 8 pucks 10-20 cm from the line put >= 6 on the goal within
+// 180 s simulated. It needs puck_left from the Pixy camera, which is not on this branch: without
+// it the robot never turns to gather and the test cannot pass. Enable when the camera lands.
+TEST(Oc2OnTheLine, DISABLED_OneRobotPutsSixOfEightNearbyPucksOnTheLine) {
+  const auto d = desc::loadWorld("worlds/line.yaml",
+                                 {{"robots.count", "1"},
+                                  {"robots.poses", "[[0.8245, 0.15, 0.0]]"},
+                                  {"pucks.count", "8"},
+                                  {"pucks.poses",
+                                   "[[0.60, 0.30], [0.75, 0.32], [0.90, 0.31], [1.05, 0.30], "
+                                   "[0.60, 0.63], [0.75, 0.61], [0.90, 0.62], [1.05, 0.63]]"},
+                                  {"trial.duration", "180"},
+                                  {"trial.record_rate", "0"}});
+  World w(d);
+  while (w.stepCount() < w.totalSteps()) w.step();
+  const auto c = w.goalCount();
+  ASSERT_TRUE(c.has_value());
+  EXPECT_GE(c->touching, 6);
+}
+
+}  // namespace
+}  // namespace zt::sim
