@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "description/shape_loader.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -14,7 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext, bool recursive) {
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext,
+                                         bool recursive) {
   std::vector<fs::path> out;
   if (!fs::is_directory(dir)) return out;
   if (recursive) {
@@ -42,7 +44,8 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
     } else if (name.starts_with("lg_")) {
       role = BodyRole::Arena;
     } else {
-      ADD_FAILURE() << urdf << ": no role for this file name (zumo* robot, lego* puck, lg_* arena); "
+      ADD_FAILURE() << urdf
+                    << ": no role for this file name (zumo* robot, lego* puck, lg_* arena); "
                     << "add a rule to tests/description/shipped_files_test.cpp";
       continue;
     }
@@ -54,6 +57,10 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
   }
   for (const fs::path& world : filesWithExtension(root / "worlds", ".yaml", true)) {
     try {
+      if (world.filename() == "shape.yaml") {
+        loadShape(world);  // worlds/fields/<name>/shape.yaml: a field's shape, not a world
+        continue;
+      }
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();

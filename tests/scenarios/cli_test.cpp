@@ -155,6 +155,24 @@ TEST(Cli, FieldWritesTheFieldAndTheEvalMask) {
   for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part");
 }
 
+// worlds/fields/*/{field,eval}.png are exactly what the command makes from the shape beside them
+// (scripts/make-fields.sh), so a shipped image never drifts from its shape or the generator.
+TEST(Cli, ShippedFieldsAreWhatTheFieldCommandMakes) {
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  for (const char* name : {"line", "L", "ring", "square"}) {
+    const fs::path shipped = fs::path("worlds/fields") / name;
+    const fs::path out = scratch(std::string("regen_") + name);
+    ASSERT_EQ(
+        zumotwin("field " + (shipped / "shape.yaml").string() + " --out " + out.string()).code, 0);
+    EXPECT_EQ(bytes(out / "field.png"), bytes(shipped / "field.png")) << name;
+    EXPECT_EQ(bytes(out / "eval.png"), bytes(shipped / "eval.png")) << name;
+    EXPECT_LT(fs::file_size(shipped / "field.png"), 1u << 20);
+  }
+}
+
 TEST(Cli, BadShapesAreBadInput) {
   const auto one =
       writeFile("one_point.yaml", "shapes: [{type: polyline, points: [[0.1, 0.1]], width: 0.1}]\n");
