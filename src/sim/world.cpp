@@ -142,13 +142,13 @@ void World::controlTick() {
 // manifolds of the last step. A contact run broken for one control tick starts again.
 void World::recordStuck(double control_dt) {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    const Robot& r = *robots_[i];
+    Robot& r = *robots_[i];
     if (r.oc2 == nullptr) continue;
     RobotStuck& s = stuck_.robots[i];
     const bool recovering = r.oc2->lastBranch() == ctl::Oc2Branch::kRecovery;
     if (recovering && !r.recovering_before) ++s.recovery_episodes;
     if (recovering) s.recovery_time += control_dt;
-    robots_[i]->recovering_before = recovering;
+    r.recovering_before = recovering;
   }
   const double now = time();
   const std::vector<std::pair<int, int>> touching = physics_->touchingRobotPairs();
