@@ -17,6 +17,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev            # tests
   libbenchmark-dev                     # micro-benchmarks
   clang-format
+  python3-matplotlib                   # experiment plots (scripts/plot_experiment.py, /usr/bin/python3)
 )
 
 missing=()

@@ -1,4 +1,4 @@
-add_executable(zumotwin main.cpp run_command.cpp list_command.cpp bench_command.cpp)
+add_executable(zumotwin main.cpp run_command.cpp list_command.cpp bench_command.cpp experiment_command.cpp report_command.cpp)
 target_link_libraries(zumotwin PRIVATE zt_experiment zt_description CLI11::CLI11)
 set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -16,5 +16,8 @@ struct Command {
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addExperimentCommand(CLI::App& app);
+Command addAggregateCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
 
 }  // namespace zt::cli

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
       zt::cli::addRunCommand(app),
       zt::cli::addListCommand(app),
       zt::cli::addBenchCommand(app),
+      zt::cli::addExperimentCommand(app),
+      zt::cli::addAggregateCommand(app),
+      zt::cli::addReportCommand(app),
   };
 
   try {

@@ -2,6 +2,7 @@
 # plain Def structs. The four parsers are private: no public header includes them.
 add_library(zt_description
   body_description.cpp
+  experiment_loader.cpp
   key_registry.cpp
   mesh.cpp
   png_file.cpp

@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Plots of an experiment folder (zumotwin experiment / aggregate): reads DIR/aggregate.csv and
+DIR/experiment.json, writes DIR/plots/<metric>.png (mean over time per condition with its 95 %
+confidence band) and, when the experiment names a heatmap, DIR/plots/heatmap_<metric>.png (the
+metric's final mean over two grid keys). Needs Debian's python3-matplotlib; exits 3 without it.
+
+Usage: /usr/bin/python3 scripts/plot_experiment.py DIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+MAX_LINES = 12  # more conditions than this make a line plot unreadable: heatmap or none
+
+
+def load(dir_):
+    with open(os.path.join(dir_, "experiment.json")) as f:
+        exp = json.load(f)
+    with open(os.path.join(dir_, "aggregate.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return exp, rows
+
+
+def metrics_of(rows):
+    if not rows:
+        return []
+    return [c[: -len("_mean")] for c in rows[0].keys() if c.endswith("_mean")]
+
+
+def num(text):
+    return float(text) if text not in ("", None) else math.nan
+
+
+def label(exp, cond_values):
+    keys = exp.get("keys", [])
+    return ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, cond_values)) or "all runs"
+
+
+def line_plot(plt, exp, rows, metric, path):
+    by_cond = {}
+    for r in rows:
+        by_cond.setdefault(int(r["condition"]), []).append(r)
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for cond, rs in sorted(by_cond.items()):
+        t = [num(r["time"]) for r in rs]
+        mean = [num(r[metric + "_mean"]) for r in rs]
+        lo = [num(r[metric + "_ci_low"]) for r in rs]
+        hi = [num(r[metric + "_ci_high"]) for r in rs]
+        n = max(int(r["n"]) for r in rs)
+        (line,) = ax.plot(t, mean, label=f"{label(exp, exp['conditions'][cond])} (n={n})")
+        ax.fill_between(t, lo, hi, color=line.get_color(), alpha=0.25, linewidth=0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(metric)
+    ax.set_title(f"{exp.get('name', '')}: {metric}, mean and 95 % confidence band")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def heatmap(plt, exp, rows, spec, path):
+    keys = exp["keys"]
+    xi, yi = keys.index(spec["x"]), keys.index(spec["y"])
+    metric = spec["metric"]
+    final = {}  # condition -> (time, mean) at its last time
+    for r in rows:
+        c, t = int(r["condition"]), num(r["time"])
+        if c not in final or t > final[c][0]:
+            final[c] = (t, num(r[metric + "_mean"]))
+    xs = sorted({v[xi] for v in exp["conditions"]}, key=lambda s: float(s))
+    ys = sorted({v[yi] for v in exp["conditions"]}, key=lambda s: float(s))
+    grid = [[math.nan] * len(xs) for _ in ys]
+    for c, (_, m) in final.items():
+        v = exp["conditions"][c]
+        grid[ys.index(v[yi])][xs.index(v[xi])] = m
+    fig, ax = plt.subplots(figsize=(8, 7))
+    im = ax.imshow(grid, origin="lower", aspect="auto", interpolation="nearest",
+                   extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
+    step = max(1, len(xs) // 16)
+    ax.set_xticks(range(0, len(xs), step), [xs[i] for i in range(0, len(xs), step)])
+    step = max(1, len(ys) // 16)
+    ax.set_yticks(range(0, len(ys), step), [ys[i] for i in range(0, len(ys), step)])
+    ax.set_xlabel(spec["x"])
+    ax.set_ylabel(spec["y"])
+    ax.set_title(f"{exp.get('name', '')}: final {metric} (mean over trials)")
+    fig.colorbar(im, ax=ax, label=metric)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    dir_ = sys.argv[1]
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("plot_experiment.py: python3-matplotlib is not installed (apt-get install "
+              "python3-matplotlib): no plots", file=sys.stderr)
+        return 3
+    exp, rows = load(dir_)
+    if not rows:
+        print(f"plot_experiment.py: {dir_}/aggregate.csv has no rows (no metrics.csv in any run): "
+              "no plots", file=sys.stderr)
+        return 0
+    out = os.path.join(dir_, "plots")
+    os.makedirs(out, exist_ok=True)
+    wanted = exp.get("plots") or metrics_of(rows)
+    if len(exp["conditions"]) <= MAX_LINES:
+        for m in wanted:
+            if m in metrics_of(rows):
+                line_plot(plt, exp, rows, m, os.path.join(out, f"{m}.png"))
+    spec = exp.get("heatmap")
+    if spec and spec["metric"] in metrics_of(rows):
+        heatmap(plt, exp, rows, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,198 @@
+// worlds/experiments/*.yaml -> ExperimentDescription. The grid is validated against the world key
+// table and by loading the base world once per value, so a typo fails before any run starts.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/paths.hpp"
+#include "description/detail/key_table.hpp"
+#include "description/experiment_description.hpp"
+
+namespace zt::desc {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardware", "masks"};
+const std::set<std::string> kFields{"name",     "world", "set",     "grid",   "trials",     "seed",
+                                    "duration", "plots", "heatmap", "report", "description"};
+
+YAML::Node readExperimentFile(const fs::path& file) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string(), "file", "a readable YAML experiment file (cannot open it)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), "file",
+                     "a readable YAML experiment file (" + detail::oneLine(e.what()) + ")");
+  }
+}
+
+// A value as YAML text that parses back to the same node: scalars as written, lists and maps in
+// flow style.
+std::string yamlText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string scalarText(const YAML::Node& n, const std::string& file, const std::string& field,
+                       const std::string& expected) {
+  if (!n.IsScalar() || n.Scalar().empty()) throw InputError(file, field, expected);
+  return n.Scalar();
+}
+
+long long integer(const YAML::Node& n, const std::string& file, const std::string& field,
+                  long long lo) {
+  const std::string expected = "an integer >= " + std::to_string(lo);
+  try {
+    if (!n.IsScalar()) throw InputError(file, field, expected);
+    const long long v = n.as<long long>();
+    if (v < lo) throw InputError(file, field, expected + ", got " + n.Scalar());
+    return v;
+  } catch (const YAML::Exception&) {
+    throw InputError(file, field, expected + ", got " + n.Scalar());
+  }
+}
+
+// A key as --set takes it: a world key, or a section holding keys (robots.controller).
+void checkWorldKey(const std::string& key, const std::string& file, const std::string& field) {
+  if (detail::findKeySpec(key) == nullptr && !detail::isSection(key)) {
+    throw InputError(file, field, "a world key (see `zumotwin list`), got " + key);
+  }
+}
+
+std::vector<Override> readFixed(const YAML::Node& n, const std::string& file) {
+  std::vector<Override> out;
+  if (!n) return out;
+  if (!n.IsMap()) throw InputError(file, "set", "a map of world keys to values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    checkWorldKey(key, file, "set." + key);
+    out.push_back({key, yamlText(kv.second)});
+  }
+  return out;
+}
+
+std::vector<GridAxis> readGrid(const YAML::Node& n, const std::string& file) {
+  std::vector<GridAxis> out;
+  if (!n) return out;
+  if (!n.IsMap()) throw InputError(file, "grid", "a map of world keys to lists of values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string field = "grid." + key;
+    checkWorldKey(key, file, field);
+    const YAML::Node values = kv.second;
+    if (!values.IsSequence() || values.size() == 0) {
+      throw InputError(file, field, "a non-empty list of values");
+    }
+    GridAxis axis{key, {}};
+    for (const YAML::Node& v : values) axis.values.push_back(yamlText(v));
+    out.push_back(std::move(axis));
+  }
+  return out;
+}
+
+std::vector<std::string> readPlots(const YAML::Node& n, const std::string& file) {
+  std::vector<std::string> out;
+  if (!n) return out;
+  if (!n.IsSequence()) throw InputError(file, "plots", "a list of metrics.csv column names");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(scalarText(n[i], file, "plots[" + std::to_string(i) + "]", "a column name"));
+  }
+  return out;
+}
+
+HeatmapDef readHeatmap(const YAML::Node& n, const ExperimentDescription& e) {
+  if (!n.IsMap()) throw InputError(e.file, "heatmap", "a map with x, y (grid keys) and metric");
+  HeatmapDef h;
+  h.x = scalarText(n["x"], e.file, "heatmap.x", "a grid key");
+  h.y = scalarText(n["y"], e.file, "heatmap.y", "a grid key");
+  h.metric = scalarText(n["metric"], e.file, "heatmap.metric", "a metrics.csv column name");
+  for (const auto& [field, key] : {std::pair{"heatmap.x", h.x}, std::pair{"heatmap.y", h.y}}) {
+    const bool in_grid =
+        std::any_of(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.key == key; });
+    if (!in_grid) throw InputError(e.file, field, "one of the grid keys, got " + key);
+  }
+  return h;
+}
+
+std::vector<Override> baseOverrides(const ExperimentDescription& e) {
+  std::vector<Override> out = e.fixed;
+  if (e.duration) out.push_back({"trial.duration", detail::formatNumber(*e.duration)});
+  return out;
+}
+
+// Loads the base world with every grid value in turn, so a bad value is reported as this file's.
+void validateByLoading(const ExperimentDescription& e) {
+  try {
+    loadWorld(e.world, baseOverrides(e));
+  } catch (const InputError& err) {
+    throw InputError(e.file, err.file() == "--set" ? "set." + err.field() : "world",
+                     err.expected() + " (" + err.file() + ": " + err.field() + ")");
+  }
+  for (const GridAxis& axis : e.grid) {
+    for (std::size_t i = 0; i < axis.values.size(); ++i) {
+      std::vector<Override> o = baseOverrides(e);
+      o.push_back({axis.key, axis.values[i]});
+      try {
+        loadWorld(e.world, o);
+      } catch (const InputError& err) {
+        throw InputError(e.file, "grid." + axis.key + "[" + std::to_string(i) + "]",
+                         err.expected() + " (" + err.field() + ")");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ExperimentDescription loadExperiment(const fs::path& file) {
+  ExperimentDescription e;
+  e.file = file.string();
+  const YAML::Node root = readExperimentFile(file);
+  if (!root.IsMap())
+    throw InputError(e.file, "file", "a YAML map (world, grid, trials, seed, ...)");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kFields.count(key)) {
+      throw InputError(e.file, key,
+                       "one of name, world, set, grid, trials, seed, duration, plots, heatmap, "
+                       "report, description");
+    }
+  }
+  e.name = root["name"] ? scalarText(root["name"], e.file, "name", "a name") : file.stem().string();
+  const std::string world =
+      scalarText(root["world"], e.file, "world", "the path of the base world file");
+  e.world = resolvePath(world, file);
+  if (!fs::exists(e.world))
+    throw InputError(e.file, "world", "an existing world file, got " + world);
+  e.fixed = readFixed(root["set"], e.file);
+  e.grid = readGrid(root["grid"], e.file);
+  if (root["trials"]) e.trials = static_cast<int>(integer(root["trials"], e.file, "trials", 1));
+  if (root["seed"]) e.seed = static_cast<std::uint64_t>(integer(root["seed"], e.file, "seed", 0));
+  if (root["duration"]) {
+    try {
+      e.duration = root["duration"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(e.file, "duration", "a number of seconds > 0");
+    }
+    if (!(*e.duration > 0)) throw InputError(e.file, "duration", "a number of seconds > 0");
+  }
+  e.plots = readPlots(root["plots"], e.file);
+  if (root["heatmap"]) e.heatmap = readHeatmap(root["heatmap"], e);
+  if (root["report"]) {
+    e.report = scalarText(root["report"], e.file, "report", "a study name");
+    if (!kReports.count(e.report)) {
+      throw InputError(e.file, "report",
+                       "one of robots, lshape, perturbation, hardware, masks, got " + e.report);
+    }
+  }
+  validateByLoading(e);
+  return e;
+}
+
+}  // namespace zt::desc

@@ -1,0 +1,378 @@
+// report.md: the paper's Table I and qualitative claims against the twin's measurements. Every
+// verdict is computed from runs.csv / aggregate.csv with the rule printed beside it; nothing is
+// tuned to agree.
+#include "experiment/report.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "experiment/files.hpp"
+#include "experiment/stats.hpp"
+
+namespace zt::exp {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+};
+
+Csv readCsv(const fs::path& file) {
+  Csv c;
+  std::istringstream in(readTextFile(file));
+  std::string line;
+  if (std::getline(in, line)) c.header = splitCsvLine(line);
+  while (std::getline(in, line)) c.rows.push_back(splitCsvLine(line));
+  return c;
+}
+
+std::optional<double> number(const std::string& s) {
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+std::string fmt(double v, int decimals = 2) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+struct Study {
+  fs::path dir;
+  json exp;
+  Csv runs;
+  Csv aggregate;
+};
+
+// Final values of a summary.json metric per value of one grid key, ok runs only, in trial order.
+std::map<double, std::vector<double>> finalsByKey(const Study& s, const std::string& key,
+                                                  const std::string& metric) {
+  std::map<double, std::vector<double>> out;
+  const int k = s.runs.col(key), m = s.runs.col(metric), st = s.runs.col("status");
+  if (k < 0 || m < 0 || st < 0) return out;
+  for (const auto& r : s.runs.rows) {
+    if (r.size() != s.runs.header.size() || r[static_cast<std::size_t>(st)] != "ok") continue;
+    const auto kv = number(r[static_cast<std::size_t>(k)]);
+    const auto mv = number(r[static_cast<std::size_t>(m)]);
+    if (kv && mv) out[*kv].push_back(*mv);
+  }
+  return out;
+}
+
+struct Point {
+  double t, mean;
+};
+
+// The mean curve of an aggregate.csv metric per value of one grid key.
+std::map<double, std::vector<Point>> curvesByKey(const Study& s, const std::string& key,
+                                                 const std::string& metric) {
+  std::map<double, std::vector<Point>> out;
+  const int k = s.aggregate.col(key), t = s.aggregate.col("time"),
+            m = s.aggregate.col(metric + "_mean");
+  if (k < 0 || t < 0 || m < 0) return out;
+  for (const auto& r : s.aggregate.rows) {
+    if (r.size() != s.aggregate.header.size()) continue;
+    const auto kv = number(r[static_cast<std::size_t>(k)]);
+    const auto tv = number(r[static_cast<std::size_t>(t)]);
+    const auto mv = number(r[static_cast<std::size_t>(m)]);
+    if (kv && tv && mv) out[*kv].push_back({*tv, *mv});
+  }
+  return out;
+}
+
+std::optional<double> firstTimeReaching(const std::vector<Point>& c, double level) {
+  for (const Point& p : c)
+    if (p.mean >= level) return p.t;
+  return std::nullopt;
+}
+
+std::string interval(const SampleSummary& s, int decimals) {
+  if (!s.ci95) return "n = 1, no interval";
+  std::string text = "[";  // appended piece by piece: GCC 12 warns (-Wrestrict) on the chained +
+  text += fmt(s.ci95->first, decimals);
+  text += ", ";
+  text += fmt(s.ci95->second, decimals);
+  text += "]";
+  return text;
+}
+
+const char* verdict(bool holds) {
+  return holds ? "**holds**" : "**does not hold**";
+}
+
+// Paper Table I: pucks within or touching the goal after 4 min, three hardware trials per count.
+const std::map<int, std::vector<int>> kPaperTable{
+    {1, {39, 36, 31}}, {2, {40, 36, 40}}, {3, {36, 40, 13}}, {4, {6, 40, 39}}};
+
+void hardwareSection(std::ostream& out, const Study* s) {
+  out << "## Table I: hardware trials (paper) beside the twin\n\n";
+  if (s == nullptr) {
+    out << "Not measured: no folder of worlds/experiments/hardware.yaml given.\n\n";
+    return;
+  }
+  const auto pucks = finalsByKey(*s, "robots.count", "pucks_in_goal");
+  if (pucks.empty()) {
+    out << "Not measured: the runs in `" << s->dir.string()
+        << "` have no `pucks_in_goal` in summary.json (the goal metric is missing from this "
+           "build).\n\n";
+    return;
+  }
+  const auto stuck = finalsByKey(*s, "robots.count", "stuck_events");
+  out << "Pucks within or touching the goal at the end of a 240 s trial (paper: 3 hardware trials "
+         "per count; "
+         "twin: every trial of the study, its first 3 listed as the paper lists its 3).\n\n";
+  out << "| Robots | paper (3 trials) | paper mean | twin first 3 | twin mean | twin 95 % interval "
+         "| twin min-max | "
+         "twin n | stuck events / trial (mean) | paper mean in twin interval |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [count, paper] : kPaperTable) {
+    const auto it = pucks.find(count);
+    double paper_mean = 0;
+    for (int v : paper) paper_mean += v / 3.0;
+    out << "| " << count << " | " << paper[0] << ", " << paper[1] << ", " << paper[2] << " | "
+        << fmt(paper_mean, 1) << " | ";
+    if (it == pucks.end()) {
+      out << "not run | | | | | | |\n";
+      continue;
+    }
+    const std::vector<double>& v = it->second;
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, v.size()); ++i)
+      out << (i ? ", " : "") << fmt(v[i], 0);
+    const SampleSummary sum = summarize(v);
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    std::string stuck_text = "not measured";
+    if (const auto st = stuck.find(count); st != stuck.end())
+      stuck_text = fmt(summarize(st->second).mean, 1);
+    const bool inside = sum.ci95 && paper_mean >= sum.ci95->first && paper_mean <= sum.ci95->second;
+    out << " | " << fmt(sum.mean, 1) << " | " << interval(sum, 1) << " | " << fmt(*lo, 0) << "-"
+        << fmt(*hi, 0) << " | " << sum.n << " | " << stuck_text << " | "
+        << (inside ? "yes" : "**no: the twin disagrees**") << " |\n";
+  }
+  out << "\n";
+}
+
+void robotsClaims(std::ostream& out, const Study* s) {
+  out << "### Robot count (line shape, 40 pucks)\n\n";
+  if (s == nullptr) {
+    out << "Not measured: no folder of worlds/experiments/robots.yaml given.\n\n";
+    return;
+  }
+  const auto curves = curvesByKey(*s, "robots.count", "proportion_in_goal");
+  if (!curves.count(1) || !curves.count(2) || !curves.count(4) || !curves.count(8) ||
+      !curves.count(16)) {
+    out << "Not measured: aggregate.csv has no proportion_in_goal curves for 1, 2, 4, 8 and 16 "
+           "robots.\n\n";
+    return;
+  }
+  std::map<double, double> final;
+  for (const auto& [n, c] : curves) final[n] = c.back().mean;
+  double best = 0;
+  for (const auto& [n, f] : final) best = std::max(best, f);
+  const double level = 0.75 * final[1];
+  std::map<double, std::optional<double>> reach;
+  for (const auto& [n, c] : curves) reach[n] = firstTimeReaching(c, level);
+  const auto t = [&](double n) {
+    return reach[n] ? fmt(*reach[n], 0) + " s" : std::string("never");
+  };
+  const auto faster = [&](double n) { return reach[n] && (!reach[1] || *reach[n] < *reach[1]); };
+  out << "| Robots | final mean proportion | time to reach " << fmt(level)
+      << " (0.75 x 1 robot's final) |\n|---|---|---|\n";
+  for (const auto& [n, f] : final)
+    out << "| " << fmt(n, 0) << " | " << fmt(f) << " | " << t(n) << " |\n";
+  out << "\n";
+  const bool high = final[1] >= 0.9 * best;
+  out << "- 1 robot slow but high (final within 90 % of the best count's, and 2 or 4 robots reach "
+         "the level sooner): "
+      << verdict(high && (faster(2) || faster(4))) << " (1 robot " << fmt(final[1]) << " vs best "
+      << fmt(best) << "; reached at " << t(1) << ").\n";
+  out << "- 2-4 robots faster (both reach the level before 1 robot): "
+      << verdict(faster(2) && faster(4)) << " (2: " << t(2) << ", 4: " << t(4) << ", 1: " << t(1)
+      << ").\n";
+  out << "- 8-16 robots worse from interference (both final means below 4 robots'): "
+      << verdict(final[8] < final[4] && final[16] < final[4]) << " (8: " << fmt(final[8])
+      << ", 16: " << fmt(final[16]) << ", 4: " << fmt(final[4]) << ").\n\n";
+}
+
+void lshapeClaims(std::ostream& out, const Study* s) {
+  out << "### L shape and puck-sensing range\n\n";
+  if (s == nullptr) {
+    out << "Not measured: no folder of worlds/experiments/lshape.yaml given.\n\n";
+    return;
+  }
+  const auto finals = finalsByKey(*s, "camera.puck_range", "proportion_in_goal");
+  if (finals.size() < 3) {
+    out << "Not measured: runs.csv has no final proportion_in_goal for the three camera.puck_range "
+           "values.\n\n";
+    return;
+  }
+  out << "| puck range (m) | final proportion, mean | 95 % interval | n |\n|---|---|---|---|\n";
+  for (const auto& [r, v] : finals) {
+    const SampleSummary sum = summarize(v);
+    out << "| " << fmt(r, 3) << " | " << fmt(sum.mean) << " | " << interval(sum, 2) << " | "
+        << sum.n << " |\n";
+  }
+  const double shortest = finals.begin()->first, middle = std::next(finals.begin())->first;
+  const SampleSummary at_short = summarize(finals.begin()->second),
+                      at_mid = summarize(std::next(finals.begin())->second);
+  out << "\n- Gathered incompletely at the shortest range (its mean final proportion below the "
+         "middle range's "
+         "interval): "
+      << verdict(at_mid.ci95 && at_short.mean < at_mid.ci95->first) << " (" << fmt(shortest, 3)
+      << " m: " << fmt(at_short.mean) << ", " << fmt(middle, 3) << " m: " << fmt(at_mid.mean)
+      << ").\n";
+  out << "- Interior malformed at the longest range: not measured (needs a shape metric of the L's "
+         "interior; the "
+         "proportion in the goal does not see it, and overhead renders need the renderer).\n\n";
+}
+
+void perturbationClaims(std::ostream& out, const Study* s) {
+  out << "### Recovery after all pucks are repositioned\n\n";
+  const std::string key = "trial.reposition_pucks_at";
+  if (s == nullptr || !s->exp.contains("set") || !s->exp["set"].contains(key)) {
+    out << "Not measured: no folder of worlds/experiments/perturbation.yaml (with " << key
+        << ") given.\n\n";
+    return;
+  }
+  const double at = std::stod(s->exp["set"][key].get<std::string>());
+  const auto curves = curvesByKey(*s, "robots.count", "proportion_in_goal");
+  if (curves.size() != 1 || curves.begin()->second.empty()) {
+    out << "Not measured: aggregate.csv has no proportion_in_goal curve.\n\n";
+    return;
+  }
+  const std::vector<Point>& c = curves.begin()->second;
+  double before = 0, after = 1, end = c.back().mean;
+  for (const Point& p : c) {
+    if (p.t < at) before = p.mean;
+    if (p.t >= at && p.t < at + 2.0) after = std::min(after, p.mean);
+  }
+  out << "Mean proportion in the goal just before the repositioning at " << fmt(at, 0)
+      << " s: " << fmt(before) << "; lowest in the 2 s after: " << fmt(after) << "; at the end ("
+      << fmt(c.back().t, 0) << " s): " << fmt(end)
+      << ".\n\n- The curve recovers (drops at the repositioning, then ends at >= 90 % of its level "
+         "before): "
+      << verdict(after < before && end >= 0.9 * before) << ".\n\n";
+}
+
+void masksClaims(std::ostream& out, const Study* s) {
+  out << "### PUCK_MASK x ALIGN_MASK\n\n";
+  if (s == nullptr) {
+    out << "Not measured: no folder of worlds/experiments/masks.yaml given.\n\n";
+    return;
+  }
+  const int p = s->runs.col("robots.controller.puck_mask"),
+            a = s->runs.col("robots.controller.align_mask");
+  const int m = s->runs.col("proportion_in_goal"), st = s->runs.col("status");
+  if (p < 0 || a < 0 || m < 0 || st < 0) {
+    out << "Not measured: runs.csv lacks the mask columns or proportion_in_goal.\n\n";
+    return;
+  }
+  std::map<std::pair<int, int>, std::vector<double>> cells;
+  for (const auto& r : s->runs.rows) {
+    if (r.size() != s->runs.header.size() || r[static_cast<std::size_t>(st)] != "ok") continue;
+    const auto v = number(r[static_cast<std::size_t>(m)]);
+    if (v)
+      cells[{std::stoi(r[static_cast<std::size_t>(p)]), std::stoi(r[static_cast<std::size_t>(a)])}]
+          .push_back(*v);
+  }
+  std::vector<std::pair<double, std::pair<int, int>>> ranked;
+  for (const auto& [cell, v] : cells) ranked.push_back({summarize(v).mean, cell});
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  const auto it = std::find_if(ranked.begin(), ranked.end(), [](const auto& x) {
+    return x.second == std::pair{13, 18};
+  });
+  if (it == ranked.end()) {
+    out << "Not measured: (13, 18) not among the " << ranked.size() << " finished cells.\n\n";
+    return;
+  }
+  const auto rank = static_cast<std::size_t>(it - ranked.begin()) + 1;
+  out << "Cells finished: " << ranked.size() << ". Best: (" << ranked[0].second.first << ", "
+      << ranked[0].second.second << ") at " << fmt(ranked[0].first) << ". (13, 18): rank " << rank
+      << " at " << fmt(it->first) << ".\n\n"
+      << "- 13/18 among the best masks (rank within the top 5 % of cells): "
+      << verdict(rank <= std::max<std::size_t>(1, ranked.size() / 20)) << ".\n\n";
+}
+
+void plotsSection(std::ostream& out, const std::vector<Study>& studies,
+                  const fs::path& report_dir) {
+  out << "## Plots\n\n";
+  bool any = false;
+  for (const Study& s : studies) {
+    if (!fs::exists(s.dir / "plots")) continue;
+    std::vector<fs::path> pngs;
+    for (const auto& f : fs::directory_iterator(s.dir / "plots"))
+      if (f.path().extension() == ".png") pngs.push_back(f.path());
+    std::sort(pngs.begin(), pngs.end());
+    for (const fs::path& png : pngs) {
+      out << "![" << s.exp.value("name", std::string()) << ": " << png.stem().string() << "]("
+          << fs::relative(png, report_dir).string() << ")\n\n";
+      any = true;
+    }
+  }
+  if (!any)
+    out << "None: no plots/ in the folders given (aggregate with python3-matplotlib "
+           "installed).\n\n";
+}
+
+}  // namespace
+
+void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
+  std::vector<Study> studies;
+  for (const fs::path& d : dirs) {
+    Study s{d, json(), readCsv(d / "runs.csv"), readCsv(d / "aggregate.csv")};
+    try {
+      s.exp = json::parse(readTextFile(d / "experiment.json"));
+    } catch (const json::exception&) {
+      throw InputError(d.string(), "experiment.json",
+                       "an experiment folder (written by zumotwin experiment)");
+    }
+    if (s.runs.header.empty())
+      throw InputError(d.string(), "runs.csv", "an aggregated folder (zumotwin aggregate DIR)");
+    studies.push_back(std::move(s));
+  }
+  const auto find = [&](const std::string& report) -> const Study* {
+    for (const Study& s : studies)
+      if (s.exp.value("report", std::string()) == report) return &s;
+    return nullptr;
+  };
+  const fs::path file = out_file.empty() ? dirs.at(0) / "report.md" : out_file;
+  std::ostringstream out;
+  out << "# Validation report: the twin against the paper\n\n"
+      << "A measurement, not a target: every number below comes from the folders listed, every "
+         "verdict from the "
+         "rule printed beside it. Where the twin disagrees with the hardware or the paper's "
+         "simulator, it says so.\n\n"
+      << "Folders:\n";
+  for (const Study& s : studies) {
+    out << "- `" << s.dir.string() << "`: " << s.exp.value("name", std::string()) << " ("
+        << s.exp.value("experiment", std::string()) << "), " << s.runs.rows.size()
+        << " finished runs\n";
+  }
+  out << "\n";
+  hardwareSection(out, find("hardware"));
+  out << "## The paper's qualitative claims\n\n";
+  robotsClaims(out, find("robots"));
+  lshapeClaims(out, find("lshape"));
+  perturbationClaims(out, find("perturbation"));
+  masksClaims(out, find("masks"));
+  plotsSection(out, studies, fs::absolute(file).parent_path());
+  writeFileAtomically(file, out.str());
+}
+
+}  // namespace zt::exp
