@@ -698,6 +698,10 @@ std::vector<KeySpec> buildTable() {
                         "Number of this trial within an experiment, mixed into every derived seed so that "
                         "trials differ",
                         ZT_FIELD(trial.index), anyValue()));
+  t.push_back(numberKey("trial.reposition_pucks_at", "s",
+                        "Time at which every puck is moved to a fresh seeded random place without overlap (the "
+                        "paper's perturbation study: its step 2500 = 50 s at one step per 50 Hz tick); 0 = never",
+                        ZT_FIELD(trial.reposition_pucks_at), atLeast(0)));
   t.push_back(numberKey("trial.record_rate", "Hz",
                         "Rows per body per second written to trace.csv; 0 = no trace",
                         ZT_FIELD(trial.record_rate), atLeast(0)));

@@ -89,6 +89,8 @@ struct TrialDef {
   std::uint64_t seed = 1;
   std::uint64_t index = 0;           // trial number within an experiment (seed derivation)
   double record_rate = 10.0;         // Hz, rows per body in trace.csv; 0 = no trace
+  double reposition_pucks_at = 0.0;  // s, every puck moved to a fresh random place then (paper
+                                     // §IV-A perturbation, its step 2500 = 50 s); 0 = never
 };
 
 struct PhysicsDef {

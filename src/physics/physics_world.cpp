@@ -530,6 +530,25 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   return index;
 }
 
+void PhysicsWorld::movePuck(int puck, const Pose2& pose, double z) {
+  Impl& m = *impl_;
+  const Impl::Puck& p = m.pucks.at(static_cast<std::size_t>(puck));
+  const btTransform t = toBt(planarPose(pose, z) * p.principal_in_body);
+  p.body->setWorldTransform(t);
+  p.body->setInterpolationWorldTransform(t);
+  if (p.body->getMotionState() != nullptr) p.body->getMotionState()->setWorldTransform(t);
+  p.body->setLinearVelocity(btVector3(0, 0, 0));
+  p.body->setAngularVelocity(btVector3(0, 0, 0));
+  p.body->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+  p.body->setInterpolationAngularVelocity(btVector3(0, 0, 0));
+  p.body->clearForces();
+  p.body->activate(true);
+  // Contact points from the old place would be warm-started against the new one.
+  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(p.body->getBroadphaseHandle(),
+                                                                           &m.dispatcher);
+  m.world->updateSingleAabb(p.body);
+}
+
 void PhysicsWorld::setBeltSpeeds(int robot, double left, double right) {
   Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
   // Skid-steer slip (Gazebo's steering efficiency): only part of the speed difference turns the

@@ -57,6 +57,8 @@ class PhysicsWorld {
   int addRobot(const desc::BodyDescription& body, const desc::DriveDef& drive, const Pose2& pose,
                double z = 0.0);
   int addPuck(const desc::BodyDescription& body, const Pose2& pose, double z = 0.0);
+  // Teleports a puck (body frame at (x, y, z), yaw), at rest, with its cached contacts dropped.
+  void movePuck(int puck, const Pose2& pose, double z = 0.0);
 
   // Belt surface speeds (m/s, relative to the robot, positive drives forward) for the next step.
   void setBeltSpeeds(int robot, double left, double right);

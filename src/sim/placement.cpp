@@ -187,4 +187,15 @@ Placement placeBodies(const desc::WorldDescription& world) {
   return out;
 }
 
+std::vector<Pose2> placePucksAmongRobots(const desc::WorldDescription& world,
+                                         const std::vector<Pose2>& robots, int count) {
+  Placer placer{world, {}};
+  // Robots mid-trial may touch each other or a wall: they are obstacles, not checked poses.
+  const Polygon robot = footprint(world.robots.body);
+  for (const Pose2& r : robots) placer.occupied.push_back(occupiedBy(placed(robot, r)));
+  Rng rng(deriveSeed(world.trial.seed, world.trial.index, kNoRobot, "reposition"));
+  return placer.random(count, footprint(world.pucks.body), world.pucks.min_wall_distance, rng,
+                       "trial.reposition_pucks_at");
+}
+
 }  // namespace zt::sim

@@ -92,6 +92,9 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
     robots_.push_back(std::move(r));
   }
   for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
+  if (world.trial.reposition_pucks_at > 0) {
+    reposition_step_ = std::llround(world.trial.reposition_pucks_at * world.physics.rate);
+  }
   health_.step_depths.reserve(static_cast<std::size_t>(totalSteps()));
 }
 
@@ -129,7 +132,17 @@ void World::controlTick() {
   }
 }
 
+// The paper's perturbation: every puck to a fresh random place, clear of the robots as they are
+// now.
+void World::repositionPucks() {
+  std::vector<Pose2> robots;
+  for (int i = 0; i < robotCount(); ++i) robots.push_back(robot(i).pose);
+  const std::vector<Pose2> poses = placePucksAmongRobots(desc_, robots, puckCount());
+  for (int i = 0; i < puckCount(); ++i) physics_->movePuck(i, poses[static_cast<std::size_t>(i)]);
+}
+
 void World::step() {
+  if (physics_->stepCount() == reposition_step_) repositionPucks();
   if (physics_->stepCount() % steps_per_control_ == 0) controlTick();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = *robots_[i];

@@ -70,12 +70,14 @@ class World {
   ctl::Readings sense(int i, double control_dt);
   void controlTick();
   void recordHealth(const phys::StepHealth& h);
+  void repositionPucks();
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
   std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
+  std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never
   Health health_;
 };
 

@@ -53,7 +53,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
         "robots.phototransistors.capacitance", "robots.phototransistors.voltage_swing",
         "robots.phototransistors.timeout", "robots.phototransistors.noise", "robots.phototransistors.queue_length",
         "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
-        "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "physics.rate",
+        "trial.duration", "trial.seed", "trial.index", "trial.reposition_pucks_at", "trial.record_rate", "physics.rate",
         "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
         "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
         "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping"}) {
