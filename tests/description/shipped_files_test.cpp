@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "core/error.hpp"
+#include "description/experiment_description.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -14,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext, bool recursive) {
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& ext,
+                                         bool recursive) {
   std::vector<fs::path> out;
   if (!fs::is_directory(dir)) return out;
   if (recursive) {
@@ -42,7 +45,8 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
     } else if (name.starts_with("lg_")) {
       role = BodyRole::Arena;
     } else {
-      ADD_FAILURE() << urdf << ": no role for this file name (zumo* robot, lego* puck, lg_* arena); "
+      ADD_FAILURE() << urdf
+                    << ": no role for this file name (zumo* robot, lego* puck, lg_* arena); "
                     << "add a rule to tests/description/shipped_files_test.cpp";
       continue;
     }
@@ -53,10 +57,36 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
     }
   }
   for (const fs::path& world : filesWithExtension(root / "worlds", ".yaml", true)) {
+    if (world.parent_path().filename() == "experiments") continue;  // experiment files, below
     try {
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
+    }
+  }
+}
+
+// Experiment files that name a key or world another branch brings: each must fail with exactly this
+// field until then, and then load (remove it here when it does).
+const std::map<std::string, std::string> kAwaitingOtherBranches{
+    {"lshape.yaml", "world"},           // worlds/lshape.yaml with the L field (fields branch)
+    {"masks.yaml", "set.camera.mode"},  // camera.mode (Pixy camera branch)
+};
+
+TEST(ShippedFiles, EveryShippedExperimentLoads) {
+  const fs::path root(ZT_SOURCE_ROOT);
+  for (const fs::path& file : filesWithExtension(root / "worlds" / "experiments", ".yaml", false)) {
+    const auto awaiting = kAwaitingOtherBranches.find(file.filename().string());
+    try {
+      loadExperiment(file);
+      EXPECT_EQ(awaiting, kAwaitingOtherBranches.end())
+          << file << " loads now: remove it from kAwaitingOtherBranches";
+    } catch (const InputError& e) {
+      if (awaiting == kAwaitingOtherBranches.end()) {
+        ADD_FAILURE() << file << ": " << e.what();
+      } else {
+        EXPECT_EQ(e.field(), awaiting->second) << e.what();
+      }
     }
   }
 }
