@@ -1,0 +1,78 @@
+// report.md from synthetic study folders with known numbers: the table rows and the verdicts.
+#include "experiment/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include "experiment/runner.hpp"
+#include "test_experiment.hpp"
+
+namespace zt::exp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::scratch;
+using test::slurp;
+using test::writeFile;
+
+// A folder of `report` with one grid key; run (c, t) ends with pucks_in_goal = finals[c][t] and a
+// proportion curve rising linearly to finals[c][t] / 40 at `rise` s (per condition), flat to 240 s.
+void syntheticStudy(const fs::path& dir, const std::string& report, const std::string& key,
+                    const std::vector<int>& values, const std::vector<std::vector<int>>& finals,
+                    const std::vector<double>& rise) {
+  std::string conds = "[";
+  for (std::size_t c = 0; c < values.size(); ++c)
+    conds += (c ? ", [\"" : "[\"") + std::to_string(values[c]) + "\"]";
+  writeFile(dir / "experiment.json", R"({"name": ")" + report + R"(", "report": ")" + report +
+                                         R"(", "keys": [")" + key + R"("], "conditions": )" +
+                                         conds + R"(], "base_seed": 1})");
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    for (std::size_t t = 0; t < finals[c].size(); ++t) {
+      const fs::path run = dir / "runs" / runId(static_cast<int>(c), static_cast<int>(t), 10, 10);
+      const int f = finals[c][t];
+      writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+      writeFile(run / "summary.json", "{\"pucks_in_goal\": " + std::to_string(f) +
+                                          ", \"proportion_in_goal\": " + std::to_string(f / 40.0) +
+                                          ", \"stuck_events\": 2}");
+      std::string m = "time,proportion_in_goal\n";
+      for (int s = 0; s <= 240; s += 10)
+        m += std::to_string(s) + "," + std::to_string(std::min(1.0, s / rise[c]) * f / 40.0) + "\n";
+      writeFile(run / "metrics.csv", m);
+    }
+  }
+  aggregateExperiment(dir, {});
+}
+
+TEST(Report, TableIAndClaimsFromKnownNumbers) {
+  const fs::path dir = scratch("report");
+  syntheticStudy(dir / "hardware", "hardware", "robots.count", {1, 2, 3, 4},
+                 {{39, 36, 31, 38}, {40, 40, 40, 40}, {30, 31, 29, 30}, {10, 12, 11, 9}},
+                 {200, 100, 100, 100});
+  // 1 robot: high but slow; 2 and 4 faster; 8 better than 4, so "8-16 worse" does not hold.
+  syntheticStudy(dir / "robots", "robots", "robots.count", {1, 2, 4, 8, 16},
+                 {{38, 38}, {38, 38}, {36, 36}, {37, 37}, {20, 20}}, {200, 80, 60, 60, 60});
+  writeReport({dir / "hardware", dir / "robots"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  // 1 robot: paper 39, 36, 31 (mean 35.3); twin 39, 36, 31, 38 -> mean 36.0, interval
+  // contains 35.3.
+  EXPECT_NE(r.find("| 1 | 39, 36, 31 | 35.3 | 39, 36, 31 | 36.0 | ["), std::string::npos) << r;
+  EXPECT_NE(r.find("| 31-39 | 4 | 2.0 | yes |"), std::string::npos) << r;
+  // 4 robots: paper 6, 40, 39 (mean 28.3) far above the twin's 9..12.
+  EXPECT_NE(r.find("| 4 | 6, 40, 39 | 28.3 | 10, 12, 11 | 10.5 |"), std::string::npos) << r;
+  EXPECT_NE(r.find("| 9-12 | 4 | 2.0 | **no: the twin disagrees** |"), std::string::npos) << r;
+  EXPECT_NE(r.find("- 1 robot slow but high (final within 90 % of the best count's, and 2 or 4 "
+                   "robots reach the "
+                   "level sooner): **holds**"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("- 2-4 robots faster (both reach the level before 1 robot): **holds**"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("- 8-16 robots worse from interference (both final means below 4 robots'): "
+                   "**does not hold**"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("### L shape and puck-sensing range\n\nNot measured"), std::string::npos) << r;
+}
+
+}  // namespace
+}  // namespace zt::exp
