@@ -87,6 +87,10 @@ def heatmap(plt, exp, rows, spec, path):
     ax.set_ylabel(spec["y"])
     ax.set_title(f"{exp.get('name', '')}: final {metric} (mean over trials)")
     fig.colorbar(im, ax=ax, label=metric)
+    if exp.get("report") == "masks" and "13" in xs and "18" in ys:  # the paper's choice
+        ax.plot(xs.index("13"), ys.index("18"), marker="o", markersize=12, markerfacecolor="none",
+                markeredgecolor="red", markeredgewidth=2, label="paper: (13, 18)")
+        ax.legend(loc="upper right", fontsize="small")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

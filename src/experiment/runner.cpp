@@ -3,6 +3,7 @@
 #include "experiment/runner.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -144,7 +145,11 @@ void claimOutputFolder(const desc::ExperimentDescription& e, const RunnerOptions
 // --- one run in a child process --------------------------------------------------------------
 
 [[noreturn]] void childMain(const desc::ExperimentDescription& e, const RunSpec& r,
-                            const fs::path& part) {
+                            const fs::path& part, pid_t parent) {
+  // A runner killed with SIGKILL takes its runs along: an orphan must not write into a .part
+  // folder that --resume is about to redo.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(5);
   const int fd = ::open((part / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) {
     ::dup2(fd, STDOUT_FILENO);
@@ -175,9 +180,10 @@ pid_t startRun(const desc::ExperimentDescription& e, const RunSpec& r, const fs:
   fs::create_directories(part);
   writeFileAtomically(part / "command", runCommand(e, r, finalDir(out, r)) + "\n");
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) childMain(e, r, part);
+  if (pid == 0) childMain(e, r, part, parent);
   return pid;
 }
 

@@ -226,3 +226,38 @@ TEST(Runner, AggregateAveragesMetricsOverRunsWithTheirInterval) {
 
 }  // namespace
 }  // namespace zt::exp
+
+namespace zt::exp {
+namespace {
+
+int zumotwinExit(const std::string& args) {
+  const int status =
+      std::system((std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ExperimentCommand, BadInputsExitTwoAndLeaveTheFolderAlone) {
+  const fs::path dir = test::scratch("cli");
+  const std::string exp = tinyExperiment(dir, 1).string();
+  const std::string out = (dir / "out").string();
+  for (const char* shard : {"3/3", "0/0", "-1/2"})
+    EXPECT_EQ(zumotwinExit("experiment " + exp + " --out " + out + " -q --shard " + shard), 2)
+        << shard;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(zumotwinExit(
+                "experiment " +
+                writeFile(dir / "bad.yaml", "world: tiny_world.yaml\ngrid: {robots.cuont: [1]}\n")
+                    .string() +
+                " --out " + out + " -q"),
+            2);
+  EXPECT_EQ(zumotwinExit("experiment " + exp + " --out " + out + " -q -j 2"), 0);
+  const std::string before = test::slurp(dir / "out" / "experiment.json");
+  const std::string other =
+      writeFile(dir / "other.yaml", "world: tiny_world.yaml\nseed: 9\n").string();
+  EXPECT_EQ(zumotwinExit("experiment " + other + " --out " + out + " -q --resume"), 2);
+  EXPECT_EQ(test::slurp(dir / "out" / "experiment.json"), before);
+  EXPECT_EQ(zumotwinExit("aggregate " + (dir / "nothing").string()), 2);
+}
+
+}  // namespace
+}  // namespace zt::exp
