@@ -1,14 +1,18 @@
 // runs.csv and aggregate.csv from an experiment folder, then plots. Reads only what the runner
 // left on disk (experiment.json, runs/*), so shards run elsewhere merge the same way.
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "experiment/files.hpp"
@@ -152,44 +156,70 @@ std::optional<Metrics> readMetrics(const fs::path& file) {
   return m;
 }
 
+std::string readFirstLine(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
 
-void writeAggregateCsv(const fs::path& dir, const json& exp, const std::vector<RunRow>& rows) {
-  // condition -> metric column -> time -> sample over runs
-  std::map<int, std::map<double, std::map<std::string, std::vector<double>>>> samples;
-  std::map<int, std::map<double, int>> runs_at;
+std::vector<std::string> metricColumns(const std::vector<RunRow>& rows) {
   std::vector<std::string> columns;  // first-seen order over runs in id order
   for (const RunRow& r : rows) {
     if (!r.ok) continue;
-    const std::optional<Metrics> m = readMetrics(r.dir / "metrics.csv");
-    if (!m) continue;
-    for (const std::string& c : m->columns) {
-      if (std::find(columns.begin(), columns.end(), c) == columns.end()) columns.push_back(c);
-    }
-    for (const auto& [t, values] : m->rows) {
-      ++runs_at[r.condition][t];
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        if (values[i]) samples[r.condition][t][m->columns[i]].push_back(*values[i]);
-      }
+    std::istringstream in(readFirstLine(r.dir / "metrics.csv"));
+    std::string line;
+    if (!std::getline(in, line)) continue;
+    for (const std::string& c : splitCsvLine(line)) {
+      if (c != "time" && std::find(columns.begin(), columns.end(), c) == columns.end())
+        columns.push_back(c);
     }
   }
-  std::ostringstream out;
+  return columns;
+}
+
+// One condition's runs at a time (runs are sorted by id, so a condition's are adjacent): memory
+// stays one condition's metrics even for a 4096-condition sweep.
+void writeAggregateCsv(const fs::path& dir, const json& exp, const std::vector<RunRow>& rows) {
+  const std::vector<std::string> columns = metricColumns(rows);
+  const fs::path file = dir / "aggregate.csv";
+  const fs::path part = file.string() + "." + std::to_string(::getpid()) + ".part";
+  std::ofstream out(part, std::ios::binary);
   out << "condition";
   for (const json& k : exp["keys"]) out << "," << csvField(k.get<std::string>());
   out << ",time,n";
   for (const std::string& c : columns)
     out << "," << c << "_mean," << c << "_ci_low," << c << "_ci_high";
   out << "\n";
-  for (const auto& [cond, by_time] : samples) {
-    for (const auto& [t, by_column] : by_time) {
+  for (std::size_t begin = 0; begin < rows.size();) {
+    const int cond = rows[begin].condition;
+    std::size_t end = begin;
+    // time -> metric column -> sample over runs, and how many runs reached that time
+    std::map<double, std::map<std::string, std::vector<double>>> samples;
+    std::map<double, int> runs_at;
+    for (; end < rows.size() && rows[end].condition == cond; ++end) {
+      if (!rows[end].ok) continue;
+      const std::optional<Metrics> m = readMetrics(rows[end].dir / "metrics.csv");
+      if (!m) continue;
+      for (const auto& [t, values] : m->rows) {
+        ++runs_at[t];
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (values[i]) samples[t][m->columns[i]].push_back(*values[i]);
+        }
+      }
+    }
+    begin = end;
+    for (const auto& [t, by_column] : samples) {
       out << cond;
       for (const json& v : exp["conditions"].at(static_cast<std::size_t>(cond)))
         out << "," << csvField(v.get<std::string>());
-      out << "," << num(t) << "," << runs_at[cond][t];
+      out << "," << num(t) << "," << runs_at[t];
       for (const std::string& c : columns) {
         const auto it = by_column.find(c);
         const SampleSummary s =
@@ -201,7 +231,9 @@ void writeAggregateCsv(const fs::path& dir, const json& exp, const std::vector<R
       out << "\n";
     }
   }
-  writeFileAtomically(dir / "aggregate.csv", out.str());
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + part.string());
+  fs::rename(part, file);
 }
 
 void plot(const fs::path& dir, const fs::path& plotter) {

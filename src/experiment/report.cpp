@@ -335,13 +335,16 @@ void plotsSection(std::ostream& out, const std::vector<Study>& studies,
 void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
   std::vector<Study> studies;
   for (const fs::path& d : dirs) {
-    Study s{d, json(), readCsv(d / "runs.csv"), readCsv(d / "aggregate.csv")};
+    Study s{d, json(), readCsv(d / "runs.csv"), Csv{}};
     try {
       s.exp = json::parse(readTextFile(d / "experiment.json"));
     } catch (const json::exception&) {
       throw InputError(d.string(), "experiment.json",
                        "an experiment folder (written by zumotwin experiment)");
     }
+    // Only the studies judged by their curves need aggregate.csv (a mask sweep's is large).
+    const std::string kind = s.exp.value("report", std::string());
+    if (kind == "robots" || kind == "perturbation") s.aggregate = readCsv(d / "aggregate.csv");
     if (s.runs.header.empty())
       throw InputError(d.string(), "runs.csv", "an aggregated folder (zumotwin aggregate DIR)");
     studies.push_back(std::move(s));
