@@ -250,9 +250,10 @@ void perturbationClaims(std::ostream& out, const Study* s) {
     return;
   }
   const double at = std::stod(s->exp["set"][key].get<std::string>());
-  const auto curves = curvesByKey(*s, "robots.count", "proportion_in_goal");
+  // The study has one condition (its grid is empty): the "condition" column is 0 throughout.
+  const auto curves = curvesByKey(*s, "condition", "proportion_in_goal");
   if (curves.size() != 1 || curves.begin()->second.empty()) {
-    out << "Not measured: aggregate.csv has no proportion_in_goal curve.\n\n";
+    out << "Not measured: aggregate.csv has no proportion_in_goal curve of one condition.\n\n";
     return;
   }
   const std::vector<Point>& c = curves.begin()->second;

@@ -76,3 +76,59 @@ TEST(Report, TableIAndClaimsFromKnownNumbers) {
 
 }  // namespace
 }  // namespace zt::exp
+
+namespace zt::exp {
+namespace {
+
+TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
+  const fs::path dir = scratch("report2");
+  // Perturbation: 0.8 before 50 s, 0.2 right after, back to 0.78 at the end.
+  const fs::path p = dir / "perturbation";
+  writeFile(p / "experiment.json",
+            R"({"name": "perturbation", "report": "perturbation", "keys": [], "conditions": [[]],
+                "base_seed": 1, "set": {"trial.reposition_pucks_at": "50"}})");
+  for (int t = 0; t < 2; ++t) {
+    const fs::path run = p / "runs" / runId(0, t, 1, 2);
+    writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+    writeFile(run / "summary.json", "{}");
+    writeFile(run / "metrics.csv",
+              "time,proportion_in_goal\n0,0\n49,0.8\n50,0.2\n51,0.2\n100,0.5\n150,0.78\n");
+  }
+  aggregateExperiment(p, {});
+  // Masks: 3 x 3 cells of puck_mask {12, 13, 14} x align_mask {17, 18, 19}; (13, 18) second best.
+  const fs::path m = dir / "masks";
+  std::string conds = "[";
+  int c = 0;
+  for (int pm : {12, 13, 14}) {
+    for (int am : {17, 18, 19}) {
+      conds += (c ? ", [\"" : "[\"") + std::to_string(pm) + "\", \"" + std::to_string(am) + "\"]";
+      const double v = pm == 14 && am == 19 ? 0.9 : pm == 13 && am == 18 ? 0.8 : 0.1 * c;
+      const fs::path run = m / "runs" / runId(c++, 0, 9, 1);
+      writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+      writeFile(run / "summary.json", "{\"proportion_in_goal\": " + std::to_string(v) + "}");
+    }
+  }
+  writeFile(m / "experiment.json",
+            R"({"name": "masks", "report": "masks", "keys": ["robots.controller.puck_mask",
+                "robots.controller.align_mask"], "conditions": )" +
+                conds + "], \"base_seed\": 1}");
+  aggregateExperiment(m, {});
+  writeReport({p, m}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(
+      r.find(
+          "just before the repositioning at 50 s: 0.80; lowest in the 2 s after: 0.20; at the end "
+          "(150 s): 0.78."),
+      std::string::npos)
+      << r;
+  EXPECT_NE(r.find("then ends at >= 90 % of its level before): **holds**"), std::string::npos) << r;
+  EXPECT_NE(r.find("Cells finished: 9. Best: (14, 19) at 0.90. (13, 18): rank 2 at 0.80."),
+            std::string::npos)
+      << r;
+  // top 5 % of 9 cells = the best one only
+  EXPECT_NE(r.find("(rank within the top 5 % of cells): **does not hold**"), std::string::npos)
+      << r;
+}
+
+}  // namespace
+}  // namespace zt::exp
