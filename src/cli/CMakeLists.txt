@@ -6,7 +6,9 @@ add_executable(zumotwin
   render_command.cpp
   render_bench_command.cpp
   teach_command.cpp
-  field_command.cpp)
+  field_command.cpp
+  experiment_command.cpp
+  report_command.cpp)
 target_link_libraries(zumotwin PRIVATE
   zt_experiment
   zt_sim

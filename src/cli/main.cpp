@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
       zt::cli::addRenderBenchCommand(app),
       zt::cli::addTeachCommand(app),
       zt::cli::addFieldCommand(app),
+      zt::cli::addExperimentCommand(app),
+      zt::cli::addAggregateCommand(app),
+      zt::cli::addReportCommand(app),
       // clang-format on
   };
 
