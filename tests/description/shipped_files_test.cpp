@@ -74,7 +74,6 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
 // Experiment files that name a key or world another branch brings: each must fail with exactly this
 // field until then, and then load (remove it here when it does).
 const std::map<std::string, std::string> kAwaitingOtherBranches{
-    {"lshape.yaml", "world"},           // worlds/lshape.yaml with the L field (fields branch)
     {"masks.yaml", "set.camera.mode"},  // camera.mode (Pixy camera branch)
 };
 
