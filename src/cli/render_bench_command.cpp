@@ -3,6 +3,7 @@
 // label pass, the CCC vision per frame, the overhead view and a TV texture change.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,19 +27,38 @@ struct RenderBenchArgs {
   std::string world = "worlds/line.yaml";
   int frames = 400;  // timed frames per row
   std::string signatures = "worlds/pixy/signatures.json";
+  std::vector<std::string> sets;
 };
 
-// Seconds per call of f, over n calls after one warm-up call.
-double secondsPer(int n, const std::function<void(int)>& f) {
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall seconds per call of f, over n calls after one warm-up call; also the process CPU seconds
+// per call (all threads, llvmpipe's included), which a loaded machine inflates less.
+struct Cost {
+  double wall = 0.0;  // s per call
+  double cpu = 0.0;   // s per call
+};
+Cost costPer(int n, const std::function<void(int)>& f) {
   f(0);
+  const double c0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < n; ++i) f(i);
   const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
-  return dt.count() / n;
+  return {dt.count() / n, (cpuSeconds() - c0) / n};
+}
+
+void printRow(const std::string& name, const Cost& c) {
+  std::printf("%-50s %9.3f %9.3f %9.0f\n", name.c_str(), c.wall * 1e3, c.cpu * 1e3, 1.0 / c.wall);
 }
 
 int runRenderBench(const RenderBenchArgs& a) {
-  const desc::WorldDescription w = desc::loadWorld(a.world);
+  std::vector<desc::Override> overrides;
+  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
+  const desc::WorldDescription w = desc::loadWorld(a.world, overrides);
   const std::vector<vision::Signature> sigs =
       desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
   // 50 scenes, one per 50 Hz frame, after 1 s of driving.
@@ -58,7 +78,8 @@ int runRenderBench(const RenderBenchArgs& a) {
   };
   std::printf("Rendered Pixy, one thread, %s (%d robots, %d pucks), %d frames per row\n\n",
               a.world.c_str(), robots, world.puckCount(), a.frames);
-  std::printf("%-44s %10s %10s\n", "camera frame (320 x 200 output)", "ms/frame", "frames/s");
+  std::printf("%-50s %9s %9s %9s\n", "per frame (camera output 320 x 200)", "wall ms", "CPU ms",
+              "frames/s");
   ImageRgba8 last;
   for (int ss : {1, 2}) {
     render::RenderOptions o;
@@ -66,22 +87,18 @@ int runRenderBench(const RenderBenchArgs& a) {
     render::Renderer r(w, o);
     for (const auto& [name, lens] : {std::pair{"fisheye 110 deg", LensDef{}},
                                      std::pair{"stock 75 x 47 deg", LensDef::stock()}}) {
-      const double t = secondsPer(a.frames, [&](int i) {
+      const Cost c = costPer(a.frames, [&](int i) {
         const auto [s, cam] = camera(i);
         last = r.renderCamera(*s, cam, lens);
       });
-      const std::string row = std::string(name) + (ss == 1 ? ", rendered at 320 x 200"
-                                                           : ", rendered at 640 x 400, 2x2 mean");
-      std::printf("%-44s %10.3f %10.0f\n", row.c_str(), t * 1e3, 1.0 / t);
+      printRow(std::string(name) + (ss == 1 ? ", at 320 x 200" : ", at 640 x 400 + 2x2 mean"), c);
     }
-    const double tl = secondsPer(a.frames, [&](int i) {
+    const Cost cl = costPer(a.frames, [&](int i) {
       const auto [s, cam] = camera(i);
       render::LabelImage labels;
       r.renderCamera(*s, cam, LensDef{}, &labels);
     });
-    std::printf("%-44s %10.3f %10.0f\n",
-                (std::string("fisheye + label image, supersample ") + std::to_string(ss)).c_str(),
-                tl * 1e3, 1.0 / tl);
+    printRow("fisheye + label image, supersample " + std::to_string(ss), cl);
   }
 
   render::Renderer r(w);
@@ -91,17 +108,17 @@ int runRenderBench(const RenderBenchArgs& a) {
     frames.push_back(r.renderCamera(*s, cam, LensDef{}));
   }
   std::size_t blocks = 0;
-  const double tv = secondsPer(a.frames, [&](int i) {
+  const Cost cv = costPer(a.frames, [&](int i) {
     blocks +=
         vision::detectBlocks(frames[static_cast<std::size_t>(i) % frames.size()], sigs).size();
   });
-  std::printf("%-44s %10.3f %10.0f\n", "vision (CCC) per frame", tv * 1e3, 1.0 / tv);
-  const double to = secondsPer(20, [&](int i) {
+  printRow("vision (CCC, taught signatures)", cv);
+  const Cost co = costPer(20, [&](int i) {
     r.renderOverhead(scenes[static_cast<std::size_t>(i) % scenes.size()], 800);
   });
-  std::printf("%-44s %10.3f %10.0f\n", "overhead view 800 px wide", to * 1e3, 1.0 / to);
+  printRow("overhead view 800 px wide (1600 x 900 + 2x2 mean)", co);
   ImageRgba8 field = ImageRgba8::filled(1920, 1080, Rgba8{128, 128, 128, 255});
-  const double tf = secondsPer(20, [&](int i) {
+  const Cost cf = costPer(20, [&](int i) {
     render::SceneState s = scenes.front();
     s.field = &field;
     s.field_version = static_cast<std::uint64_t>(i) + 1;
@@ -109,8 +126,7 @@ int runRenderBench(const RenderBenchArgs& a) {
     (void)unused;
     r.renderCamera(s, cam, LensDef{});
   });
-  std::printf("%-44s %10.3f %10.0f\n", "camera frame + 1920 x 1080 field upload", tf * 1e3,
-              1.0 / tf);
+  printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
   std::printf(
       "\n4 robots at 50 Hz need 200 camera frames per simulated second: rendering alone "
       "allows (frames/s) / 200 x real time.\n");
@@ -127,6 +143,7 @@ Command addRenderBenchCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--signatures", args->signatures, "Pixy signature file")->capture_default_str();
+  cmd->add_option("--set", args->sets, "KEY=VALUE override, VALUE parsed as YAML (repeatable)");
   return {cmd, [args] { return runRenderBench(*args); }};
 }
 

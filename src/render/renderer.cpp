@@ -24,46 +24,55 @@
 namespace zt::render {
 namespace {
 
+// One vertex shader for every program. Room lighting is evaluated per vertex (Gouraud): the
+// meshes have per-face normals on their flat faces, so flat faces come out exactly uniform, and
+// llvmpipe's per-fragment pow() would cost more than the rest of the frame.
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_nrm;
 uniform mat4 u_mvp;
 uniform mat4 u_model;
-out vec3 v_nrm;
-out vec2 v_arena;
-void main() {
-  v_arena = (u_model * vec4(a_pos, 1.0)).xy;
-  v_nrm = mat3(u_model) * a_nrm;
-  gl_Position = u_mvp * vec4(a_pos, 1.0);
-}
-)";
-
-// u_mode: 0 = lit by the room, 1 = the emissive TV screen, 2 = flat colour (label ids).
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 v_nrm;
-in vec2 v_arena;
-uniform int u_mode;
 uniform vec4 u_rgba;
 uniform vec3 u_to_light;
 uniform float u_ambient;
 uniform float u_directional;
 uniform float u_inv_gamma;
+out vec4 v_colour;
+out vec2 v_arena;
+void main() {
+  v_arena = (u_model * vec4(a_pos, 1.0)).xy;
+  float lambert = max(dot(normalize(mat3(u_model) * a_nrm), u_to_light), 0.0);
+  vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
+  v_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
+  gl_Position = u_mvp * vec4(a_pos, 1.0);
+}
+)";
+
+// Lit by the room: the vertex colour.
+constexpr const char* kLitFragment = R"(#version 330 core
+in vec4 v_colour;
+out vec4 o_colour;
+void main() { o_colour = v_colour; }
+)";
+
+// The emissive TV screen: field texel c shown as black + (1 - black) c.
+constexpr const char* kScreenFragment = R"(#version 330 core
+in vec2 v_arena;
 uniform sampler2D u_field;
 uniform vec4 u_uv_map;
 uniform float u_black;
 out vec4 o_colour;
 void main() {
-  if (u_mode == 2) { o_colour = u_rgba; return; }
-  if (u_mode == 1) {
-    vec2 uv = vec2(u_uv_map.x * v_arena.x + u_uv_map.y, u_uv_map.z * v_arena.y + u_uv_map.w);
-    vec3 c = texture(u_field, uv).rgb;
-    o_colour = vec4(vec3(u_black) + (1.0 - u_black) * c, 1.0);
-    return;
-  }
-  float lambert = max(dot(normalize(v_nrm), u_to_light), 0.0);
-  vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
-  o_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
+  vec2 uv = vec2(u_uv_map.x * v_arena.x + u_uv_map.y, u_uv_map.z * v_arena.y + u_uv_map.w);
+  o_colour = vec4(vec3(u_black) + (1.0 - u_black) * texture(u_field, uv).rgb, 1.0);
 }
+)";
+
+// Label ids: a flat colour holding the id's three low bytes (exact through an RGBA8 target).
+constexpr const char* kFlatFragment = R"(#version 330 core
+uniform vec4 u_label;
+out vec4 o_colour;
+void main() { o_colour = u_label; }
 )";
 
 using Mat4f = Eigen::Matrix4f;
@@ -147,6 +156,52 @@ Eigen::Matrix4d orthographic(double l, double r, double b, double t, double n, d
   return m;
 }
 
+// Bounding sphere of a body's visuals, body frame.
+struct Sphere {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+};
+
+Sphere boundingSphere(const desc::BodyDescription& body) {
+  Eigen::AlignedBox3d box;
+  for (const desc::Visual& v : body.visuals)
+    for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
+      box.extend(v.pose *
+                 Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
+  Sphere s;
+  if (box.isEmpty()) return s;
+  s.centre = box.center();
+  for (const desc::Visual& v : body.visuals)
+    for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
+      s.radius = std::max(s.radius, (v.pose * Vec3(v.mesh.positions[i], v.mesh.positions[i + 1],
+                                                   v.mesh.positions[i + 2]) -
+                                     s.centre)
+                                        .norm());
+  return s;
+}
+
+// The six clip planes of a view-projection matrix (Gribb & Hartmann), each normalised so that
+// plane . (p, 1) is the signed distance of arena point p, positive inside.
+std::array<Eigen::Vector4d, 6> frustumPlanes(const Eigen::Matrix4d& m) {
+  std::array<Eigen::Vector4d, 6> planes;
+  for (int k = 0; k < 3; ++k) {
+    planes[static_cast<std::size_t>(2 * k)] = (m.row(3) + m.row(k)).transpose();
+    planes[static_cast<std::size_t>(2 * k + 1)] = (m.row(3) - m.row(k)).transpose();
+  }
+  for (Eigen::Vector4d& p : planes) p /= p.head<3>().norm();
+  return planes;
+}
+
+// True when a body whose bounding sphere is `s` cannot reach the image: skipping it changes no
+// pixel, it only saves the GPU its triangles.
+bool outsideFrustum(const std::array<Eigen::Vector4d, 6>& planes, const Sphere& s,
+                    const Iso3& body) {
+  const Vec3 c = body * s.centre;
+  for (const Eigen::Vector4d& p : planes)
+    if (p.head<3>().dot(c) + p.w() < -s.radius) return true;
+  return false;
+}
+
 std::uint32_t labelOf(BodyKind kind, int index, bool marker) {
   switch (kind) {
     case BodyKind::Arena:
@@ -170,11 +225,14 @@ struct Renderer::Impl {
   const RenderOptions& opt;
   OSMesaContext ctx = nullptr;
   std::vector<std::uint8_t> dummy_buffer = std::vector<std::uint8_t>(8 * 8 * 4, 0);
-  GLuint program = 0;
-  struct Uniforms {
-    GLint mvp, model, mode, rgba, to_light, ambient, directional, inv_gamma, field, uv_map, black;
-  } u{};
+  struct Program {
+    GLuint id = 0;
+    GLint mvp, model, rgba, to_light, ambient, directional, inv_gamma, field, uv_map, black, label;
+  };
+  Program lit, screen, flat;
+  const Program* current = nullptr;
   std::vector<DrawItem> arena, robot, puck;
+  Sphere robot_sphere, puck_sphere;
   GLuint field_texture = 0;
   bool field_uploaded = false;
   const ImageRgba8* field_ptr = nullptr;
@@ -219,6 +277,8 @@ struct Renderer::Impl {
     arena = upload(world.arena.body, /*is_arena=*/true);
     robot = upload(world.robots.body, false);
     puck = upload(world.pucks.body, false);
+    robot_sphere = boundingSphere(world.robots.body);
+    puck_sphere = boundingSphere(world.pucks.body);
     arena_bounds = boundsOf(world.arena.body);
     const double black_rel = world.arena.black_luminance / world.arena.peak_luminance;
     black_level =
@@ -241,7 +301,7 @@ struct Renderer::Impl {
       glDeleteRenderbuffers(1, &f.depth);
     }
     glDeleteTextures(1, &field_texture);
-    glDeleteProgram(program);
+    for (const Program* p : {&lit, &screen, &flat}) glDeleteProgram(p->id);
     OSMesaDestroyContext(ctx);
   }
 
@@ -250,22 +310,62 @@ struct Renderer::Impl {
       throw std::runtime_error("render: OSMesaMakeCurrent failed");
   }
 
-  void buildProgram() {
+  static Program link(const char* fragment_source, const char* what) {
     const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, "vertex");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, "fragment");
-    program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, what);
+    Program p;
+    p.id = glCreateProgram();
+    glAttachShader(p.id, vs);
+    glAttachShader(p.id, fs);
+    glLinkProgram(p.id);
     GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) throw std::runtime_error("render: shader program does not link");
+    glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE)
+      throw std::runtime_error(std::string("render: ") + what + " program does not link");
     glDeleteShader(vs);
     glDeleteShader(fs);
-    auto loc = [&](const char* n) { return glGetUniformLocation(program, n); };
-    u = {loc("u_mvp"),      loc("u_model"),   loc("u_mode"),        loc("u_rgba"),
-         loc("u_to_light"), loc("u_ambient"), loc("u_directional"), loc("u_inv_gamma"),
-         loc("u_field"),    loc("u_uv_map"),  loc("u_black")};
+    auto loc = [&](const char* n) { return glGetUniformLocation(p.id, n); };
+    p.mvp = loc("u_mvp");
+    p.model = loc("u_model");
+    p.rgba = loc("u_rgba");
+    p.to_light = loc("u_to_light");
+    p.ambient = loc("u_ambient");
+    p.directional = loc("u_directional");
+    p.inv_gamma = loc("u_inv_gamma");
+    p.field = loc("u_field");
+    p.uv_map = loc("u_uv_map");
+    p.black = loc("u_black");
+    p.label = loc("u_label");
+    return p;
+  }
+
+  void buildProgram() {
+    lit = link(kLitFragment, "lit");
+    screen = link(kScreenFragment, "screen");
+    flat = link(kFlatFragment, "label");
+  }
+
+  // Per-pass uniforms of every program (unused ones have location -1, which GL ignores).
+  void setPassUniforms() {
+    const Lighting& L = opt.lighting;
+    const Vec3 to_light = -L.direction.normalized();
+    for (const Program* p : {&lit, &screen, &flat}) {
+      glUseProgram(p->id);
+      glUniform3f(p->to_light, float(to_light.x()), float(to_light.y()), float(to_light.z()));
+      glUniform1f(p->ambient, L.ambient);
+      glUniform1f(p->directional, L.directional);
+      glUniform1f(p->inv_gamma, 1.0f / L.encoding_gamma);
+      glUniform1f(p->black, black_level);
+      glUniform4f(p->uv_map, uv_map[0], uv_map[1], uv_map[2], uv_map[3]);
+      glUniform1i(p->field, 0);
+    }
+    current = nullptr;
+  }
+
+  void use(const Program& p) {
+    if (current == &p) return;
+    glUseProgram(p.id);
+    current = &p;
   }
 
   static GpuMesh uploadMesh(const desc::Mesh& m) {
@@ -341,7 +441,7 @@ struct Renderer::Impl {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, shown.width, shown.height, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, shown.rgba.data());
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -381,16 +481,15 @@ struct Renderer::Impl {
     const Eigen::Matrix4d model = body * d.visual_pose;
     const Mat4f mvp = (pass.view_proj * model).cast<float>();
     const Mat4f modelf = model.cast<float>();
-    glUniformMatrix4fv(u.mvp, 1, GL_FALSE, mvp.data());
-    glUniformMatrix4fv(u.model, 1, GL_FALSE, modelf.data());
-    if (pass.labels) {
-      glUniform1i(u.mode, 2);
-      glUniform4f(u.rgba, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
+    const Program& p = pass.labels ? flat : d.shading == Shading::Screen ? screen : lit;
+    use(p);
+    glUniformMatrix4fv(p.mvp, 1, GL_FALSE, mvp.data());
+    glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
+    if (pass.labels)
+      glUniform4f(p.label, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
                   float((label >> 16) & 0xFF) / 255.0f, 1.0f);
-    } else {
-      glUniform1i(u.mode, d.shading == Shading::Screen ? 1 : 0);
-      glUniform4f(u.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
-    }
+    else
+      glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
     glBindVertexArray(d.mesh.vao);
     glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -404,12 +503,15 @@ struct Renderer::Impl {
         if ((d.shading == Shading::Transparent) == transparent)
           drawItem(d, body, pass, labelOf(kind, index, d.marker));
     };
+    const auto planes = frustumPlanes(pass.view_proj);
     draw(arena, Eigen::Matrix4d::Identity(), BodyKind::Arena, 0);
     for (std::size_t i = 0; i < s.robots.size(); ++i)
-      if (static_cast<int>(i) != pass.skip_robot)
+      if (static_cast<int>(i) != pass.skip_robot &&
+          !outsideFrustum(planes, robot_sphere, s.robots[i]))
         draw(robot, s.robots[i].matrix(), BodyKind::Robot, static_cast<int>(i));
     for (std::size_t i = 0; i < s.pucks.size(); ++i)
-      draw(puck, s.pucks[i].matrix(), BodyKind::Puck, static_cast<int>(i));
+      if (!outsideFrustum(planes, puck_sphere, s.pucks[i]))
+        draw(puck, s.pucks[i].matrix(), BodyKind::Puck, static_cast<int>(i));
   }
 
   // One pass into a w x h framebuffer; returns the pixels top row first.
@@ -431,17 +533,9 @@ struct Renderer::Impl {
     else
       glClearColor(L.background.r / 255.0f, L.background.g / 255.0f, L.background.b / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glUseProgram(program);
-    const Vec3 to_light = -L.direction.normalized();
-    glUniform3f(u.to_light, float(to_light.x()), float(to_light.y()), float(to_light.z()));
-    glUniform1f(u.ambient, L.ambient);
-    glUniform1f(u.directional, L.directional);
-    glUniform1f(u.inv_gamma, 1.0f / L.encoding_gamma);
-    glUniform1f(u.black, black_level);
-    glUniform4f(u.uv_map, uv_map[0], uv_map[1], uv_map[2], uv_map[3]);
+    setPassUniforms();
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, field_texture);
-    glUniform1i(u.field, 0);
     drawScene(s, pass, false);
     if (!pass.labels) {
       glEnable(GL_BLEND);
