@@ -3,6 +3,7 @@
 // `--video` adds an MP4 of the overhead view over the whole trial (ffmpeg).
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -56,8 +57,10 @@ class VideoWriter {
     const std::string cmd =
         "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
         std::to_string(height) + " -r " + timeTag(kVideoFps) +
-        " -i - -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -c:v libx264 -pix_fmt yuv420p -f mp4 '" +
+        " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -f mp4 '" +
         part_.string() + "'";
+    // A dead ffmpeg must make fwrite fail (an error message), not kill us with SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
     pipe_ = popen(cmd.c_str(), "w");
     if (pipe_ == nullptr) throw std::runtime_error("cannot start ffmpeg");
   }
