@@ -494,7 +494,7 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
 
-  // Fixed order: arena, robots by index, pucks by index; opaque parts first, then (colour pass
+  // Fixed order: robots by index, pucks by index, arena; opaque parts first, then (colour pass
   // only) the transparent ones, blended, without depth writes.
   void drawScene(const SceneState& s, const Pass& pass, bool transparent) {
     auto draw = [&](const std::vector<DrawItem>& items, const Eigen::Matrix4d& body, BodyKind kind,
@@ -504,7 +504,6 @@ struct Renderer::Impl {
           drawItem(d, body, pass, labelOf(kind, index, d.marker));
     };
     const auto planes = frustumPlanes(pass.view_proj);
-    draw(arena, Eigen::Matrix4d::Identity(), BodyKind::Arena, 0);
     for (std::size_t i = 0; i < s.robots.size(); ++i)
       if (static_cast<int>(i) != pass.skip_robot &&
           !outsideFrustum(planes, robot_sphere, s.robots[i]))
@@ -512,6 +511,9 @@ struct Renderer::Impl {
     for (std::size_t i = 0; i < s.pucks.size(); ++i)
       if (!outsideFrustum(planes, puck_sphere, s.pucks[i]))
         draw(puck, s.pucks[i].matrix(), BodyKind::Puck, static_cast<int>(i));
+    // The arena last: its large screen quad then fails the early depth test wherever a body
+    // covers it (llvmpipe's cost is mostly per fragment).
+    draw(arena, Eigen::Matrix4d::Identity(), BodyKind::Arena, 0);
   }
 
   // One pass into a w x h framebuffer; returns the pixels top row first.
