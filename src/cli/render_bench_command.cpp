@@ -81,6 +81,7 @@ int runRenderBench(const RenderBenchArgs& a) {
   std::printf("%-50s %9s %9s %9s\n", "per frame (camera output 320 x 200)", "wall ms", "CPU ms",
               "frames/s");
   ImageRgba8 last;
+  double fisheye_ss1_fps = 0.0, fisheye_ss2_fps = 0.0;
   for (int ss : {1, 2}) {
     render::RenderOptions o;
     o.supersample = ss;
@@ -92,6 +93,8 @@ int runRenderBench(const RenderBenchArgs& a) {
         last = r.renderCamera(*s, cam, lens);
       });
       printRow(std::string(name) + (ss == 1 ? ", at 320 x 200" : ", at 640 x 400 + 2x2 mean"), c);
+      if (lens.model == LensModel::Equidistant)
+        (ss == 1 ? fisheye_ss1_fps : fisheye_ss2_fps) = 1.0 / c.wall;
     }
     const Cost cl = costPer(a.frames, [&](int i) {
       const auto [s, cam] = camera(i);
@@ -128,8 +131,10 @@ int runRenderBench(const RenderBenchArgs& a) {
   });
   printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
   std::printf(
-      "\n4 robots at 50 Hz need 200 camera frames per simulated second: rendering alone "
-      "allows (frames/s) / 200 x real time.\n");
+      "\n4 robots at 50 Hz need 200 camera frames per simulated second: the default camera "
+      "(fisheye, 640 x 400 + 2x2 mean) alone caps a rendered trial at %.2fx real time, "
+      "320 x 200 at %.2fx (wall clock, this machine now).\n",
+      fisheye_ss2_fps / 200.0, fisheye_ss1_fps / 200.0);
   return 0;
 }
 

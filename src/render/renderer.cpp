@@ -235,6 +235,7 @@ struct Renderer::Impl {
   Sphere robot_sphere, puck_sphere;
   GLuint field_texture = 0;
   bool field_uploaded = false;
+  std::uint64_t field_uploads = 0;
   const ImageRgba8* field_ptr = nullptr;
   std::uint64_t field_version = 0;
   std::array<float, 4> uv_map{};
@@ -452,6 +453,7 @@ struct Renderer::Impl {
         static_cast<float>((p1.x - p0.x) / shown.width), static_cast<float>(p0.x / shown.width),
         static_cast<float>((p1.y - p0.y) / shown.height), static_cast<float>(p0.y / shown.height)};
     field_uploaded = true;
+    ++field_uploads;
     field_ptr = img;
     field_version = version;
   }
@@ -641,6 +643,10 @@ ImageRgba8 Renderer::renderOverhead(const SceneState& s, int width_px) {
   fine.height = pass.height;
   fine.rgba = impl_->renderPass(s, pass);
   return averageDown(fine, ss);
+}
+
+std::uint64_t Renderer::fieldUploads() const {
+  return impl_->field_uploads;
 }
 
 Iso3 pixyCameraPose(const desc::BodyDescription& robot, const Iso3& robot_in_arena) {

@@ -97,6 +97,9 @@ class Renderer {
   ImageRgba8 renderOverhead(const SceneState& s, int width_px);
 
   const RenderOptions& options() const { return options_; }
+  // How many times the TV texture has been uploaded: once for the first frame, then once per
+  // change of SceneState::field or field_version (never per frame or per camera).
+  std::uint64_t fieldUploads() const;
 
  private:
   struct Impl;

@@ -151,6 +151,29 @@ TEST(Renderer, OverheadShowsTheFieldImageTheRightWayRound) {
   EXPECT_GT(meanGrey(r.renderOverhead(s, 160), 0.1, 0.4, 0.4, 0.9), 240);
 }
 
+TEST(Renderer, TvTextureIsUploadedOncePerFieldChangeNotPerFrame) {
+  Renderer r(lineWorld());
+  const ImageRgba8 field = leftDarkField();
+  SceneState s;
+  s.robots = {centreRobot()};
+  const Iso3 cam = pixyCameraPose(lineWorld().robots.body, s.robots[0]);
+  r.renderCamera(s, cam, LensDef::stock());
+  r.renderCamera(s, cam, LensDef::stock());
+  EXPECT_EQ(r.fieldUploads(), 1u);  // the description's (empty = white) field
+  s.field = &field;
+  s.field_version = 7;
+  r.renderCamera(s, cam, LensDef::stock());
+  r.renderOverhead(s, 40);
+  EXPECT_EQ(r.fieldUploads(), 2u);
+  s.field_version = 8;
+  r.renderCamera(s, cam, LensDef::stock());
+  EXPECT_EQ(r.fieldUploads(), 3u);
+  LabelImage labels;  // the label pass never needs the texture
+  s.field_version = 9;
+  r.renderCamera(s, cam, LensDef::stock(), &labels);
+  EXPECT_EQ(r.fieldUploads(), 4u);
+}
+
 // tests/golden/overhead_80x50.png: a robot and two pucks over leftDarkField(). Regenerate with
 // ZT_UPDATE_GOLDEN=1 after a deliberate change of the image formation (and look at it).
 TEST(Renderer, SmallOverheadMatchesTheGoldenImageWithinTwoLevels) {
