@@ -69,9 +69,12 @@ struct Lighting {
 
 struct RenderOptions {
   // Camera images are rendered at supersample x the lens resolution and averaged in
-  // supersample x supersample squares: 2 = the Pixy's 640 x 400 sensor mode, whose 2 x 2 Bayer
-  // quads make one 320 x 200 block-space pixel (hardware.md, Pixy); 1 = point-sampled.
-  int supersample = 2;
+  // supersample x supersample squares. 1 (default) = 320 x 200 directly: the fisheye is then
+  // resampled bilinearly from its pinhole render, which already mixes colours over about one
+  // pixel at edges, and costs ~4x less than 2. 2 = the Pixy's 640 x 400 sensor mode, whose 2 x 2
+  // Bayer quads make one block-space pixel (hardware.md, Pixy): the closer model of a pixel's
+  // footprint, ~22 ms of CPU per fisheye frame here against ~5.5 ms (zumotwin render-bench).
+  int supersample = 1;
   Lighting lighting;
   double near_clip = 0.003;  // m, closest visible distance (own plate edge is ~3 cm away)
   double far_clip = 4.0;     // m, beyond the arena's diagonal
