@@ -520,6 +520,11 @@ std::vector<KeySpec> buildTable() {
       "PNG image shown full-screen on the TV (grey, RGB or RGBA, any size, stretched over "
       "the active area, its bottom-left pixel at the arena origin); \"\" = uniformly white",
       ZT_FIELD(arena.field)));
+  t.push_back(imagePathKey(
+      "arena.eval",
+      "PNG goal mask for the goal metric (worlds/fields/*/eval.png): red < 128 is goal; the same pixel "
+      "size as arena.field, stretched over the screen like it; \"\" = no goal metric",
+      ZT_FIELD(arena.eval)));
   t.push_back(numberKey("arena.gamma", "-", "Display gamma: luminance grows as (grey / 255)^gamma",
                         ZT_FIELD(arena.gamma), above(0)));
   t.push_back(numberKey("arena.peak_luminance", "cd/m^2", "Screen luminance of a full-white pixel",
@@ -605,13 +610,13 @@ std::vector<KeySpec> buildTable() {
   t.push_back(controllerKey("recovery_omega_max", "rad/s", "largest turn rate of a recovery (uniform draw)",
                             &Oc2Params::recovery_omega_max, Range{}));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
+      "gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
       [](Oc2Params& p) -> double& { return p.drive.gauge; }, above(0)));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.steering_efficiency", "-", "firmware's share of the track speed difference that becomes yaw",
+      "steering_efficiency", "-", "firmware's share of the track speed difference that becomes yaw",
       [](Oc2Params& p) -> double& { return p.drive.steering_efficiency; }, Range{0, 1, true, false, {}}));
   t.push_back(controllerKeyAt<Oc2Params>(
-      "drive.full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
+      "full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
       [](Oc2Params& p) -> double& { return p.drive.full_speed; }, above(0)));
   t.push_back(numberKey("robots.motor.gear_ratio", "-",
                         "Nominal gearbox ratio (:1) of the Pololu HP micro metal gearmotors: 50, 75 or 100; sets "
@@ -701,6 +706,12 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("trial.record_rate", "Hz",
                         "Rows per body per second written to trace.csv; 0 = no trace",
                         ZT_FIELD(trial.record_rate), atLeast(0)));
+  t.push_back(numberKey("trial.metric_rate", "Hz",
+                        "Rows per second of metrics.csv (pucks on the goal of arena.eval)",
+                        ZT_FIELD(trial.metric_rate), above(0)));
+  t.push_back(numberKey("trial.stuck_contact_time", "s",
+                        "Two robots touching each other for longer than this count as one stuck event",
+                        ZT_FIELD(trial.stuck_contact_time), above(0)));
 
   t.push_back(numberKey("physics.rate", "Hz",
                         "Fixed physics step rate; a trial takes a whole number of steps",

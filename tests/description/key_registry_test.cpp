@@ -34,7 +34,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
   std::set<std::string> keys;
   for (const KeyInfo& k : worldKeys()) keys.insert(k.key);
   for (const char* k :
-       {"arena.tv", "arena.field", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
+       {"arena.tv", "arena.field", "arena.eval", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
         "robots.controller",
         "robots.controller.type", "robots.controller.left", "robots.controller.right", "robots.controller.steps",
         "robots.controller.cruise", "robots.controller.turn", "robots.controller.obstacle_level",
@@ -44,8 +44,8 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
         "robots.controller.recovery", "robots.controller.recovery_window", "robots.controller.recovery_change",
         "robots.controller.recovery_duration", "robots.controller.recovery_speed_min",
         "robots.controller.recovery_speed_max", "robots.controller.recovery_omega_min",
-        "robots.controller.recovery_omega_max", "robots.controller.drive.gauge",
-        "robots.controller.drive.steering_efficiency", "robots.controller.drive.full_speed",
+        "robots.controller.recovery_omega_max", "robots.controller.gauge",
+        "robots.controller.steering_efficiency", "robots.controller.full_speed",
         "robots.motor.gear_ratio", "robots.motor.free_speed", "robots.motor.stall_force",
         "robots.motor.time_constant", "robots.drive.track_friction", "robots.drive.steering_efficiency",
         "robots.drive.sprocket_radius", "robots.phototransistors.sensors", "robots.phototransistors.half_angle",
@@ -53,7 +53,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
         "robots.phototransistors.capacitance", "robots.phototransistors.voltage_swing",
         "robots.phototransistors.timeout", "robots.phototransistors.noise", "robots.phototransistors.queue_length",
         "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
-        "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "physics.rate",
+        "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "trial.metric_rate", "trial.stuck_contact_time", "physics.rate",
         "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
         "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
         "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping"}) {

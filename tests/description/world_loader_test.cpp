@@ -244,6 +244,40 @@ TEST(WorldLoader, SetOfAnotherControllerTypeStartsFromThatTypesDefaults) {
   EXPECT_EQ(std::get<ctl::WanderParams>(mixed.robots.controller).cruise, 120);
 }
 
+TEST(WorldLoader, Oc2ControllerTakesItsMasksRecoveryAndDriveCalibration) {
+  const WorldDescription w = loadWorld(
+      kMinimal, {parseOverride("robots.controller={type: oc2, puck_mask: 5, align_mask: 63, "
+                               "recovery: false, gauge: 0.09}")});
+  const auto& oc2 = std::get<ctl::Oc2Params>(w.robots.controller);
+  EXPECT_EQ(oc2.puck_mask, 5);
+  EXPECT_EQ(oc2.align_mask, 63);
+  EXPECT_FALSE(oc2.recovery);
+  EXPECT_DOUBLE_EQ(oc2.drive.gauge, 0.09);
+  EXPECT_DOUBLE_EQ(oc2.v_max, ctl::Oc2Params{}.v_max);
+}
+
+TEST(WorldLoader, Oc2MasksOutsideSixBitsAreRejected) {
+  const auto oc2 = parseOverride("robots.controller.type=oc2");
+  for (const char* bad : {"robots.controller.puck_mask=64", "robots.controller.align_mask=-1"}) {
+    try {
+      loadWorld(kMinimal, {oc2, parseOverride(bad)});
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_TRUE(startsWith(e.expected(), "an integer in [0, 63]")) << e.expected();
+    }
+  }
+}
+
+TEST(WorldLoader, Oc2RecoveryRangesMustBeOrdered) {
+  try {
+    loadWorld(kMinimal, {parseOverride("robots.controller={type: oc2, recovery_speed_min: 0.2, "
+                                       "recovery_speed_max: 0.1}")});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "robots.controller.recovery_speed_max");
+  }
+}
+
 TEST(WorldLoader, OutOfRangeValuesAreRejectedWithTheirKey) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"robots.count", "-2"},
