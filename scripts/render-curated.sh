@@ -7,11 +7,12 @@ ZT=${ZUMOTWIN:-build/zumotwin}
 
 rm -rf renders/line renders/teach renders/gradient
 mkdir -p renders/gradient
-# A field for the TV: grey rising from black (west) to white (east), 320 x 180, written as an
+# A field for the TV: grey rising from black (west) to white (east), 960 x 540 (the size of
+# worlds/fields/line/eval.png, which line.yaml scores with), written as an
 # 8-bit grey PNG by python3's zlib (no imaging library needed).
 python3 - renders/gradient/field.png <<'PY'
 import struct, sys, zlib
-w, h = 320, 180
+w, h = 960, 540
 rows = b"".join(b"\0" + bytes(round(255 * x / (w - 1)) for x in range(w)) for _ in range(h))
 def chunk(t, d):
     return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xFFFFFFFF)
