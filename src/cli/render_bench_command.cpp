@@ -119,7 +119,7 @@ int runRenderBench(const RenderBenchArgs& a) {
   const Cost co = costPer(20, [&](int i) {
     r.renderOverhead(scenes[static_cast<std::size_t>(i) % scenes.size()], 800);
   });
-  printRow("overhead view 800 px wide (1600 x 900 + 2x2 mean)", co);
+  printRow("overhead view 800 px wide (default options)", co);
   ImageRgba8 field = ImageRgba8::filled(1920, 1080, Rgba8{128, 128, 128, 255});
   const Cost cf = costPer(20, [&](int i) {
     render::SceneState s = scenes.front();
@@ -132,9 +132,9 @@ int runRenderBench(const RenderBenchArgs& a) {
   printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
   std::printf(
       "\n4 robots at 50 Hz need 200 camera frames per simulated second: the default camera "
-      "(fisheye, 640 x 400 + 2x2 mean) alone caps a rendered trial at %.2fx real time, "
-      "320 x 200 at %.2fx (wall clock, this machine now).\n",
-      fisheye_ss2_fps / 200.0, fisheye_ss1_fps / 200.0);
+      "(fisheye at 320 x 200) alone caps a rendered trial at %.2fx real time, "
+      "640 x 400 + 2x2 mean at %.2fx (wall clock, this machine now).\n",
+      fisheye_ss1_fps / 200.0, fisheye_ss2_fps / 200.0);
   return 0;
 }
 
