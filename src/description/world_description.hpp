@@ -8,8 +8,11 @@
 
 #include "control/params.hpp"
 #include "core/image.hpp"
+#include "core/lens.hpp"
 #include "core/pose.hpp"
 #include "description/body_description.hpp"
+#include "vision/ccc.hpp"
+#include "vision/signature.hpp"
 
 namespace zt::desc {
 
@@ -105,6 +108,40 @@ struct PhysicsDef {
   bool sleeping = true;              // resting pucks sleep
 };
 
+// How a robot's Pixy frame is made (camera.mode).
+enum class CameraMode {
+  Geometric,  // puck and marker geometry projected through the lens, occlusion by ray queries
+  Rendered,   // an OSMesa render of the robot's view segmented by vision::detectBlocks
+};
+
+// The Pixy CMUcam5 on every robot (hardware.md 8-10, "defaults"): lens, colour connected
+// components, block transfer, range limit and latency. The camera sits at the robot URDF's
+// `pixy_optical` frame.
+struct CameraDef {
+  // Geometric by default: it is the fast path (>= 50x real time is the target) and the
+  // rendered path needs the taught signature file; camera-check holds the two against each other.
+  CameraMode mode = CameraMode::Geometric;
+  LensDef lens;  // default: equidistant 110 deg fisheye (core/lens.hpp)
+  // Taught signatures (JSON, description/signature_file.hpp), read in rendered mode only.
+  std::string signatures = "worlds/pixy/signatures.json";
+  std::vector<vision::Signature> signature_set;  // loaded from `signatures` (rendered mode)
+  int puck_signature = 1;   // signature id of the pucks (paper: "puck", red)
+  int robot_signature = 2;  // signature id of the robot marker
+  // m on the ground from the robot's centre to where the block's ray meets the ground (pucks:
+  // bottom centre of the block on z = 0; robots: block centre on the marker's centre height).
+  // Defaults: the 2D simulator's puckViewRadius 420 px and robotViewRadius 100 px at 1.729 mm/px
+  // (peer-2d-simulator.md 7.3, 7.4); the paper's L-shape study varies the puck range over 420,
+  // 100 and 80 px (0.726, 0.173, 0.138 m).
+  double puck_range = 0.72618;   // m, 420 px x 1.729 mm/px
+  double robot_range = 0.1729;   // m, 100 px x 1.729 mm/px
+  double frame_rate = 50.0;      // Hz, colour connected components run in mode 1 (hardware.md 8)
+  // s from capture to the controller: frame time + processing + I2C transfer (hardware.md 10,
+  // EST 25-45 ms). The controller uses the newest frame captured at least this long ago.
+  double latency = 0.03;
+  vision::CccParams ccc;     // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
+  int max_blocks_sent = 8;   // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
+};
+
 struct WorldDescription {
   std::string file;                  // the world file, for error messages
   ArenaDef arena;
@@ -112,6 +149,7 @@ struct WorldDescription {
   PucksDef pucks;
   TrialDef trial;
   PhysicsDef physics;
+  CameraDef camera;
 };
 
 }  // namespace zt::desc

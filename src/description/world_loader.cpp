@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/lens.hpp"
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
+#include "description/signature_file.hpp"
 #include "description/urdf_loader.hpp"
 
 namespace zt::desc {
@@ -154,6 +156,13 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
                                           " cd/m^2), got " +
                                           detail::formatNumber(w.arena.black_luminance));
   }
+  if (const std::string lens = Lens::validate(w.camera.lens); !lens.empty()) {
+    ctx.fail(w.camera.lens.model == LensModel::Pinhole ? "camera.lens.v_fov" : "camera.lens.h_fov", lens);
+  }
+  if (w.camera.puck_signature == w.camera.robot_signature) {
+    ctx.fail("camera.robot_signature", "a signature id other than camera.puck_signature (" +
+                                           std::to_string(w.camera.puck_signature) + ")");
+  }
   checkPoseCount(w.robots.poses, w.robots.count, "robots", "robot", ctx);
   checkPoseCount(w.pucks.poses, w.pucks.count, "pucks", "puck", ctx);
   if (const auto* wander = std::get_if<ctl::WanderParams>(&w.robots.controller)) {
@@ -233,6 +242,8 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   if (!w.arena.field.empty())
     w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
+  if (w.camera.mode == CameraMode::Rendered)
+    w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);
   checkInside(w.pucks.poses, "pucks.poses", w.arena, ctx);

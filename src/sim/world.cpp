@@ -10,6 +10,7 @@
 #include "control/oc2.hpp"
 #include "control/scripted.hpp"
 #include "control/wander.hpp"
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "sensors/encoders.hpp"
 #include "sensors/proximity.hpp"
@@ -45,6 +46,14 @@ std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
       def);
 }
 
+std::unique_ptr<sensors::PixyCamera> makeCamera(const desc::WorldDescription& world) {
+  if (world.camera.mode == desc::CameraMode::Rendered) {
+    throw InputError(world.file, "camera.mode",
+                     "geometric: the rendered camera needs the render/ library, not built yet");
+  }
+  return std::make_unique<sensors::GeometricPixy>(world);
+}
+
 }  // namespace
 
 struct World::Robot {
@@ -54,6 +63,9 @@ struct World::Robot {
   Iso3 proximity_in_body = Iso3::Identity();
   sensors::Phototransistors phototransistors;
   sensors::FieldReading field;  // last read
+  sensors::PixyFeed pixy;
+  std::vector<vision::Block> pixy_blocks;  // last captured frame, every block
+  sensors::PixyFrame pixy_frame;           // what the controller got at the last tick
   ctl::MotorCommand command;
   std::pair<double, double> belts_used{0.0, 0.0};
 };
@@ -69,7 +81,9 @@ double Health::depthQuantile(double q) const {
 World::World(const desc::WorldDescription& world, phys::Mode mode)
     : desc_(world),
       physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)),
-      screen_(std::make_unique<sensors::TvScreen>(desc_.arena)) {
+      screen_(std::make_unique<sensors::TvScreen>(desc_.arena)),
+      camera_(makeCamera(desc_)),
+      pixy_range_(std::make_unique<sensors::PixyRange>(desc_)) {
   steps_per_control_ =
       std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
   const Placement placement = placeBodies(world);
@@ -88,6 +102,10 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
                   prox ? prox->pose : Iso3::Identity(),
                   sensors::Phototransistors(world, static_cast<int>(i)),
                   {},
+                  sensors::PixyFeed(world.camera),
+                  {},
+                  {},
+                  {},
                   {}});
     robots_.push_back(std::move(r));
   }
@@ -104,6 +122,12 @@ ctl::Readings World::sense(int i, double control_dt) {
   const sensors::ProximityReading prox =
       sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {});
   r.field = r.phototransistors.read(*physics_, *screen_, pose);
+  const double t = time();
+  if (r.pixy.frameDue(t)) {
+    r.pixy_blocks = camera_->frame(sensors::WorldView{*physics_, desc_}, i);
+    r.pixy.push(sensors::receive(r.pixy_blocks, t, desc_.camera, *pixy_range_));
+  }
+  r.pixy_frame = r.pixy.current(t);
   ctl::Readings in;
   in.time = time();
   in.dt = control_dt;
@@ -114,6 +138,9 @@ ctl::Readings World::sense(int i, double control_dt) {
   in.left = r.field.left;
   in.centre = r.field.centre;
   in.right = r.field.right;
+  in.puck_left = r.pixy_frame.flags.puck_left;
+  in.robot_left = r.pixy_frame.flags.robot_left;
+  in.robot_right = r.pixy_frame.flags.robot_right;
   return in;
 }
 
@@ -196,6 +223,14 @@ std::pair<double, double> World::beltSpeedsUsed(int i) const {
 
 const sensors::FieldReading& World::fieldReading(int i) const {
   return robots_.at(static_cast<std::size_t>(i))->field;
+}
+
+const std::vector<vision::Block>& World::pixyBlocks(int i) const {
+  return robots_.at(static_cast<std::size_t>(i))->pixy_blocks;
+}
+
+const sensors::PixyFrame& World::pixyFrame(int i) const {
+  return robots_.at(static_cast<std::size_t>(i))->pixy_frame;
 }
 
 Pose2 World::puckPose(int i) const {

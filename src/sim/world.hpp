@@ -15,6 +15,7 @@
 #include "physics/motor.hpp"
 #include "physics/physics_world.hpp"
 #include "sensors/phototransistor.hpp"
+#include "sensors/pixy.hpp"
 
 namespace zt::sim {
 
@@ -64,6 +65,10 @@ class World {
   const desc::WorldDescription& description() const { return desc_; }
   // The phototransistor reading robot i's controller got at the last control tick.
   const sensors::FieldReading& fieldReading(int i) const;
+  // Every block of the last frame robot i's Pixy captured (before the transfer limit and range).
+  const std::vector<vision::Block>& pixyBlocks(int i) const;
+  // The frame robot i's controller got at the last control tick (the one the latency picks).
+  const sensors::PixyFrame& pixyFrame(int i) const;
 
  private:
   struct Robot;
@@ -74,6 +79,8 @@ class World {
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
   std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
+  std::unique_ptr<sensors::PixyCamera> camera_;  // one for all robots (frames are independent)
+  std::unique_ptr<sensors::PixyRange> pixy_range_;
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
   Health health_;

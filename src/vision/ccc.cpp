@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -53,8 +54,9 @@ class PixelClassifier {
 using Assemblers = std::vector<BlobAssembler>;  // by signature slot, id - 1
 
 // Step 2 for one row: turns the row's hits into runs and hands them to their assemblers.
-void assembleRow(const ImageRgba8& img, int y, const PixelClassifier& classifier, int gap,
-                 Assemblers& assemblers) {
+// sig_at(x) is the signature hit at column x of this row (0 = none).
+template <class SigAt>
+void assembleRow(int width, int y, const SigAt& sig_at, int gap, Assemblers& assemblers) {
   int run_sig = 0;  // signature of the open run, 0 = none
   Run run{y, 0, 0};
   int prev_sig = 0;
@@ -63,8 +65,8 @@ void assembleRow(const ImageRgba8& img, int y, const PixelClassifier& classifier
     if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
     run_sig = 0;
   };
-  for (int x = 0; x < img.width; ++x) {
-    const int sig = classifier.classify(img.at(x, y));
+  for (int x = 0; x < width; ++x) {
+    const int sig = sig_at(x);
     if (sig == 0) continue;
     const bool extends = sig == prev_sig && x - prev_x <= gap;  // implies run_sig == sig
     if (!extends) {
@@ -98,18 +100,8 @@ Block toBlock(const Box& b) {
   return Block{b.signature, b.left + width / 2, b.top + height / 2, width, height};
 }
 
-}  // namespace
-
-std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
-                                const CccParams& params) {
-  if (!img.valid()) {
-    throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
-  }
-  const PixelClassifier classifier(signatures, params.min_brightness);
-  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
-  for (int y = 0; y < img.height; ++y)
-    assembleRow(img, y, classifier, params.run_merge_gap, assemblers);
-
+// Steps 4-6 on the assembled blobs of every signature.
+std::vector<Block> blocksFrom(Assemblers& assemblers, const CccParams& params) {
   const std::size_t max_total =
       static_cast<std::size_t>(std::clamp(params.max_blocks, 0, kMaxBlobs));
   std::vector<Box> boxes;
@@ -129,6 +121,46 @@ std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signatu
     if (b.signature != 0) blocks.push_back(toBlock(b));
   }
   return blocks;
+}
+
+}  // namespace
+
+std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
+                                const CccParams& params) {
+  if (!img.valid()) {
+    throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
+  }
+  const PixelClassifier classifier(signatures, params.min_brightness);
+  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  for (int y = 0; y < img.height; ++y) {
+    assembleRow(
+        img.width, y, [&](int x) { return classifier.classify(img.at(x, y)); },
+        params.run_merge_gap, assemblers);
+  }
+  return blocksFrom(assemblers, params);
+}
+
+std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams& params) {
+  if (hits.width < 0 || hits.height < 0 ||
+      hits.sig.size() !=
+          static_cast<std::size_t>(hits.width) * static_cast<std::size_t>(hits.height)) {
+    throw std::invalid_argument("detectBlocksInHits: buffer does not hold width x height pixels");
+  }
+  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  for (int y = 0; y < hits.height; ++y) {
+    const std::uint8_t* row =
+        hits.sig.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(hits.width);
+    assembleRow(
+        hits.width, y,
+        [&](int x) {
+          const int s = row[x];
+          if (s > kNumSignatures)
+            throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
+          return s;
+        },
+        params.run_merge_gap, assemblers);
+  }
+  return blocksFrom(assemblers, params);
 }
 
 }  // namespace zt::vision

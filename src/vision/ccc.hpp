@@ -11,6 +11,7 @@
 // outermost pixel columns/rows it covers), exactly as the firmware's CBlob. Hence a blob covering
 // columns 10..29 reports width = right - left = 19, and x = left + width / 2 = 19 (integer
 // division), as blobs.cpp getBlock() computes them.
+#include <cstdint>
 #include <vector>
 
 #include "core/image.hpp"
@@ -68,5 +69,17 @@ struct Block {
 // ids outside 1..7 or repeated.
 std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
                                 const CccParams& params = {});
+
+// A frame already classified: the signature each pixel hits (0 = none, else 1..7), row-major,
+// row 0 at the top. What the geometric Pixy draws instead of rendering an image.
+struct SignatureHits {
+  int width = 0;   // px
+  int height = 0;  // px
+  std::vector<std::uint8_t> sig;
+};
+
+// detectBlocks from step 2 on (runs, blobs, filters, merging, order) for pre-classified pixels.
+// Throws std::invalid_argument for a buffer that does not match its size or a value above 7.
+std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams& params = {});
 
 }  // namespace zt::vision

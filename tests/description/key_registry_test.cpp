@@ -56,7 +56,12 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
         "trial.duration", "trial.seed", "trial.index", "trial.record_rate", "physics.rate",
         "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
         "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
-        "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping"}) {
+        "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping", "camera.mode",
+        "camera.lens.model", "camera.lens.h_fov", "camera.lens.v_fov", "camera.signatures",
+        "camera.puck_signature", "camera.robot_signature", "camera.puck_range", "camera.robot_range",
+        "camera.frame_rate", "camera.latency", "camera.ccc.min_brightness", "camera.ccc.min_block_area",
+        "camera.ccc.merge_distance", "camera.ccc.run_merge_gap", "camera.ccc.max_blocks",
+        "camera.ccc.max_blocks_per_signature", "camera.ccc.drop_one_line_blobs", "camera.max_blocks_sent"}) {
     EXPECT_TRUE(keys.erase(k)) << "missing " << k;
   }
   EXPECT_TRUE(keys.empty()) << "unexpected " << *keys.begin();

@@ -348,3 +348,33 @@ TEST(WorldLoader, UrdfErrorsNameTheUrdfFile) {
 
 }  // namespace
 }  // namespace zt::desc
+
+namespace zt::desc {
+namespace {
+
+TEST(WorldLoaderCamera, ImpossibleLensIsRejected) {
+  // An equidistant lens of 172 deg across 320 px puts the image corners beyond 90 deg off axis.
+  const InputError wide = setError("camera.lens.h_fov", "3.0");
+  EXPECT_EQ(wide.field(), "camera.lens.h_fov");
+  EXPECT_EQ(setError("camera.lens.h_fov", "0").field(), "camera.lens.h_fov");
+  EXPECT_EQ(setError("camera.lens.model", "fisheye").field(), "camera.lens.model");
+  EXPECT_TRUE(startsWith(setError("camera.lens.model", "fisheye").expected(), "equidistant or pinhole"));
+  EXPECT_NO_THROW(loadWorld(kMinimal, {{"camera.lens.model", "pinhole"}, {"camera.lens.h_fov", "1.309"}}));
+}
+
+TEST(WorldLoaderCamera, UnreadableSignatureFileIsRejectedInRenderedMode) {
+  const std::vector<Override> rendered{{"camera.mode", "rendered"},
+                                       {"camera.signatures", "no_such_signatures.json"}};
+  const InputError e = inputError([&] { loadWorld(kMinimal, rendered); });
+  EXPECT_TRUE(endsWith(e.file(), "no_such_signatures.json")) << e.file();
+  // Geometric mode does not read the file.
+  EXPECT_NO_THROW(loadWorld(kMinimal, {{"camera.signatures", "no_such_signatures.json"}}));
+}
+
+TEST(WorldLoaderCamera, PuckAndRobotSignaturesMustDiffer) {
+  EXPECT_EQ(setError("camera.robot_signature", "1").field(), "camera.robot_signature");
+  EXPECT_EQ(setError("camera.puck_signature", "8").field(), "camera.puck_signature");
+}
+
+}  // namespace
+}  // namespace zt::desc

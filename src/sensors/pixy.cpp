@@ -1,0 +1,533 @@
+#include "sensors/pixy.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+namespace zt::sensors {
+namespace {
+
+constexpr double kTimeEps = 1e-9;  // s, frame times are sums of periods; ticks are exact multiples
+constexpr std::uint16_t kEmpty = 0;
+
+// Unit directions: a Fibonacci sphere of 48 plus the 6 axes. Support points in these directions
+// outline a mesh's silhouette to within a few percent of its size from any viewpoint.
+std::vector<Vec3> supportDirections() {
+  std::vector<Vec3> dirs = {Vec3::UnitX(),  -Vec3::UnitX(), Vec3::UnitY(),
+                            -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
+  constexpr int kSpiral = 48;
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < kSpiral; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / kSpiral;
+    const double r = std::sqrt(1.0 - z * z);
+    dirs.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return dirs;
+}
+
+// An object's drawable outline in its body frame: support points and the box around its mesh.
+struct Outline {
+  std::vector<Vec3> points;  // m, body frame
+  Vec3 lo = Vec3::Zero();    // m, box of every visual vertex, body frame
+  Vec3 hi = Vec3::Zero();
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+  double radius() const { return 0.5 * (hi - lo).norm(); }
+  bool empty() const { return points.empty(); }
+};
+
+// Outline of the body's visuals on `link` ("" = every visual).
+Outline outlineOf(const desc::BodyDescription& body, const std::string& link) {
+  std::vector<Vec3> verts;
+  for (const desc::Visual& v : body.visuals) {
+    if (!link.empty() && v.link != link) continue;
+    const auto& p = v.mesh.positions;
+    for (std::size_t k = 0; k + 2 < p.size(); k += 3)
+      verts.push_back(v.pose * Vec3(p[k], p[k + 1], p[k + 2]));
+  }
+  Outline o;
+  if (verts.empty()) return o;
+  o.lo = o.hi = verts.front();
+  for (const Vec3& v : verts) {
+    o.lo = o.lo.cwiseMin(v);
+    o.hi = o.hi.cwiseMax(v);
+  }
+  std::set<std::size_t> chosen;
+  for (const Vec3& d : supportDirections()) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < verts.size(); ++k) {
+      if (verts[k].dot(d) > verts[best].dot(d)) best = k;
+    }
+    chosen.insert(best);
+  }
+  for (std::size_t k : chosen) o.points.push_back(verts[k]);
+  return o;
+}
+
+// Corners of a box bounding each collision shape, in the body frame.
+std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
+  if (s.kind == desc::ShapeKind::ConvexHull) {
+    std::vector<Vec3> out;
+    for (const Vec3& p : s.hull_points) out.push_back(s.pose * p);
+    return out;
+  }
+  Vec3 half;
+  if (s.kind == desc::ShapeKind::Box)
+    half = 0.5 * s.box_size;
+  else if (s.kind == desc::ShapeKind::Sphere)
+    half = Vec3::Constant(s.radius);
+  else
+    half = Vec3(s.radius, s.radius, 0.5 * s.length);
+  std::vector<Vec3> out;
+  for (int c = 0; c < 8; ++c) {
+    out.push_back(s.pose * Vec3((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
+                                (c & 4) ? half.z() : -half.z()));
+  }
+  return out;
+}
+
+struct Sphere {
+  Vec3 centre = Vec3::Zero();  // m, body frame
+  double radius = 0.0;         // m
+};
+
+Sphere boundingSphere(const desc::BodyDescription& body) {
+  std::vector<Vec3> pts;
+  for (const auto& s : body.shapes) {
+    const auto c = shapeCorners(s);
+    pts.insert(pts.end(), c.begin(), c.end());
+  }
+  Sphere sp;
+  if (pts.empty()) return sp;
+  Vec3 lo = pts.front(), hi = pts.front();
+  for (const Vec3& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  sp.centre = 0.5 * (lo + hi);
+  for (const Vec3& p : pts) sp.radius = std::max(sp.radius, (p - sp.centre).norm());
+  return sp;
+}
+
+// Distance from point c to the segment a-b.
+double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - c).norm();
+}
+
+// Entry distance of the ray (origin o, unit d, both in the box's frame) into the box [lo, hi].
+std::optional<double> slabEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return std::nullopt;
+  }
+  return t0;
+}
+
+struct P2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+double cross(const P2& o, const P2& a, const P2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Andrew's monotone chain; pts is reordered. Returns the hull, no repeated end point.
+std::vector<P2> convexHull(std::vector<P2> pts) {
+  std::sort(pts.begin(), pts.end(),
+            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (pts.size() < 3) return pts;
+  std::vector<P2> h(2 * pts.size());
+  std::size_t k = 0;
+  for (const P2& p : pts) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p) <= 0) --k;
+    h[k++] = p;
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+struct PixelBox {
+  int x0 = std::numeric_limits<int>::max();
+  int y0 = std::numeric_limits<int>::max();
+  int x1 = -1;  // inclusive
+  int y1 = -1;
+  bool empty() const { return x1 < x0; }
+  void add(int x, int y) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  void add(const PixelBox& b) {
+    if (b.empty()) return;
+    add(b.x0, b.y0);
+    add(b.x1, b.y1);
+  }
+};
+
+}  // namespace
+
+// --- GeometricPixy -----------------------------------------------------------------------------
+
+struct GeometricPixy::Impl {
+  desc::CameraDef def;
+  Lens lens;
+  int width = 0;
+  int height = 0;
+  Iso3 camera_in_body = Iso3::Identity();
+  Outline puck;    // puck body frame
+  Outline marker;  // robot body frame
+  Sphere robot_bound;
+  std::vector<std::uint8_t> own;  // 1 where the robot sees its own body
+  std::vector<std::uint16_t> labels;
+  PixelBox dirty;  // labels outside it are kEmpty
+  vision::SignatureHits hits;
+  int rays = 0;
+
+  struct Object {
+    std::uint16_t label = 0;
+    bool is_marker = false;
+    int index = 0;    // puck or robot index
+    Iso3 pose;        // body frame in the arena
+    double distance;  // m, lens to outline centre
+    PixelBox box;
+  };
+  std::vector<Object> objects;
+
+  Impl(const desc::WorldDescription& w)
+      : def(w.camera),
+        lens(w.camera.lens),
+        width(w.camera.lens.width),
+        height(w.camera.lens.height) {
+    const desc::Frame* cam = w.robots.body.findFrame("pixy_optical");
+    if (cam == nullptr)
+      throw std::invalid_argument("GeometricPixy: the robot URDF has no pixy_optical link");
+    camera_in_body = cam->pose;
+    puck = outlineOf(w.pucks.body, "");
+    marker = outlineOf(w.robots.body, "marker");
+    robot_bound = boundingSphere(w.robots.body);
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    labels.assign(n, kEmpty);
+    hits.width = width;
+    hits.height = height;
+    hits.sig.assign(n, 0);
+    own = ownBodyMask(w);
+  }
+
+  // Rays from the lens of a lone robot standing in the arena's middle: the pixels where it sees
+  // itself. The lens sits inside the outline of the robot's low body (skirt, chassis) and looks
+  // forward and down, so in each image column the own body is one run of rows reaching up from
+  // the bottom edge: a bisection per column finds its top (about 9 rays per column).
+  std::vector<std::uint8_t> ownBodyMask(const desc::WorldDescription& w) const {
+    std::vector<std::uint8_t> mask(
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+    phys::PhysicsWorld lone(w.physics, w.arena.body);
+    const int id = lone.addRobot(w.robots.body, w.robots.drive,
+                                 Pose2{w.arena.width / 2, w.arena.height / 2, 0.0});
+    const Iso3 cam = lone.robotPose(id) * camera_in_body;
+    const double reach = robot_bound.radius * 2.0 + 0.05;  // m, farther than any own part
+    const auto seesSelf = [&](int x, int y) {
+      const Vec3 d = cam.linear() * lens.unproject(x + 0.5, y + 0.5);
+      const auto hit = lone.rayCast(cam.translation(), cam.translation() + reach * d);
+      return hit && hit->body.kind == phys::BodyKind::Robot;
+    };
+    for (int x = 0; x < width; ++x) {
+      if (!seesSelf(x, height - 1)) continue;
+      int lo = -1,
+          hi = height - 1;  // row lo does not see the body (or is above the image), hi does
+      while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        (seesSelf(x, mid) ? hi : lo) = mid;
+      }
+      for (int y = hi; y < height; ++y) mask[at(x, y)] = 1;
+    }
+    return mask;
+  }
+
+  std::size_t at(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
+  }
+
+  void clear() {
+    if (!dirty.empty()) {
+      for (int y = dirty.y0; y <= dirty.y1; ++y)
+        std::fill(labels.begin() + static_cast<std::ptrdiff_t>(at(dirty.x0, y)),
+                  labels.begin() + static_cast<std::ptrdiff_t>(at(dirty.x1, y)) + 1, kEmpty);
+    }
+    dirty = PixelBox{};
+    objects.clear();
+    rays = 0;
+  }
+
+  // Step 1: the objects worth drawing, far first.
+  void collect(const phys::PhysicsWorld& ph, int robot, const Iso3& cam_inv, const Vec3& robot_xy) {
+    const double max_angle = lens.maxFieldAngle();
+    const auto consider = [&](bool is_marker, int index, const Iso3& pose, const Outline& o,
+                              double range) {
+      if (o.empty()) return;
+      const Vec3 c = pose * o.centre();
+      if (std::hypot(c.x() - robot_xy.x(), c.y() - robot_xy.y()) > range + kCullMargin) return;
+      const Vec3 cc = cam_inv * c;
+      const double dist = cc.norm();
+      const double r = o.radius();
+      if (dist > r) {
+        const double off_axis = std::acos(std::clamp(cc.z() / dist, -1.0, 1.0));
+        if (off_axis > max_angle + std::asin(r / dist)) return;
+      }
+      const int puck_count = ph.puckCount();
+      const auto label = static_cast<std::uint16_t>(1 + (is_marker ? puck_count + index : index));
+      objects.push_back(Object{label, is_marker, index, pose, dist, {}});
+    };
+    for (int i = 0; i < ph.puckCount(); ++i)
+      consider(false, i, ph.puckPose(i), puck, def.puck_range);
+    for (int j = 0; j < ph.robotCount(); ++j) {
+      if (j != robot) consider(true, j, ph.robotPose(j), marker, def.robot_range);
+    }
+    std::stable_sort(objects.begin(), objects.end(),
+                     [](const Object& a, const Object& b) { return a.distance > b.distance; });
+  }
+
+  // Step 2: fills the hull of the projected support points; the own body's pixels stay free.
+  void draw(Object& obj, const Iso3& cam_inv) {
+    const Outline& o = obj.is_marker ? marker : puck;
+    std::vector<P2> pts;
+    pts.reserve(o.points.size());
+    const Iso3 to_cam = cam_inv * obj.pose;
+    for (const Vec3& p : o.points) {
+      if (const auto px = lens.projectUnclipped(to_cam * p)) pts.push_back(P2{px->x, px->y});
+    }
+    const std::vector<P2> hull = convexHull(std::move(pts));
+    if (hull.size() < 3) return;
+    double ymin = hull[0].y, ymax = hull[0].y;
+    for (const P2& p : hull) {
+      ymin = std::min(ymin, p.y);
+      ymax = std::max(ymax, p.y);
+    }
+    const int y0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+    const int y1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    for (int y = y0; y <= y1; ++y) {
+      const double yc = y + 0.5;
+      double xl = std::numeric_limits<double>::infinity(), xr = -xl;
+      for (std::size_t k = 0; k < hull.size(); ++k) {
+        const P2& a = hull[k];
+        const P2& b = hull[(k + 1) % hull.size()];
+        if ((a.y <= yc && yc < b.y) || (b.y <= yc && yc < a.y)) {
+          const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
+          xl = std::min(xl, x);
+          xr = std::max(xr, x);
+        }
+      }
+      if (!(xl <= xr)) continue;
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5)));
+      const int x1 = std::min(width - 1, static_cast<int>(std::floor(xr - 0.5)));
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t i = at(x, y);
+        if (own[i]) continue;
+        labels[i] = obj.label;
+        obj.box.add(x, y);
+      }
+    }
+    dirty.add(obj.box);
+  }
+
+  // Step 4: does some robot body stand between the lens and this object?
+  bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
+                     const Vec3& lens_pos) const {
+    if (obj.is_marker) return true;  // its own robot's Pixy sits just above and in front of it
+    const Vec3 c = obj.pose * puck.centre();
+    for (int k = 0; k < ph.robotCount(); ++k) {
+      if (k == robot) continue;
+      const Vec3 rc = ph.robotPose(k) * robot_bound.centre;
+      if (segmentDistance(lens_pos, c, rc) < robot_bound.radius + puck.radius()) return true;
+    }
+    return false;
+  }
+
+  void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
+                        const Iso3& cam) {
+    const Outline& o = obj.is_marker ? marker : puck;
+    const Iso3 to_body = obj.pose.inverse();
+    const int w = obj.box.x1 - obj.box.x0 + 1;
+    const int h = obj.box.y1 - obj.box.y0 + 1;
+    const int nx = std::min(kRayGrid, w), ny = std::min(kRayGrid, h);
+    for (int cy = 0; cy < ny; ++cy) {
+      const int ya = obj.box.y0 + cy * h / ny,
+                yb = obj.box.y0 + (cy + 1) * h / ny;  // rows [ya, yb)
+      for (int cx = 0; cx < nx; ++cx) {
+        const int xa = obj.box.x0 + cx * w / nx, xb = obj.box.x0 + (cx + 1) * w / nx;
+        // The cell's pixel of this object nearest the cell's centre samples the cell.
+        const double mx = 0.5 * (xa + xb), my = 0.5 * (ya + yb);
+        int sx = -1, sy = -1;
+        double best = std::numeric_limits<double>::infinity();
+        for (int y = ya; y < yb; ++y) {
+          for (int x = xa; x < xb; ++x) {
+            if (labels[at(x, y)] != obj.label) continue;
+            const double d2 = (x + 0.5 - mx) * (x + 0.5 - mx) + (y + 0.5 - my) * (y + 0.5 - my);
+            if (d2 < best) {
+              best = d2;
+              sx = x;
+              sy = y;
+            }
+          }
+        }
+        if (sx < 0) continue;
+        const Vec3 dir = cam.linear() * lens.unproject(sx + 0.5, sy + 0.5);
+        const Vec3 from = cam.translation();
+        const double entry = slabEntry(to_body * from, to_body.linear() * dir, o.lo, o.hi)
+                                 .value_or((obj.pose * o.centre() - from).norm());
+        ++rays;
+        const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
+                                    phys::PhysicsWorld::RayAccuracy::Fast);
+        if (!hit || hit->body.kind != phys::BodyKind::Robot) continue;
+        // A marker is part of its robot's body: only a hit clearly before the marker hides it.
+        const bool own_marker = obj.is_marker && hit->body.index == obj.index;
+        if (own_marker && hit->distance >= entry - 0.005) continue;
+        for (int y = ya; y < yb; ++y) {
+          for (int x = xa; x < xb; ++x) {
+            if (labels[at(x, y)] == obj.label) labels[at(x, y)] = kEmpty;
+          }
+        }
+      }
+    }
+  }
+
+  std::vector<vision::Block> blocks(int puck_count) {
+    if (dirty.empty()) return {};
+    const auto puck_sig = static_cast<std::uint8_t>(def.puck_signature);
+    const auto robot_sig = static_cast<std::uint8_t>(def.robot_signature);
+    for (int y = dirty.y0; y <= dirty.y1; ++y) {
+      for (int x = dirty.x0; x <= dirty.x1; ++x) {
+        const std::uint16_t l = labels[at(x, y)];
+        hits.sig[at(x, y)] = l == kEmpty ? 0 : (l <= puck_count ? puck_sig : robot_sig);
+      }
+    }
+    std::vector<vision::Block> out = vision::detectBlocksInHits(hits, def.ccc);
+    for (int y = dirty.y0; y <= dirty.y1; ++y)
+      std::fill(hits.sig.begin() + static_cast<std::ptrdiff_t>(at(dirty.x0, y)),
+                hits.sig.begin() + static_cast<std::ptrdiff_t>(at(dirty.x1, y)) + 1, 0);
+    return out;
+  }
+};
+
+GeometricPixy::GeometricPixy(const desc::WorldDescription& world)
+    : impl_(std::make_unique<Impl>(world)) {}
+GeometricPixy::~GeometricPixy() = default;
+
+std::vector<vision::Block> GeometricPixy::frame(const WorldView& view, int robot) {
+  Impl& m = *impl_;
+  const phys::PhysicsWorld& ph = view.physics;
+  m.clear();
+  const Iso3 body = ph.robotPose(robot);
+  const Iso3 cam = body * m.camera_in_body;
+  const Iso3 cam_inv = cam.inverse();
+  m.collect(ph, robot, cam_inv, body.translation());
+  for (auto& obj : m.objects) m.draw(obj, cam_inv);
+  for (const auto& obj : m.objects) {
+    if (!obj.box.empty() && m.mayBeOccluded(ph, robot, obj, cam.translation()))
+      m.resolveOcclusion(ph, robot, obj, cam);
+  }
+  return m.blocks(ph.puckCount());
+}
+
+const std::vector<std::uint16_t>& GeometricPixy::lastLabels() const {
+  return impl_->labels;
+}
+int GeometricPixy::lastRayCount() const {
+  return impl_->rays;
+}
+const std::vector<std::uint8_t>& GeometricPixy::ownBodyMask() const {
+  return impl_->own;
+}
+
+// --- range, transfer, latency -------------------------------------------------------------------
+
+PixyRange::PixyRange(const desc::WorldDescription& world) : lens_(world.camera.lens) {
+  const desc::Frame* cam = world.robots.body.findFrame("pixy_optical");
+  const desc::Frame* marker = world.robots.body.findFrame("marker");
+  if (cam == nullptr || marker == nullptr)
+    throw std::invalid_argument("PixyRange: robot URDF lacks pixy_optical or marker");
+  camera_in_body_ = cam->pose;
+  marker_height_ = marker->pose.translation().z();
+}
+
+double PixyRange::rangeAt(double px, double py, double height) const {
+  const Vec3 d = camera_in_body_.linear() * lens_.unproject(px, py);
+  const Vec3 o = camera_in_body_.translation();
+  if (!(d.z() < 0.0) || o.z() <= height) return std::numeric_limits<double>::infinity();
+  const double t = (height - o.z()) / d.z();
+  const Vec3 p = o + t * d;
+  return std::hypot(p.x(), p.y());
+}
+
+// Block fields are the firmware's inclusive-edge ones: left = x - width / 2 (integer division, as
+// x = left + width / 2), right = left + width, top and bottom likewise.
+double PixyRange::puck(const vision::Block& b) const {
+  const int left = b.x - b.width / 2;
+  const int top = b.y - b.height / 2;
+  return rangeAt(left + 0.5 * (b.width + 1), top + b.height + 0.5, 0.0);
+}
+
+double PixyRange::robot(const vision::Block& b) const {
+  const int left = b.x - b.width / 2;
+  const int top = b.y - b.height / 2;
+  return rangeAt(left + 0.5 * (b.width + 1), top + 0.5 * (b.height + 1), marker_height_);
+}
+
+PixyFrame receive(const std::vector<vision::Block>& all, double capture_time,
+                  const desc::CameraDef& def, const PixyRange& range) {
+  PixyFrame f;
+  f.capture_time = capture_time;
+  const std::size_t sent =
+      std::min(all.size(), static_cast<std::size_t>(std::max(def.max_blocks_sent, 0)));
+  for (std::size_t k = 0; k < sent; ++k) {
+    const vision::Block& b = all[k];
+    if (b.signature == def.puck_signature && range.puck(b) > def.puck_range) continue;
+    if (b.signature == def.robot_signature && range.robot(b) > def.robot_range) continue;
+    f.blocks.push_back(b);
+  }
+  f.flags = vision::sideFlags(f.blocks, def.puck_signature, def.robot_signature, def.lens.width);
+  return f;
+}
+
+PixyFeed::PixyFeed(const desc::CameraDef& def)
+    : period_(1.0 / def.frame_rate), latency_(def.latency) {}
+
+bool PixyFeed::frameDue(double t) const {
+  return t + kTimeEps >= static_cast<double>(frames_) * period_;
+}
+
+void PixyFeed::push(PixyFrame frame) {
+  while (static_cast<double>(frames_) * period_ <= frame.capture_time + kTimeEps) ++frames_;
+  queue_.push_back(std::move(frame));
+}
+
+const PixyFrame& PixyFeed::current(double t) {
+  const double seen_before = t - latency_ + kTimeEps;
+  // Drop frames a newer deliverable frame has replaced.
+  while (queue_.size() >= 2 && queue_[1].capture_time <= seen_before) queue_.pop_front();
+  if (queue_.empty() || queue_.front().capture_time > seen_before) return none_;
+  return queue_.front();
+}
+
+}  // namespace zt::sensors
