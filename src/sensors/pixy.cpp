@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kTimeEps = 1e-9;  // s, frame times are sums of periods; ticks are exact multiples
 constexpr std::uint16_t kEmpty = 0;
+constexpr std::uint16_t kCap = 0xFFFF;  // label of a robot part drawn only to hide its marker
 
 // Unit directions: a Fibonacci sphere of 48 plus the 6 axes. Support points in these directions
 // outline a mesh's silhouette to within a few percent of its size from any viewpoint.
@@ -91,6 +92,25 @@ std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
   return out;
 }
 
+// One outline per collision shape (not the marker's) reaching above the marker's bottom: on the
+// Zumo the Pixy and its post, which hide the marker's top from the front.
+std::vector<Outline> capsOf(const desc::BodyDescription& body, const Outline& marker) {
+  std::vector<Outline> out;
+  if (marker.empty()) return out;
+  for (const desc::CollisionShape& s : body.shapes) {
+    if (s.link == "marker") continue;
+    Outline o;
+    o.points = shapeCorners(s);
+    o.lo = o.hi = o.points.front();
+    for (const Vec3& p : o.points) {
+      o.lo = o.lo.cwiseMin(p);
+      o.hi = o.hi.cwiseMax(p);
+    }
+    if (o.hi.z() > marker.lo.z()) out.push_back(std::move(o));
+  }
+  return out;
+}
+
 struct Sphere {
   Vec3 centre = Vec3::Zero();  // m, body frame
   double radius = 0.0;         // m
@@ -114,12 +134,62 @@ Sphere boundingSphere(const desc::BodyDescription& body) {
   return sp;
 }
 
-// Distance from point c to the segment a-b.
-double segmentDistance(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - c).norm();
+// A vertical cylinder in a body frame, z from 0 to top: a cheap bound of some of its parts.
+struct Column {
+  double x = 0.0;       // m, axis
+  double y = 0.0;       // m
+  double radius = 0.0;  // m
+  double top = 0.0;     // m
+  // Whether the segment a-b (body frame), fattened by `margin`, passes through the column.
+  bool crossedBy(const Vec3& a, const Vec3& b, double margin) const {
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    const double ox = a.x() - x, oy = a.y() - y;
+    const double r = radius + margin;
+    const double qa = dx * dx + dy * dy, qb = 2 * (ox * dx + oy * dy),
+                 qc = ox * ox + oy * oy - r * r;
+    double s0 = 0.0, s1 = 1.0;
+    if (qa < 1e-18) {
+      if (qc > 0) return false;
+    } else {
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc < 0) return false;
+      const double root = std::sqrt(disc);
+      s0 = std::max(0.0, (-qb - root) / (2 * qa));
+      s1 = std::min(1.0, (-qb + root) / (2 * qa));
+      if (s0 > s1) return false;
+    }
+    const double z0 = a.z() + s0 * (b.z() - a.z()), z1 = a.z() + s1 * (b.z() - a.z());
+    return std::min(z0, z1) <= top + margin;
+  }
+};
+
+// Two columns around a robot's collision shapes: those wholly below `split` (skirt, chassis,
+// tracks) and the rest (marker, post, Pixy).
+std::vector<Column> columnsOf(const desc::BodyDescription& body, double split) {
+  std::vector<Column> out;
+  for (bool low : {true, false}) {
+    std::vector<Vec3> pts;
+    for (const auto& s : body.shapes) {
+      const auto c = shapeCorners(s);
+      double top = -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : c) top = std::max(top, p.z());
+      if ((top <= split) == low) pts.insert(pts.end(), c.begin(), c.end());
+    }
+    if (pts.empty()) continue;
+    double x0 = pts[0].x(), x1 = x0, y0 = pts[0].y(), y1 = y0, top = pts[0].z();
+    for (const Vec3& p : pts) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+      top = std::max(top, p.z());
+    }
+    Column col{0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0, top};
+    for (const Vec3& p : pts)
+      col.radius = std::max(col.radius, std::hypot(p.x() - col.x, p.y() - col.y));
+    out.push_back(col);
+  }
+  return out;
 }
 
 // Entry distance of the ray (origin o, unit d, both in the box's frame) into the box [lo, hi].
@@ -196,18 +266,21 @@ struct GeometricPixy::Impl {
   int width = 0;
   int height = 0;
   Iso3 camera_in_body = Iso3::Identity();
-  Outline puck;    // puck body frame
-  Outline marker;  // robot body frame
+  Outline puck;               // puck body frame
+  Outline marker;             // robot body frame
+  std::vector<Outline> caps;  // robot body frame: parts reaching above the marker's bottom
   Sphere robot_bound;
-  std::vector<std::uint8_t> own;  // 1 where the robot sees its own body
+  std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
+  std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
   std::vector<std::uint16_t> labels;
-  PixelBox dirty;  // labels outside it are kEmpty
   vision::SignatureHits hits;
   int rays = 0;
 
+  enum class Kind { Puck, Marker, Cap };
   struct Object {
     std::uint16_t label = 0;
-    bool is_marker = false;
+    Kind kind = Kind::Puck;
+    const Outline* outline = nullptr;
     int index = 0;    // puck or robot index
     Iso3 pose;        // body frame in the arena
     double distance;  // m, lens to outline centre
@@ -226,7 +299,9 @@ struct GeometricPixy::Impl {
     camera_in_body = cam->pose;
     puck = outlineOf(w.pucks.body, "");
     marker = outlineOf(w.robots.body, "marker");
+    caps = capsOf(w.robots.body, marker);
     robot_bound = boundingSphere(w.robots.body);
+    robot_columns = columnsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     labels.assign(n, kEmpty);
     hits.width = width;
@@ -269,13 +344,17 @@ struct GeometricPixy::Impl {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
   }
 
+  // Empties what the last frame drew (only its objects' boxes: most of the image stays empty).
   void clear() {
-    if (!dirty.empty()) {
-      for (int y = dirty.y0; y <= dirty.y1; ++y)
-        std::fill(labels.begin() + static_cast<std::ptrdiff_t>(at(dirty.x0, y)),
-                  labels.begin() + static_cast<std::ptrdiff_t>(at(dirty.x1, y)) + 1, kEmpty);
+    for (const Object& obj : objects) {
+      if (obj.box.empty()) continue;
+      for (int y = obj.box.y0; y <= obj.box.y1; ++y) {
+        const auto a = static_cast<std::ptrdiff_t>(at(obj.box.x0, y));
+        const auto b = static_cast<std::ptrdiff_t>(at(obj.box.x1, y)) + 1;
+        std::fill(labels.begin() + a, labels.begin() + b, kEmpty);
+        std::fill(hits.sig.begin() + a, hits.sig.begin() + b, std::uint8_t{0});
+      }
     }
-    dirty = PixelBox{};
     objects.clear();
     rays = 0;
   }
@@ -283,7 +362,7 @@ struct GeometricPixy::Impl {
   // Step 1: the objects worth drawing, far first.
   void collect(const phys::PhysicsWorld& ph, int robot, const Iso3& cam_inv, const Vec3& robot_xy) {
     const double max_angle = lens.maxFieldAngle();
-    const auto consider = [&](bool is_marker, int index, const Iso3& pose, const Outline& o,
+    const auto consider = [&](Kind kind, int index, const Iso3& pose, const Outline& o,
                               double range) {
       if (o.empty()) return;
       const Vec3 c = pose * o.centre();
@@ -295,14 +374,18 @@ struct GeometricPixy::Impl {
         const double off_axis = std::acos(std::clamp(cc.z() / dist, -1.0, 1.0));
         if (off_axis > max_angle + std::asin(r / dist)) return;
       }
-      const int puck_count = ph.puckCount();
-      const auto label = static_cast<std::uint16_t>(1 + (is_marker ? puck_count + index : index));
-      objects.push_back(Object{label, is_marker, index, pose, dist, {}});
+      std::uint16_t label = kCap;
+      if (kind == Kind::Puck) label = static_cast<std::uint16_t>(1 + index);
+      if (kind == Kind::Marker) label = static_cast<std::uint16_t>(1 + ph.puckCount() + index);
+      objects.push_back(Object{label, kind, &o, index, pose, dist, {}});
     };
     for (int i = 0; i < ph.puckCount(); ++i)
-      consider(false, i, ph.puckPose(i), puck, def.puck_range);
+      consider(Kind::Puck, i, ph.puckPose(i), puck, def.puck_range);
     for (int j = 0; j < ph.robotCount(); ++j) {
-      if (j != robot) consider(true, j, ph.robotPose(j), marker, def.robot_range);
+      if (j == robot) continue;
+      const Iso3 pose = ph.robotPose(j);
+      consider(Kind::Marker, j, pose, marker, def.robot_range);
+      for (const Outline& cap : caps) consider(Kind::Cap, j, pose, cap, def.robot_range);
     }
     std::stable_sort(objects.begin(), objects.end(),
                      [](const Object& a, const Object& b) { return a.distance > b.distance; });
@@ -310,7 +393,10 @@ struct GeometricPixy::Impl {
 
   // Step 2: fills the hull of the projected support points; the own body's pixels stay free.
   void draw(Object& obj, const Iso3& cam_inv) {
-    const Outline& o = obj.is_marker ? marker : puck;
+    const Outline& o = *obj.outline;
+    std::uint8_t sig = 0;
+    if (obj.kind == Kind::Puck) sig = static_cast<std::uint8_t>(def.puck_signature);
+    if (obj.kind == Kind::Marker) sig = static_cast<std::uint8_t>(def.robot_signature);
     std::vector<P2> pts;
     pts.reserve(o.points.size());
     const Iso3 to_cam = cam_inv * obj.pose;
@@ -345,88 +431,115 @@ struct GeometricPixy::Impl {
         const std::size_t i = at(x, y);
         if (own[i]) continue;
         labels[i] = obj.label;
+        hits.sig[i] = sig;
         obj.box.add(x, y);
       }
     }
-    dirty.add(obj.box);
   }
 
   // Step 4: does some robot body stand between the lens and this object?
   bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                      const Vec3& lens_pos) const {
-    if (obj.is_marker) return true;  // its own robot's Pixy sits just above and in front of it
-    const Vec3 c = obj.pose * puck.centre();
+    if (obj.kind == Kind::Cap) return false;
+    const Vec3 c = obj.pose * obj.outline->centre();
     for (int k = 0; k < ph.robotCount(); ++k) {
-      if (k == robot) continue;
-      const Vec3 rc = ph.robotPose(k) * robot_bound.centre;
-      if (segmentDistance(lens_pos, c, rc) < robot_bound.radius + puck.radius()) return true;
+      // The marker's own robot hides it only with its caps, drawn over it (painter's order).
+      if (k == robot || (obj.kind == Kind::Marker && k == obj.index)) continue;
+      const Iso3 pose = ph.robotPose(k);
+      for (const Column& col : robot_columns) {
+        if (col.crossedBy(pose.inverse() * lens_pos, pose.inverse() * c, obj.outline->radius()))
+          return true;
+      }
     }
     return false;
   }
 
-  void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
-                        const Iso3& cam) {
-    const Outline& o = obj.is_marker ? marker : puck;
+  // One cell of an object's footprint: its pixel rectangle and the sample pixel for its ray.
+  struct Cell {
+    int xa = 0, xb = 0, ya = 0, yb = 0;  // columns [xa, xb), rows [ya, yb)
+    int sx = -1, sy = -1;                // the object's pixel nearest the cell centre; -1 = none
+  };
+
+  Cell cellOf(const Object& obj, int cx, int cy, int nx, int ny) const {
+    const int w = obj.box.x1 - obj.box.x0 + 1, h = obj.box.y1 - obj.box.y0 + 1;
+    Cell c{obj.box.x0 + cx * w / nx, obj.box.x0 + (cx + 1) * w / nx, obj.box.y0 + cy * h / ny,
+           obj.box.y0 + (cy + 1) * h / ny};
+    const double mx = 0.5 * (c.xa + c.xb), my = 0.5 * (c.ya + c.yb);
+    double best = std::numeric_limits<double>::infinity();
+    for (int y = c.ya; y < c.yb; ++y) {
+      for (int x = c.xa; x < c.xb; ++x) {
+        if (labels[at(x, y)] != obj.label) continue;
+        const double d2 = (x + 0.5 - mx) * (x + 0.5 - mx) + (y + 0.5 - my) * (y + 0.5 - my);
+        if (d2 < best) {
+          best = d2;
+          c.sx = x;
+          c.sy = y;
+        }
+      }
+    }
+    return c;
+  }
+
+  // Whether a robot body stands between the lens and the object along the cell's sample ray.
+  bool blocked(const phys::PhysicsWorld& ph, int robot, const Object& obj, const Cell& c,
+               const Iso3& cam) {
+    const Outline& o = *obj.outline;
+    const Vec3 dir = cam.linear() * lens.unproject(c.sx + 0.5, c.sy + 0.5);
+    const Vec3 from = cam.translation();
     const Iso3 to_body = obj.pose.inverse();
-    const int w = obj.box.x1 - obj.box.x0 + 1;
-    const int h = obj.box.y1 - obj.box.y0 + 1;
-    const int nx = std::min(kRayGrid, w), ny = std::min(kRayGrid, h);
-    for (int cy = 0; cy < ny; ++cy) {
-      const int ya = obj.box.y0 + cy * h / ny,
-                yb = obj.box.y0 + (cy + 1) * h / ny;  // rows [ya, yb)
-      for (int cx = 0; cx < nx; ++cx) {
-        const int xa = obj.box.x0 + cx * w / nx, xb = obj.box.x0 + (cx + 1) * w / nx;
-        // The cell's pixel of this object nearest the cell's centre samples the cell.
-        const double mx = 0.5 * (xa + xb), my = 0.5 * (ya + yb);
-        int sx = -1, sy = -1;
-        double best = std::numeric_limits<double>::infinity();
-        for (int y = ya; y < yb; ++y) {
-          for (int x = xa; x < xb; ++x) {
-            if (labels[at(x, y)] != obj.label) continue;
-            const double d2 = (x + 0.5 - mx) * (x + 0.5 - mx) + (y + 0.5 - my) * (y + 0.5 - my);
-            if (d2 < best) {
-              best = d2;
-              sx = x;
-              sy = y;
-            }
-          }
-        }
-        if (sx < 0) continue;
-        const Vec3 dir = cam.linear() * lens.unproject(sx + 0.5, sy + 0.5);
-        const Vec3 from = cam.translation();
-        const double entry = slabEntry(to_body * from, to_body.linear() * dir, o.lo, o.hi)
-                                 .value_or((obj.pose * o.centre() - from).norm());
-        ++rays;
-        const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
-                                    phys::PhysicsWorld::RayAccuracy::Fast);
-        if (!hit || hit->body.kind != phys::BodyKind::Robot) continue;
-        // A marker is part of its robot's body: only a hit clearly before the marker hides it.
-        const bool own_marker = obj.is_marker && hit->body.index == obj.index;
-        if (own_marker && hit->distance >= entry - 0.005) continue;
-        for (int y = ya; y < yb; ++y) {
-          for (int x = xa; x < xb; ++x) {
-            if (labels[at(x, y)] == obj.label) labels[at(x, y)] = kEmpty;
-          }
-        }
+    const double entry = slabEntry(to_body * from, to_body.linear() * dir, o.lo, o.hi)
+                             .value_or((obj.pose * o.centre() - from).norm());
+    ++rays;
+    const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
+                                phys::PhysicsWorld::RayAccuracy::Fast);
+    if (!hit || hit->body.kind != phys::BodyKind::Robot) return false;
+    // A marker is part of its robot's body: only a hit clearly before the marker hides it.
+    const bool own_marker = obj.kind == Kind::Marker && hit->body.index == obj.index;
+    return !(own_marker && hit->distance >= entry - 0.005);
+  }
+
+  void hide(const Object& obj, const Cell& c) {
+    for (int y = c.ya; y < c.yb; ++y) {
+      for (int x = c.xa; x < c.xb; ++x) {
+        if (labels[at(x, y)] != obj.label) continue;
+        labels[at(x, y)] = kEmpty;
+        hits.sig[at(x, y)] = 0;
       }
     }
   }
 
-  std::vector<vision::Block> blocks(int puck_count) {
-    if (dirty.empty()) return {};
-    const auto puck_sig = static_cast<std::uint8_t>(def.puck_signature);
-    const auto robot_sig = static_cast<std::uint8_t>(def.robot_signature);
-    for (int y = dirty.y0; y <= dirty.y1; ++y) {
-      for (int x = dirty.x0; x <= dirty.x1; ++x) {
-        const std::uint16_t l = labels[at(x, y)];
-        hits.sig[at(x, y)] = l == kEmpty ? 0 : (l <= puck_count ? puck_sig : robot_sig);
-      }
+  // Step 4 on a grid of up to kRayGrid x kRayGrid cells. The four corner cells and the centre
+  // one are probed first; when they agree the whole footprint takes their verdict (an object
+  // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
+  void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
+                        const Iso3& cam) {
+    const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
+    const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
+    std::vector<Cell> cells;
+    for (int cy = 0; cy < ny; ++cy) {
+      for (int cx = 0; cx < nx; ++cx) cells.push_back(cellOf(obj, cx, cy, nx, ny));
     }
-    std::vector<vision::Block> out = vision::detectBlocksInHits(hits, def.ccc);
-    for (int y = dirty.y0; y <= dirty.y1; ++y)
-      std::fill(hits.sig.begin() + static_cast<std::ptrdiff_t>(at(dirty.x0, y)),
-                hits.sig.begin() + static_cast<std::ptrdiff_t>(at(dirty.x1, y)) + 1, 0);
-    return out;
+    std::vector<int> verdict(cells.size(), -1);  // -1 = not cast, 0 = in sight, 1 = hidden
+    const auto cast = [&](std::size_t k) {
+      if (verdict[k] < 0 && cells[k].sx >= 0) verdict[k] = blocked(ph, robot, obj, cells[k], cam);
+      return verdict[k];
+    };
+    const std::size_t last = cells.size() - 1;
+    const std::size_t probes[] = {0, static_cast<std::size_t>(nx - 1),
+                                  last - static_cast<std::size_t>(nx - 1), last,
+                                  static_cast<std::size_t>((ny / 2) * nx + nx / 2)};
+    int seen = -1;
+    bool agree = true;
+    for (std::size_t k : probes) {
+      const int v = cast(k);
+      if (v < 0) continue;
+      if (seen >= 0 && v != seen) agree = false;
+      seen = v;
+    }
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const int v = agree ? seen : cast(k);
+      if (v == 1) hide(obj, cells[k]);
+    }
   }
 };
 
@@ -447,7 +560,7 @@ std::vector<vision::Block> GeometricPixy::frame(const WorldView& view, int robot
     if (!obj.box.empty() && m.mayBeOccluded(ph, robot, obj, cam.translation()))
       m.resolveOcclusion(ph, robot, obj, cam);
   }
-  return m.blocks(ph.puckCount());
+  return vision::detectBlocksInHits(m.hits, m.def.ccc);
 }
 
 const std::vector<std::uint16_t>& GeometricPixy::lastLabels() const {

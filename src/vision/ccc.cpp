@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -55,8 +56,10 @@ using Assemblers = std::vector<BlobAssembler>;  // by signature slot, id - 1
 
 // Step 2 for one row: turns the row's hits into runs and hands them to their assemblers.
 // sig_at(x) is the signature hit at column x of this row (0 = none).
+// Columns are reported shifted by x_offset (sig_at(x) is column x_offset + x).
 template <class SigAt>
-void assembleRow(int width, int y, const SigAt& sig_at, int gap, Assemblers& assemblers) {
+void assembleRow(int width, int y, const SigAt& sig_at, int gap, Assemblers& assemblers,
+                 int x_offset = 0) {
   int run_sig = 0;  // signature of the open run, 0 = none
   Run run{y, 0, 0};
   int prev_sig = 0;
@@ -72,9 +75,9 @@ void assembleRow(int width, int y, const SigAt& sig_at, int gap, Assemblers& ass
     if (!extends) {
       close();
       run_sig = sig;
-      run.start = x;
+      run.start = x_offset + x;
     }
-    run.end = x;
+    run.end = x_offset + x;
     prev_sig = sig;
     prev_x = x;
   }
@@ -98,6 +101,12 @@ Block toBlock(const Box& b) {
   const int width = b.right - b.left;
   const int height = b.bottom - b.top;
   return Block{b.signature, b.left + width / 2, b.top + height / 2, width, height};
+}
+
+bool wordIsZero(const std::uint8_t* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, sizeof word);
+  return word == 0;
 }
 
 // Steps 4-6 on the assembled blobs of every signature.
@@ -147,18 +156,25 @@ std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams
     throw std::invalid_argument("detectBlocksInHits: buffer does not hold width x height pixels");
   }
   Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  const auto w = static_cast<std::size_t>(hits.width);
   for (int y = 0; y < hits.height; ++y) {
-    const std::uint8_t* row =
-        hits.sig.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(hits.width);
+    const std::uint8_t* row = hits.sig.data() + static_cast<std::size_t>(y) * w;
+    // Most of a geometric frame is empty: find the row's first and last hit a word at a time.
+    std::size_t first = 0;
+    while (first + 8 <= w && wordIsZero(row + first)) first += 8;
+    while (first < w && row[first] == 0) ++first;
+    if (first == w) continue;
+    std::size_t end = w;
+    while (end >= first + 8 && wordIsZero(row + end - 8)) end -= 8;
+    while (end > first && row[end - 1] == 0) --end;
+    for (std::size_t x = first; x < end; ++x) {
+      if (row[x] > kNumSignatures)
+        throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
+    }
     assembleRow(
-        hits.width, y,
-        [&](int x) {
-          const int s = row[x];
-          if (s > kNumSignatures)
-            throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
-          return s;
-        },
-        params.run_merge_gap, assemblers);
+        static_cast<int>(end - first), y,
+        [&](int x) { return static_cast<int>(row[first + static_cast<std::size_t>(x)]); },
+        params.run_merge_gap, assemblers, static_cast<int>(first));
   }
   return blocksFrom(assemblers, params);
 }

@@ -215,3 +215,46 @@ TEST(DetectBlocks, EmptyImageOrNoSignaturesGiveNoBlocks) {
 
 }  // namespace
 }  // namespace zt::vision
+
+namespace zt::vision {
+namespace {
+
+// The hits a signature set gives each pixel, as the geometric Pixy hands them over.
+SignatureHits hitsOf(const ImageRgba8& img, int red_id, int green_id) {
+  SignatureHits h{img.width, img.height, std::vector<std::uint8_t>(img.rgba.size() / 4, 0)};
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const Rgba8 p = img.at(x, y);
+      const std::size_t i = static_cast<std::size_t>(y * img.width + x);
+      if (p.r == test::kRed.r && p.g == test::kRed.g) h.sig[i] = static_cast<std::uint8_t>(red_id);
+      if (p.r == test::kGreen.r && p.g == test::kGreen.g)
+        h.sig[i] = static_cast<std::uint8_t>(green_id);
+    }
+  }
+  return h;
+}
+
+TEST(DetectBlocksInHits, GivesTheSameBlocksAsTheImagePathForTheSameHits) {
+  ImageRgba8 img = test::greyFrame();
+  test::paint(img, 0, 10, 12, 9, test::kRed);    // touches the left edge
+  test::paint(img, 50, 40, 20, 20, test::kRed);  // merges with the next (5 px apart)
+  test::paint(img, 75, 40, 20, 20, test::kRed);
+  test::paint(img, 300, 150, 20, 50, test::kRed);  // bottom-right corner
+  test::paint(img, 150, 90, 30, 12, test::kGreen);
+  test::paint(img, 157, 95, 3, 3, test::kGrey);   // a hole bridged by the run gap
+  test::paint(img, 200, 20, 3, 3, test::kGreen);  // below the minimum area
+  const auto from_image = detectBlocks(img, {test::redSignature(1), test::greenSignature(2)});
+  ASSERT_EQ(from_image.size(), 4u);
+  EXPECT_EQ(detectBlocksInHits(hitsOf(img, 1, 2)), from_image);
+}
+
+TEST(DetectBlocksInHits, RejectsABufferOfTheWrongSizeOrSignature) {
+  EXPECT_THROW(detectBlocksInHits(SignatureHits{4, 4, std::vector<std::uint8_t>(15, 0)}),
+               std::invalid_argument);
+  SignatureHits bad{4, 4, std::vector<std::uint8_t>(16, 0)};
+  bad.sig[5] = 8;
+  EXPECT_THROW(detectBlocksInHits(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace zt::vision
