@@ -1,2 +1,2 @@
-zt_add_test(sim_test SOURCES tracked_robot_test.cpp placement_test.cpp field_readings_test.cpp LIBS zt_sim PNG::PNG)
+zt_add_test(sim_test SOURCES tracked_robot_test.cpp placement_test.cpp field_readings_test.cpp pixy_readings_test.cpp LIBS zt_sim PNG::PNG)
 target_include_directories(sim_test PRIVATE ${ZUMOTWIN_SOURCE_ROOT}/tests)
