@@ -1,5 +1,6 @@
 add_executable(zumotwin main.cpp run_command.cpp list_command.cpp bench_command.cpp
-                        render_command.cpp render_bench_command.cpp teach_command.cpp)
+                        render_command.cpp render_bench_command.cpp teach_command.cpp
+                        camera_check_command.cpp)
 target_link_libraries(zumotwin PRIVATE zt_experiment zt_sim zt_render zt_vision zt_description
                                        CLI11::CLI11)
 set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -19,5 +19,6 @@ Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addRenderBenchCommand(CLI::App& app);
 Command addTeachCommand(CLI::App& app);
+Command addCameraCheckCommand(CLI::App& app);
 
 }  // namespace zt::cli

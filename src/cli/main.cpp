@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       zt::cli::addRunCommand(app),         zt::cli::addListCommand(app),
       zt::cli::addBenchCommand(app),       zt::cli::addRenderCommand(app),
       zt::cli::addRenderBenchCommand(app), zt::cli::addTeachCommand(app),
+      zt::cli::addCameraCheckCommand(app),
   };
 
   try {

@@ -10,10 +10,10 @@
 #include "control/oc2.hpp"
 #include "control/scripted.hpp"
 #include "control/wander.hpp"
-#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "sensors/encoders.hpp"
 #include "sensors/proximity.hpp"
+#include "sensors/rendered_pixy.hpp"
 #include "sim/placement.hpp"
 
 namespace zt::sim {
@@ -46,14 +46,6 @@ std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
       def);
 }
 
-std::unique_ptr<sensors::PixyCamera> makeCamera(const desc::WorldDescription& world) {
-  if (world.camera.mode == desc::CameraMode::Rendered) {
-    throw InputError(world.file, "camera.mode",
-                     "geometric: the rendered camera needs the render/ library, not built yet");
-  }
-  return std::make_unique<sensors::GeometricPixy>(world);
-}
-
 }  // namespace
 
 struct World::Robot {
@@ -82,7 +74,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
     : desc_(world),
       physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)),
       screen_(std::make_unique<sensors::TvScreen>(desc_.arena)),
-      camera_(makeCamera(desc_)),
+      camera_(sensors::makePixyCamera(desc_)),
       pixy_range_(std::make_unique<sensors::PixyRange>(desc_)) {
   steps_per_control_ =
       std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
