@@ -36,7 +36,6 @@ struct RenderedPixy::Impl {
     std::vector<Iso3> pucks;
     std::vector<vision::Block> blocks;
     ImageRgba8 image;
-    render::LabelImage labels;
   };
   std::map<int, Last> last;
   int renders = 0;
@@ -88,7 +87,7 @@ std::vector<vision::Block> RenderedPixy::frame(const WorldView& view, int robot)
   Impl::Last& l = m.last[robot];
   if (m.nothingInViewMoved(l, s, robot, cam.inverse())) return l.blocks;
   ++m.renders;
-  l.image = m.renderer.renderCamera(s, cam, m.world.camera.lens, &l.labels);
+  l.image = m.renderer.renderCamera(s, cam, m.world.camera.lens);
   l.blocks = vision::detectBlocks(l.image, m.world.camera.signature_set, m.world.camera.ccc);
   l.robots = std::move(s.robots);
   l.pucks = std::move(s.pucks);
@@ -98,9 +97,6 @@ std::vector<vision::Block> RenderedPixy::frame(const WorldView& view, int robot)
 
 const ImageRgba8& RenderedPixy::lastImage(int robot) const {
   return impl_->last.at(robot).image;
-}
-const render::LabelImage& RenderedPixy::lastLabels(int robot) const {
-  return impl_->last.at(robot).labels;
 }
 int RenderedPixy::renders() const {
   return impl_->renders;

@@ -25,9 +25,8 @@ class RenderedPixy final : public PixyCamera {
   ~RenderedPixy() override;
   std::vector<vision::Block> frame(const WorldView& view, int robot) override;
 
-  // The image and labels of robot `robot`'s last render (for tools and the agreement check).
+  // Robot `robot`'s last rendered image (no label image: it would double the render cost).
   const ImageRgba8& lastImage(int robot) const;
-  const render::LabelImage& lastLabels(int robot) const;
   int renders() const;  // frames actually rendered (the rest were reused)
   int frames() const;   // frames asked for
 

@@ -1,0 +1,71 @@
+// The rendered Pixy on the shipped robot, pucks and taught signatures (OSMesa: label gl).
+#include "sensors/rendered_pixy.hpp"
+
+#include <gtest/gtest.h>
+
+#include "description/world_loader.hpp"
+
+namespace zt::sensors {
+namespace {
+
+desc::WorldDescription renderedWorld() {
+  return desc::loadWorld("worlds/line.yaml", {{"robots.count", "0"},
+                                              {"pucks.count", "0"},
+                                              {"camera.mode", "rendered"}});
+}
+
+struct Scene {
+  desc::WorldDescription world = renderedWorld();
+  phys::PhysicsWorld physics{world.physics, world.arena.body};
+  Scene() { physics.addRobot(world.robots.body, world.robots.drive, Pose2{0.6, 0.46, 0.0}); }
+  std::vector<vision::Block> of(PixyCamera& cam, int signature) {
+    std::vector<vision::Block> out;
+    for (const auto& b : cam.frame(WorldView{physics, world}, 0)) {
+      if (b.signature == signature) out.push_back(b);
+    }
+    return out;
+  }
+};
+
+TEST(RenderedPixy, PuckAheadLeftGivesALeftPuckBlockLikeTheGeometricCamera) {
+  Scene s;
+  s.physics.addPuck(s.world.pucks.body, Pose2{0.8, 0.53, 0.0});
+  RenderedPixy rendered(s.world);
+  GeometricPixy geometric(s.world);
+  const auto r = s.of(rendered, s.world.camera.puck_signature);
+  const auto g = s.of(geometric, s.world.camera.puck_signature);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_TRUE(vision::isLeft(r[0]));
+  EXPECT_FALSE(vision::isRight(r[0]));
+  // The two outlines agree to a few pixels.
+  EXPECT_NEAR(r[0].x, g[0].x, 3);
+  EXPECT_NEAR(r[0].y, g[0].y, 3);
+  EXPECT_NEAR(r[0].width, g[0].width, 4);
+  EXPECT_NEAR(r[0].height, g[0].height, 4);
+}
+
+TEST(RenderedPixy, AnotherRobotsMarkerAheadGivesARobotBlock) {
+  Scene s;
+  s.physics.addRobot(s.world.robots.body, s.world.robots.drive, Pose2{0.9, 0.46, 0.0});
+  RenderedPixy rendered(s.world);
+  const auto r = s.of(rendered, s.world.camera.robot_signature);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(vision::isLeft(r[0]));
+  EXPECT_TRUE(vision::isRight(r[0]));
+}
+
+TEST(RenderedPixy, NothingIsRenderedAgainWhenNothingInViewMoved) {
+  Scene s;
+  s.physics.addPuck(s.world.pucks.body, Pose2{0.8, 0.53, 0.0});
+  s.physics.addPuck(s.world.pucks.body, Pose2{0.3, 0.46, 0.0});  // behind the robot
+  RenderedPixy rendered(s.world);
+  const WorldView view{s.physics, s.world};
+  const auto first = rendered.frame(view, 0);
+  EXPECT_EQ(rendered.frame(view, 0), first);
+  EXPECT_EQ(rendered.renders(), 1);
+  EXPECT_EQ(rendered.frames(), 2);
+}
+
+}  // namespace
+}  // namespace zt::sensors
