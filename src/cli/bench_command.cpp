@@ -12,7 +12,8 @@ namespace {
 
 struct BenchArgs {
   std::string world = "worlds/line.yaml";
-  double duration = 20.0;  // s simulated per scene
+  double duration = 20.0;          // s simulated per scene
+  double rendered_duration = 2.0;  // s simulated with the rendered camera (0 = skip)
 };
 
 int runBench(const BenchArgs& a) {
@@ -21,6 +22,11 @@ int runBench(const BenchArgs& a) {
             << " s simulated per scene, robots wandering (" << a.world << ")\n\n";
   const auto rows = exp::runBenchmark(a.world, cases, a.duration);
   exp::printBenchTable(std::cout, rows);
+  std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz (" << a.world << ")\n\n";
+  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(a.world, false, a.duration)};
+  if (a.rendered_duration > 0)
+    cams.push_back(exp::runCameraBenchmark(a.world, true, a.rendered_duration));
+  exp::printCameraBenchTable(std::cout, cams);
   return 0;
 }
 
@@ -32,6 +38,10 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--world", args->world, "Base world file")->capture_default_str();
   cmd->add_option("--duration", args->duration, "Simulated seconds per scene")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--rendered-duration", args->rendered_duration,
+                  "Simulated seconds with the rendered camera (0 = skip)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   return {cmd, [args] { return runBench(*args); }};
 }

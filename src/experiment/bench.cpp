@@ -1,10 +1,15 @@
 #include "experiment/bench.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "description/world_loader.hpp"
+#include "sensors/pixy.hpp"
+#include "sensors/rendered_pixy.hpp"
 #include "sim/placement.hpp"
 #include "sim/world.hpp"
 
@@ -71,6 +76,63 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
     rows.push_back(row);
   }
   return rows;
+}
+
+CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
+                                  double sim_seconds) {
+  desc::WorldDescription world = benchWorld(world_file, BenchCase{}, sim_seconds);
+  if (rendered) {
+    world = desc::loadWorld(world_file, {{"robots.count", "4"},
+                                         {"pucks.count", "40"},
+                                         {"robots.poses", "[]"},
+                                         {"pucks.poses", "[]"},
+                                         {"robots.controller", "{type: wander}"},
+                                         {"trial.duration", std::to_string(sim_seconds)},
+                                         {"camera.mode", "rendered"}});
+  }
+  sim::World trial(world);
+  std::unique_ptr<sensors::PixyCamera> camera = sensors::makePixyCamera(world);
+  const auto steps_per_frame =
+      std::max<std::int64_t>(1, std::llround(world.physics.rate / world.camera.frame_rate));
+  double trial_s = 0.0, camera_s = 0.0;
+  long frames = 0, rays = 0;
+  for (std::int64_t s = 0; s < trial.totalSteps(); ++s) {
+    const auto t0 = Clock::now();
+    trial.step();
+    trial_s += seconds(t0, Clock::now());
+    if (s % steps_per_frame != 0) continue;
+    for (int i = 0; i < trial.robotCount(); ++i) {
+      const auto t1 = Clock::now();
+      camera->frame(sensors::WorldView{trial.physics(), world}, i);
+      camera_s += seconds(t1, Clock::now());
+      ++frames;
+      if (auto* g = dynamic_cast<sensors::GeometricPixy*>(camera.get())) rays += g->lastRayCount();
+    }
+  }
+  CameraBenchRow row;
+  row.mode = rendered ? "rendered" : "geometric";
+  row.sim_seconds = trial.time();
+  row.rtf = row.sim_seconds / trial_s;
+  row.us_per_frame = frames ? 1e6 * camera_s / static_cast<double>(frames) : 0.0;
+  row.rays_per_frame = frames ? static_cast<double>(rays) / static_cast<double>(frames) : 0.0;
+  if (auto* r = dynamic_cast<sensors::RenderedPixy*>(camera.get()))
+    row.render_share = r->frames() ? static_cast<double>(r->renders()) / r->frames() : 0.0;
+  return row;
+}
+
+void printCameraBenchTable(std::ostream& out, const std::vector<CameraBenchRow>& rows) {
+  out << "| camera.mode | simulated s | trial RTF (camera on) | camera us/frame | rays/frame | "
+         "frames rendered |\n"
+      << "|---|---|---|---|---|---|\n";
+  char line[220];
+  for (const CameraBenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "| %s | %.0f | %.1fx | %.0f | %.1f | %s |\n", r.mode.c_str(),
+                  r.sim_seconds, r.rtf, r.us_per_frame, r.rays_per_frame,
+                  r.mode == "rendered"
+                      ? (std::to_string(static_cast<int>(100 * r.render_share)) + " %").c_str()
+                      : "-");
+    out << line;
+  }
 }
 
 void printBenchTable(std::ostream& out, const std::vector<BenchRow>& rows) {

@@ -5,6 +5,7 @@
 // or motors). The ratio full/bare is the cost of our layer.
 #include <filesystem>
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace zt::exp {
@@ -22,6 +23,22 @@ struct BenchRow {
   double overhead = 0.0;  // full wall time / bare wall time
   double us_per_step = 0.0;
 };
+
+// The Pixy's share: a trial of the world file's scene with each camera mode. rtf is the whole
+// trial's (physics, sensors, controllers); camera cost per frame is measured on a second camera
+// of the same mode fed the same states, timed apart from the trial.
+struct CameraBenchRow {
+  std::string mode;             // geometric or rendered
+  double sim_seconds = 0.0;     // s
+  double rtf = 0.0;             // simulated s per wall s, camera on
+  double us_per_frame = 0.0;    // wall us per robot frame of the camera alone
+  double rays_per_frame = 0.0;  // geometric: occlusion rays per frame
+  double render_share = 0.0;    // rendered: frames actually rendered / frames asked
+};
+
+CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
+                                  double sim_seconds);
+void printCameraBenchTable(std::ostream& out, const std::vector<CameraBenchRow>& rows);
 
 std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
                                    const std::vector<BenchCase>& cases, double sim_seconds);

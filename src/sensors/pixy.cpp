@@ -272,6 +272,13 @@ struct GeometricPixy::Impl {
   Sphere robot_bound;
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
   std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
+  // Per row, the own body's columns when they form one interval (left > right: none).
+  struct OwnSpan {
+    bool single = true;
+    int left = 0;
+    int right = -1;
+  };
+  std::vector<OwnSpan> own_spans;
   std::vector<std::uint16_t> labels;
   vision::SignatureHits hits;
   int rays = 0;
@@ -308,6 +315,7 @@ struct GeometricPixy::Impl {
     hits.height = height;
     hits.sig.assign(n, 0);
     own = ownBodyMask(w);
+    own_spans = ownSpans();
   }
 
   // Rays from the lens of a lone robot standing in the arena's middle: the pixels where it sees
@@ -338,6 +346,22 @@ struct GeometricPixy::Impl {
       for (int y = hi; y < height; ++y) mask[at(x, y)] = 1;
     }
     return mask;
+  }
+
+  std::vector<OwnSpan> ownSpans() const {
+    std::vector<OwnSpan> spans(static_cast<std::size_t>(height));
+    for (int y = 0; y < height; ++y) {
+      OwnSpan& sp = spans[static_cast<std::size_t>(y)];
+      int runs = 0;
+      for (int x = 0; x < width; ++x) {
+        if (!own[at(x, y)]) continue;
+        if (x == 0 || !own[at(x - 1, y)]) ++runs;
+        if (sp.right < sp.left) sp.left = x;
+        sp.right = x;
+      }
+      sp.single = runs <= 1;
+    }
+    return spans;
   }
 
   std::size_t at(int x, int y) const {
@@ -427,6 +451,22 @@ struct GeometricPixy::Impl {
       if (!(xl <= xr)) continue;
       const int x0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5)));
       const int x1 = std::min(width - 1, static_cast<int>(std::floor(xr - 0.5)));
+      if (x0 > x1) continue;
+      const auto fill = [&](int a, int b) {  // columns [a, b] of row y, none of them own
+        if (a > b) return;
+        std::fill(labels.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
+                  labels.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, obj.label);
+        std::fill(hits.sig.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
+                  hits.sig.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, sig);
+        obj.box.add(a, y);
+        obj.box.add(b, y);
+      };
+      const OwnSpan& os = own_spans[static_cast<std::size_t>(y)];
+      if (os.single) {  // the row's own pixels are the columns [os.left, os.right] (maybe none)
+        fill(x0, std::min(x1, os.left - 1));
+        fill(std::max(x0, os.right + 1), x1);
+        continue;
+      }
       for (int x = x0; x <= x1; ++x) {
         const std::size_t i = at(x, y);
         if (own[i]) continue;

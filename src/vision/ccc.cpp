@@ -103,10 +103,51 @@ Block toBlock(const Box& b) {
   return Block{b.signature, b.left + width / 2, b.top + height / 2, width, height};
 }
 
-bool wordIsZero(const std::uint8_t* p) {
+int checkedSig(std::uint8_t v) {
+  if (v > kNumSignatures) throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
+  return v;
+}
+
+bool wordIs(const std::uint8_t* p, std::uint64_t pattern) {
   std::uint64_t word;
   std::memcpy(&word, p, sizeof word);
-  return word == 0;
+  return word == pattern;
+}
+bool wordIsZero(const std::uint8_t* p) {
+  return wordIs(p, 0);
+}
+
+// Step 2 for a row of pre-classified hits, a stretch of equal values at a time (a word at a time
+// where it can): the same runs as assembleRow gives for run_merge_gap >= 1, since inside a
+// stretch each hit follows the previous one by one column.
+void assembleStretches(const std::uint8_t* row, std::size_t w, int y, int gap,
+                       Assemblers& assemblers) {
+  int run_sig = 0;
+  Run run{y, 0, 0};
+  std::size_t prev_x = 0;  // last hit column of the open run
+  std::size_t x = 0;
+  while (x < w) {
+    const std::uint8_t sig = static_cast<std::uint8_t>(checkedSig(row[x]));
+    if (sig == 0) {
+      while (x + 8 <= w && wordIsZero(row + x)) x += 8;
+      while (x < w && row[x] == 0) ++x;
+      continue;
+    }
+    const std::uint64_t pattern = 0x0101010101010101ull * sig;
+    std::size_t e = x + 1;
+    while (e + 8 <= w && wordIs(row + e, pattern)) e += 8;
+    while (e < w && row[e] == sig) ++e;
+    const bool extends = run_sig == sig && x - prev_x <= static_cast<std::size_t>(gap);
+    if (!extends) {
+      if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
+      run_sig = sig;
+      run.start = static_cast<int>(x);
+    }
+    run.end = static_cast<int>(e - 1);
+    prev_x = e - 1;
+    x = e;
+  }
+  if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
 }
 
 // Steps 4-6 on the assembled blobs of every signature.
@@ -159,22 +200,13 @@ std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams
   const auto w = static_cast<std::size_t>(hits.width);
   for (int y = 0; y < hits.height; ++y) {
     const std::uint8_t* row = hits.sig.data() + static_cast<std::size_t>(y) * w;
-    // Most of a geometric frame is empty: find the row's first and last hit a word at a time.
-    std::size_t first = 0;
-    while (first + 8 <= w && wordIsZero(row + first)) first += 8;
-    while (first < w && row[first] == 0) ++first;
-    if (first == w) continue;
-    std::size_t end = w;
-    while (end >= first + 8 && wordIsZero(row + end - 8)) end -= 8;
-    while (end > first && row[end - 1] == 0) --end;
-    for (std::size_t x = first; x < end; ++x) {
-      if (row[x] > kNumSignatures)
-        throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
+    if (params.run_merge_gap < 1) {  // every hit is its own run: the generic path
+      assembleRow(
+          hits.width, y, [&](int x) { return checkedSig(row[x]); }, params.run_merge_gap,
+          assemblers);
+      continue;
     }
-    assembleRow(
-        static_cast<int>(end - first), y,
-        [&](int x) { return static_cast<int>(row[first + static_cast<std::size_t>(x)]); },
-        params.run_merge_gap, assemblers, static_cast<int>(first));
+    assembleStretches(row, w, y, params.run_merge_gap, assemblers);
   }
   return blocksFrom(assemblers, params);
 }
