@@ -6,26 +6,31 @@
 // marker's height.
 //
 // Geometric frames (GeometricPixy, ARGoS's blob camera made image-exact enough for the Pixy's
-// box rules): per frame and robot
+// box rules), per frame and robot:
 //   1. cull: pucks whose centre lies farther than camera.puck_range + kCullMargin from the robot
-//      centre, markers farther than camera.robot_range + kCullMargin, and anything wholly outside
-//      the lens's field angle are not drawn (their blocks would be dropped by the range limit; the
-//      one thing lost is such a block merging with a nearer one);
-//   2. draw: each object's support points (the extreme vertices of its URDF visual meshes in 54
-//      directions, computed once) are projected with Lens::project, their 2-D convex hull is
-//      filled into a 320 x 200 object buffer, far objects first (painter's order by centre
-//      distance), so pucks and markers hide each other;
-//   3. own body: pixels where the robot sees its own skirt (computed once per world by ray casts
-//      against a lone copy of the robot) are never drawn into: the skirt hides the ground just
-//      in front of the robot. The clear acrylic plate is seen through, as in the renderer;
-//   4. occlusion by robot bodies (another robot's skirt, chassis, Pixy, or the marker's own
-//      robot's Pixy above it): only for an object whose line of sight passes near some robot's
-//      bounding sphere, rays (PhysicsWorld::rayCast, Fast: cm-accurate) go from the lens to a
-//      grid of up to kRayGrid x kRayGrid sample pixels of its drawn footprint; a cell whose ray
-//      meets a robot before the object is cleared. The own robot is skipped by the rays (step 3
-//      covers it);
-//   5. the buffer's pixels become signature hits, and vision::detectBlocksInHits applies the
+//      centre, other robots' markers farther than camera.robot_range + kCullMargin, and anything
+//      wholly outside the lens's field angle are not drawn (their blocks would be dropped by the
+//      range limit; what is lost is such a block merging with a nearer one);
+//   2. draw: each object's support points (the extreme vertices of its URDF visual mesh in 54
+//      directions, computed once) are projected with Lens::projectUnclipped and the 2-D convex
+//      hull is filled (pixel centres inside) into a 320 x 200 object buffer, far objects first
+//      (painter's order by centre distance), so pucks and markers hide each other. The parts of
+//      a robot that reach above its marker's bottom (the Pixy and its post) are drawn too, as
+//      blank occluders, so they hide the marker's top seen from the front, as on the robot;
+//   3. own body: pixels where the robot sees its own skirt are never drawn into. They are found
+//      once per world by ray casts against a lone copy of the robot (a bisection per image
+//      column: the own body is one run of rows up from the bottom edge). The clear acrylic plate
+//      has no collision shape and is seen through, as in the renderer;
+//   4. other robots' bodies (skirt, chassis): only for an object whose line of sight crosses a
+//      vertical column bounding some robot's low body or its upper parts, rays
+//      (PhysicsWorld::rayCast, Fast: cm-accurate, skipping the own robot) go from the lens to
+//      the object through up to kRayGrid x kRayGrid cells of its drawn footprint; the four
+//      corner cells and the centre one are probed first and, when they agree, decide for all;
+//      a cell whose ray meets a robot first is cleared;
+//   5. the buffer's pixels are signature hits, and vision::detectBlocksInHits applies the
 //      firmware's runs, blobs, min area, merging, enclosed-box removal and block order.
+// Not modelled geometrically: shading (every drawn pixel is a hit; the rendered path decides by
+// chroma and brightness) and the lens's curvature of straight edges inside one object's hull.
 #include <cstdint>
 #include <deque>
 #include <memory>
