@@ -315,7 +315,41 @@ struct GeometricPixy::Impl {
     hits.height = height;
     hits.sig.assign(n, 0);
     own = ownBodyMask(w);
+    maskTranslucentParts(w.robots.body);
     own_spans = ownSpans();
+  }
+
+  // The renderer blends translucent visuals (alpha < 1: the Zumo's clear acrylic plate) over
+  // what lies behind them, which tints a puck seen through the plate out of its signature: so
+  // the own robot's translucent parts hide what is behind them too. Each is taken as a flat
+  // sheet at its top height with its convex outline (a horizontal plate).
+  void maskTranslucentParts(const desc::BodyDescription& body) {
+    for (const desc::Visual& v : body.visuals) {
+      if (v.rgba[3] >= 1.0f || v.mesh.positions.empty()) continue;
+      std::vector<P2> xy;
+      double top = -std::numeric_limits<double>::infinity();
+      const auto& p = v.mesh.positions;
+      for (std::size_t k = 0; k + 2 < p.size(); k += 3) {
+        const Vec3 q = v.pose * Vec3(p[k], p[k + 1], p[k + 2]);
+        xy.push_back(P2{q.x(), q.y()});
+        top = std::max(top, q.z());
+      }
+      const std::vector<P2> outline = convexHull(std::move(xy));
+      const Vec3 o = camera_in_body.translation();
+      if (outline.size() < 3 || !(o.z() > top)) continue;
+      for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+          const Vec3 d = camera_in_body.linear() * lens.unproject(x + 0.5, y + 0.5);
+          if (!(d.z() < 0)) continue;
+          const double t = (top - o.z()) / d.z();
+          const P2 hit{o.x() + t * d.x(), o.y() + t * d.y()};
+          bool inside = true;  // counter-clockwise hull: inside = left of every edge
+          for (std::size_t k = 0; k < outline.size() && inside; ++k)
+            inside = cross(outline[k], outline[(k + 1) % outline.size()], hit) >= 0;
+          if (inside) own[at(x, y)] = 1;
+        }
+      }
+    }
   }
 
   // Rays from the lens of a lone robot standing in the arena's middle: the pixels where it sees

@@ -19,8 +19,9 @@
 //      blank occluders, so they hide the marker's top seen from the front, as on the robot;
 //   3. own body: pixels where the robot sees its own skirt are never drawn into. They are found
 //      once per world by ray casts against a lone copy of the robot (a bisection per image
-//      column: the own body is one run of rows up from the bottom edge). The clear acrylic plate
-//      has no collision shape and is seen through, as in the renderer;
+//      column: the own body is one run of rows up from the bottom edge). The own clear acrylic
+//      plate (any translucent visual) masks too: the renderer blends it over what lies behind,
+//      which tints a puck seen through it out of its signature;
 //   4. other robots' bodies (skirt, chassis): only for an object whose line of sight crosses a
 //      vertical column bounding some robot's low body or its upper parts, rays
 //      (PhysicsWorld::rayCast, Fast: cm-accurate, skipping the own robot) go from the lens to

@@ -91,7 +91,7 @@ TEST(GeometricPixy, PuckBehindGivesNothing) {
   EXPECT_TRUE(s.frame().empty());
 }
 
-TEST(GeometricPixy, TheOwnSkirtFillsTheBottomOfTheImageOnly) {
+TEST(GeometricPixy, TheOwnSkirtAndPlateFillTheBottomOfTheImageOnly) {
   // Pitched 30 deg down with a 34 deg half-height, the bottom row looks 64 deg down: at the
   // plate just ahead of the lens. The top row looks 4 deg below the horizon, far over the skirt.
   const desc::WorldDescription w = shippedWorld();
@@ -102,8 +102,11 @@ TEST(GeometricPixy, TheOwnSkirtFillsTheBottomOfTheImageOnly) {
   };
   EXPECT_EQ(at(160, 199), 1);
   EXPECT_EQ(at(160, 0), 0);
-  EXPECT_EQ(at(160, 100), 0);
-  EXPECT_EQ(at(0, 199), 0);  // the bottom corners look past the plate's sides
+  EXPECT_EQ(at(160, 80), 0);  // the plate's tip ends about row 92
+  // The bottom corners look past the skirt's sides but through the clear plate above it, which
+  // the renderer blends over what is behind (a puck there loses its colour): masked too.
+  EXPECT_EQ(at(0, 199), 1);
+  EXPECT_EQ(at(0, 120), 0);
 }
 
 TEST(GeometricPixy, AnotherRobotsMarkerAheadGivesARobotBlock) {
