@@ -15,7 +15,6 @@ namespace {
 
 constexpr double kTimeEps = 1e-9;  // s, frame times are sums of periods; ticks are exact multiples
 constexpr std::uint16_t kEmpty = 0;
-constexpr std::uint16_t kCap = 0xFFFF;  // label of a robot part drawn only to hide its marker
 
 // Unit directions: a Fibonacci sphere of 48 plus the 6 axes. Support points in these directions
 // outline a mesh's silhouette to within a few percent of its size from any viewpoint.
@@ -88,25 +87,6 @@ std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
   for (int c = 0; c < 8; ++c) {
     out.push_back(s.pose * Vec3((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
                                 (c & 4) ? half.z() : -half.z()));
-  }
-  return out;
-}
-
-// One outline per collision shape (not the marker's) reaching above the marker's bottom: on the
-// Zumo the Pixy and its post, which hide the marker's top from the front.
-std::vector<Outline> capsOf(const desc::BodyDescription& body, const Outline& marker) {
-  std::vector<Outline> out;
-  if (marker.empty()) return out;
-  for (const desc::CollisionShape& s : body.shapes) {
-    if (s.link == "marker") continue;
-    Outline o;
-    o.points = shapeCorners(s);
-    o.lo = o.hi = o.points.front();
-    for (const Vec3& p : o.points) {
-      o.lo = o.lo.cwiseMin(p);
-      o.hi = o.hi.cwiseMax(p);
-    }
-    if (o.hi.z() > marker.lo.z()) out.push_back(std::move(o));
   }
   return out;
 }
@@ -266,9 +246,8 @@ struct GeometricPixy::Impl {
   int width = 0;
   int height = 0;
   Iso3 camera_in_body = Iso3::Identity();
-  Outline puck;               // puck body frame
-  Outline marker;             // robot body frame
-  std::vector<Outline> caps;  // robot body frame: parts reaching above the marker's bottom
+  Outline puck;    // puck body frame
+  Outline marker;  // robot body frame
   Sphere robot_bound;
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
   std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
@@ -283,7 +262,7 @@ struct GeometricPixy::Impl {
   vision::SignatureHits hits;
   int rays = 0;
 
-  enum class Kind { Puck, Marker, Cap };
+  enum class Kind { Puck, Marker };
   struct Object {
     std::uint16_t label = 0;
     Kind kind = Kind::Puck;
@@ -306,7 +285,6 @@ struct GeometricPixy::Impl {
     camera_in_body = cam->pose;
     puck = outlineOf(w.pucks.body, "");
     marker = outlineOf(w.robots.body, "marker");
-    caps = capsOf(w.robots.body, marker);
     robot_bound = boundingSphere(w.robots.body);
     robot_columns = columnsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -432,9 +410,8 @@ struct GeometricPixy::Impl {
         const double off_axis = std::acos(std::clamp(cc.z() / dist, -1.0, 1.0));
         if (off_axis > max_angle + std::asin(r / dist)) return;
       }
-      std::uint16_t label = kCap;
-      if (kind == Kind::Puck) label = static_cast<std::uint16_t>(1 + index);
-      if (kind == Kind::Marker) label = static_cast<std::uint16_t>(1 + ph.puckCount() + index);
+      const auto label =
+          static_cast<std::uint16_t>(1 + (kind == Kind::Puck ? index : ph.puckCount() + index));
       objects.push_back(Object{label, kind, &o, index, pose, dist, {}});
     };
     for (int i = 0; i < ph.puckCount(); ++i)
@@ -443,7 +420,6 @@ struct GeometricPixy::Impl {
       if (j == robot) continue;
       const Iso3 pose = ph.robotPose(j);
       consider(Kind::Marker, j, pose, marker, def.robot_range);
-      for (const Outline& cap : caps) consider(Kind::Cap, j, pose, cap, def.robot_range);
     }
     std::stable_sort(objects.begin(), objects.end(),
                      [](const Object& a, const Object& b) { return a.distance > b.distance; });
@@ -452,9 +428,8 @@ struct GeometricPixy::Impl {
   // Step 2: fills the hull of the projected support points; the own body's pixels stay free.
   void draw(Object& obj, const Iso3& cam_inv) {
     const Outline& o = *obj.outline;
-    std::uint8_t sig = 0;
-    if (obj.kind == Kind::Puck) sig = static_cast<std::uint8_t>(def.puck_signature);
-    if (obj.kind == Kind::Marker) sig = static_cast<std::uint8_t>(def.robot_signature);
+    const auto sig = static_cast<std::uint8_t>(obj.kind == Kind::Puck ? def.puck_signature
+                                                                      : def.robot_signature);
     std::vector<P2> pts;
     pts.reserve(o.points.size());
     const Iso3 to_cam = cam_inv * obj.pose;
@@ -514,11 +489,10 @@ struct GeometricPixy::Impl {
   // Step 4: does some robot body stand between the lens and this object?
   bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                      const Vec3& lens_pos) const {
-    if (obj.kind == Kind::Cap) return false;
+    if (obj.kind == Kind::Marker) return true;  // its own robot's Pixy may hide its top
     const Vec3 c = obj.pose * obj.outline->centre();
     for (int k = 0; k < ph.robotCount(); ++k) {
-      // The marker's own robot hides it only with its caps, drawn over it (painter's order).
-      if (k == robot || (obj.kind == Kind::Marker && k == obj.index)) continue;
+      if (k == robot) continue;
       const Iso3 pose = ph.robotPose(k);
       for (const Column& col : robot_columns) {
         if (col.crossedBy(pose.inverse() * lens_pos, pose.inverse() * c, obj.outline->radius()))
@@ -564,12 +538,15 @@ struct GeometricPixy::Impl {
     const double entry = slabEntry(to_body * from, to_body.linear() * dir, o.lo, o.hi)
                              .value_or((obj.pose * o.centre() - from).norm());
     ++rays;
+    // A marker is part of its robot's body: only a hit clearly before the marker hides it, so
+    // its rays are exact (GJK); a puck's may be Bullet's cm-accurate default cast.
+    const bool marker_ray = obj.kind == Kind::Marker;
     const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
-                                phys::PhysicsWorld::RayAccuracy::Fast);
+                                marker_ray ? phys::PhysicsWorld::RayAccuracy::Exact
+                                           : phys::PhysicsWorld::RayAccuracy::Fast);
     if (!hit || hit->body.kind != phys::BodyKind::Robot) return false;
-    // A marker is part of its robot's body: only a hit clearly before the marker hides it.
-    const bool own_marker = obj.kind == Kind::Marker && hit->body.index == obj.index;
-    return !(own_marker && hit->distance >= entry - 0.005);
+    const bool own_marker = marker_ray && hit->body.index == obj.index;
+    return !(own_marker && hit->distance >= entry - 0.002);
   }
 
   void hide(const Object& obj, const Cell& c) {
