@@ -78,7 +78,7 @@ class World {
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
-  std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
+  std::unique_ptr<sensors::TvScreen> screen_;    // reads desc_.arena (its field image)
   std::unique_ptr<sensors::PixyCamera> camera_;  // one for all robots (frames are independent)
   std::unique_ptr<sensors::PixyRange> pixy_range_;
   std::vector<std::unique_ptr<Robot>> robots_;

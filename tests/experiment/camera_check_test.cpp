@@ -11,14 +11,15 @@ namespace zt::exp {
 namespace {
 
 TEST(CameraCheck, GeometricAndRenderedFlagsAgreeOnAtLeast95PercentOfFrames) {
-  const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml", {{"camera.mode", "rendered"}});
+  const desc::WorldDescription w =
+      desc::loadWorld("worlds/line.yaml", {{"camera.mode", "rendered"}});
   const CameraCheckResult r = runCameraCheck(w, 1.0);
   EXPECT_EQ(r.frames, 4 * 50);
   EXPECT_GE(r.agreement(), 0.95);
   int reasons = 0;
   for (const auto& [why, n] : r.reasons) reasons += n;
   EXPECT_EQ(reasons, static_cast<int>(r.disagreements.size()));  // every disagreement explained
-  EXPECT_GT(r.set_rendered[0], 0);  // pucks are seen at all
+  EXPECT_GT(r.set_rendered[0], 0);                               // pucks are seen at all
   std::ostringstream out;
   printCameraCheck(out, r);
   EXPECT_NE(out.str().find("puck_left"), std::string::npos);

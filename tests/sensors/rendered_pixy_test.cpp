@@ -9,9 +9,9 @@ namespace zt::sensors {
 namespace {
 
 desc::WorldDescription renderedWorld() {
-  return desc::loadWorld("worlds/line.yaml", {{"robots.count", "0"},
-                                              {"pucks.count", "0"},
-                                              {"camera.mode", "rendered"}});
+  return desc::loadWorld(
+      "worlds/line.yaml",
+      {{"robots.count", "0"}, {"pucks.count", "0"}, {"camera.mode", "rendered"}});
 }
 
 struct Scene {
