@@ -126,7 +126,7 @@ void printCameraBenchTable(std::ostream& out, const std::vector<CameraBenchRow>&
       << "|---|---|---|---|---|---|\n";
   char line[220];
   for (const CameraBenchRow& r : rows) {
-    std::snprintf(line, sizeof line, "| %s | %.0f | %.1fx | %.0f | %.1f | %s |\n", r.mode.c_str(),
+    std::snprintf(line, sizeof line, "| %s | %.0f | %.2fx | %.0f | %.1f | %s |\n", r.mode.c_str(),
                   r.sim_seconds, r.rtf, r.us_per_frame, r.rays_per_frame,
                   r.mode == "rendered"
                       ? (std::to_string(static_cast<int>(100 * r.render_share)) + " %").c_str()
