@@ -91,6 +91,46 @@ std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
   return out;
 }
 
+// The triangles of the robot's visuals (not the marker) reaching above the marker's bottom, in
+// the body frame: on the Zumo the Pixy and its post, which hide the marker's top seen from the
+// front. Visual meshes, not collision boxes, so that the hidden part matches the renderer's.
+std::vector<std::array<Vec3, 3>> capsOf(const desc::BodyDescription& body, double marker_bottom) {
+  std::vector<std::array<Vec3, 3>> out;
+  for (const desc::Visual& v : body.visuals) {
+    if (v.link == "marker" || v.rgba[3] < 1.0f) continue;
+    const auto& p = v.mesh.positions;
+    const auto vert = [&](std::uint32_t i) {
+      return v.pose * Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+    };
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 2 < p.size(); k += 3)
+      top = std::max(top, vert(static_cast<std::uint32_t>(k / 3)).z());
+    if (top <= marker_bottom) continue;
+    const auto& idx = v.mesh.indices;
+    for (std::size_t k = 0; k + 2 < idx.size(); k += 3)
+      out.push_back({vert(idx[k]), vert(idx[k + 1]), vert(idx[k + 2])});
+  }
+  return out;
+}
+
+// Möller-Trumbore: distance along the ray (o, d) to the triangle, if it is hit in front.
+std::optional<double> triangleHit(const Vec3& o, const Vec3& d, const std::array<Vec3, 3>& t) {
+  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+  const Vec3 pv = d.cross(e2);
+  const double det = e1.dot(pv);
+  if (std::abs(det) < 1e-15) return std::nullopt;
+  const double inv = 1.0 / det;
+  const Vec3 tv = o - t[0];
+  const double u = tv.dot(pv) * inv;
+  if (u < 0 || u > 1) return std::nullopt;
+  const Vec3 qv = tv.cross(e1);
+  const double v = d.dot(qv) * inv;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  const double dist = e2.dot(qv) * inv;
+  if (dist < 0) return std::nullopt;
+  return dist;
+}
+
 struct Sphere {
   Vec3 centre = Vec3::Zero();  // m, body frame
   double radius = 0.0;         // m
@@ -189,6 +229,35 @@ std::optional<double> slabEntry(const Vec3& o, const Vec3& d, const Vec3& lo, co
   return t0;
 }
 
+// Entry distance of the ray (o, unit d) into the upright cylinder inscribed in the box [lo, hi]
+// (the marker collar); nullopt when it misses.
+std::optional<double> cylinderEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  const double r = 0.25 * ((hi.x() - lo.x()) + (hi.y() - lo.y()));
+  const double cx = 0.5 * (lo.x() + hi.x()), cy = 0.5 * (lo.y() + hi.y());
+  std::optional<double> best;
+  const auto take = [&](double t) {
+    if (t >= 0 && (!best || t < *best)) best = t;
+  };
+  const double ox = o.x() - cx, oy = o.y() - cy;
+  const double qa = d.x() * d.x() + d.y() * d.y();
+  if (qa > 1e-18) {
+    const double qb = 2 * (ox * d.x() + oy * d.y()), qc = ox * ox + oy * oy - r * r;
+    const double disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      const double t = (-qb - std::sqrt(disc)) / (2 * qa);
+      const double z = o.z() + t * d.z();
+      if (z >= lo.z() && z <= hi.z()) take(t);
+    }
+  }
+  for (double zc : {lo.z(), hi.z()}) {
+    if (std::abs(d.z()) < 1e-12) continue;
+    const double t = (zc - o.z()) / d.z();
+    const double x = ox + t * d.x(), y = oy + t * d.y();
+    if (x * x + y * y <= r * r) take(t);
+  }
+  return best;
+}
+
 struct P2 {
   double x = 0.0;
   double y = 0.0;
@@ -249,6 +318,7 @@ struct GeometricPixy::Impl {
   Outline puck;    // puck body frame
   Outline marker;  // robot body frame
   Sphere robot_bound;
+  std::vector<std::array<Vec3, 3>> caps;  // robot body frame, see capsOf
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
   std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
   // Per row, the own body's columns when they form one interval (left > right: none).
@@ -286,6 +356,7 @@ struct GeometricPixy::Impl {
     puck = outlineOf(w.pucks.body, "");
     marker = outlineOf(w.robots.body, "marker");
     robot_bound = boundingSphere(w.robots.body);
+    caps = capsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     robot_columns = columnsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     labels.assign(n, kEmpty);
@@ -489,10 +560,17 @@ struct GeometricPixy::Impl {
   // Step 4: does some robot body stand between the lens and this object?
   bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                      const Vec3& lens_pos) const {
-    if (obj.kind == Kind::Marker) return true;  // its own robot's Pixy may hide its top
+    if (obj.kind == Kind::Marker && !caps.empty()) return true;  // its own Pixy may hide it
+    return otherRobotNear(ph, robot, obj, lens_pos);
+  }
+
+  // Whether the line of sight to obj crosses a column around some robot other than the viewer
+  // (and, for a marker, other than its own robot, whose parts capsHide() handles).
+  bool otherRobotNear(const phys::PhysicsWorld& ph, int robot, const Object& obj,
+                      const Vec3& lens_pos) const {
     const Vec3 c = obj.pose * obj.outline->centre();
     for (int k = 0; k < ph.robotCount(); ++k) {
-      if (k == robot) continue;
+      if (k == robot || (obj.kind == Kind::Marker && k == obj.index)) continue;
       const Iso3 pose = ph.robotPose(k);
       for (const Column& col : robot_columns) {
         if (col.crossedBy(pose.inverse() * lens_pos, pose.inverse() * c, obj.outline->radius()))
@@ -530,23 +608,29 @@ struct GeometricPixy::Impl {
 
   // Whether a robot body stands between the lens and the object along the cell's sample ray.
   bool blocked(const phys::PhysicsWorld& ph, int robot, const Object& obj, const Cell& c,
-               const Iso3& cam) {
+               const Iso3& cam, bool rays_needed) {
     const Outline& o = *obj.outline;
     const Vec3 dir = cam.linear() * lens.unproject(c.sx + 0.5, c.sy + 0.5);
     const Vec3 from = cam.translation();
     const Iso3 to_body = obj.pose.inverse();
-    const double entry = slabEntry(to_body * from, to_body.linear() * dir, o.lo, o.hi)
-                             .value_or((obj.pose * o.centre() - from).norm());
+    const Vec3 bo = to_body * from, bd = to_body.linear() * dir;
+    const bool is_marker = obj.kind == Kind::Marker;
+    const double entry =
+        (is_marker ? cylinderEntry(bo, bd, o.lo, o.hi) : slabEntry(bo, bd, o.lo, o.hi))
+            .value_or((obj.pose * o.centre() - from).norm());
+    // The marker's own robot's parts above it: exact ray-triangle tests in the body frame.
+    if (is_marker) {
+      for (const auto& tri : caps) {
+        const auto t = triangleHit(bo, bd, tri);
+        if (t && *t < entry) return true;
+      }
+    }
+    if (!rays_needed) return false;
     ++rays;
-    // A marker is part of its robot's body: only a hit clearly before the marker hides it, so
-    // its rays are exact (GJK); a puck's may be Bullet's cm-accurate default cast.
-    const bool marker_ray = obj.kind == Kind::Marker;
     const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
-                                marker_ray ? phys::PhysicsWorld::RayAccuracy::Exact
-                                           : phys::PhysicsWorld::RayAccuracy::Fast);
+                                phys::PhysicsWorld::RayAccuracy::Fast);
     if (!hit || hit->body.kind != phys::BodyKind::Robot) return false;
-    const bool own_marker = marker_ray && hit->body.index == obj.index;
-    return !(own_marker && hit->distance >= entry - 0.002);
+    return !(is_marker && hit->body.index == obj.index);  // own parts: handled above
   }
 
   void hide(const Object& obj, const Cell& c) {
@@ -564,6 +648,7 @@ struct GeometricPixy::Impl {
   // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
   void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                         const Iso3& cam) {
+    const bool rays_needed = otherRobotNear(ph, robot, obj, cam.translation());
     const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
     const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
     std::vector<Cell> cells;
@@ -572,7 +657,8 @@ struct GeometricPixy::Impl {
     }
     std::vector<int> verdict(cells.size(), -1);  // -1 = not cast, 0 = in sight, 1 = hidden
     const auto cast = [&](std::size_t k) {
-      if (verdict[k] < 0 && cells[k].sx >= 0) verdict[k] = blocked(ph, robot, obj, cells[k], cam);
+      if (verdict[k] < 0 && cells[k].sx >= 0)
+        verdict[k] = blocked(ph, robot, obj, cells[k], cam, rays_needed);
       return verdict[k];
     };
     const std::size_t last = cells.size() - 1;

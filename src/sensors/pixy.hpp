@@ -22,12 +22,13 @@
 //      column: the own body is one run of rows up from the bottom edge). The own clear acrylic
 //      plate (any translucent visual) masks too: the renderer blends it over what lies behind,
 //      which tints a puck seen through it out of its signature;
-//   4. other robots' bodies (skirt, chassis): only for an object whose line of sight crosses a
-//      vertical column bounding some robot's low body or its upper parts, rays
-//      (PhysicsWorld::rayCast, Fast: cm-accurate, skipping the own robot) go from the lens to
-//      the object through up to kRayGrid x kRayGrid cells of its drawn footprint; the four
-//      corner cells and the centre one are probed first and, when they agree, decide for all;
-//      a cell whose ray meets a robot first is cleared;
+//   4. occlusion: a marker's top may be hidden by its own robot's Pixy and post: exact
+//      ray-triangle tests against those visual meshes. Other robots' bodies (skirt, chassis,
+//      Pixy): only for an object whose line of sight crosses a vertical column bounding some
+//      robot's low body or upper parts, rays (PhysicsWorld::rayCast, Fast: cm-accurate,
+//      skipping the own robot). Both sample up to kRayGrid x kRayGrid cells of the drawn
+//      footprint; the four corner cells and the centre one are probed first and, when they
+//      agree, decide for all; a hidden cell is cleared;
 //   5. the buffer's pixels are signature hits, and vision::detectBlocksInHits applies the
 //      firmware's runs, blobs, min area, merging, enclosed-box removal and block order.
 // Not modelled geometrically: shading (every drawn pixel is a hit; the rendered path decides by
