@@ -8,7 +8,8 @@ add_executable(zumotwin
   teach_command.cpp
   field_command.cpp
   experiment_command.cpp
-  report_command.cpp)
+  report_command.cpp
+  camera_check_command.cpp)
 target_link_libraries(zumotwin PRIVATE
   zt_experiment
   zt_sim

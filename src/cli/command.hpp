@@ -23,5 +23,6 @@ Command addFieldCommand(CLI::App& app);
 Command addExperimentCommand(CLI::App& app);
 Command addAggregateCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
+Command addCameraCheckCommand(CLI::App& app);
 
 }  // namespace zt::cli

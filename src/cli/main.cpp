@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
       zt::cli::addExperimentCommand(app),
       zt::cli::addAggregateCommand(app),
       zt::cli::addReportCommand(app),
+      zt::cli::addCameraCheckCommand(app),
       // clang-format on
   };
 

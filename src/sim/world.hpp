@@ -18,6 +18,7 @@
 #include "physics/physics_world.hpp"
 #include "sensors/phototransistor.hpp"
 #include "sim/goal_metric.hpp"
+#include "sensors/pixy.hpp"
 
 namespace zt::sim {
 
@@ -86,6 +87,10 @@ class World {
   const StuckStats& stuck() const { return stuck_; }
   // Pucks on the arena.eval goal mask now; nullopt without arena.eval.
   std::optional<GoalCount> goalCount() const;
+  // Every block of the last frame robot i's Pixy captured (before the transfer limit and range).
+  const std::vector<vision::Block>& pixyBlocks(int i) const;
+  // The frame robot i's controller got at the last control tick (the one the latency picks).
+  const sensors::PixyFrame& pixyFrame(int i) const;
 
  private:
   struct Robot;
@@ -97,7 +102,9 @@ class World {
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
-  std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
+  std::unique_ptr<sensors::TvScreen> screen_;    // reads desc_.arena (its field image)
+  std::unique_ptr<sensors::PixyCamera> camera_;  // one for all robots (frames are independent)
+  std::unique_ptr<sensors::PixyRange> pixy_range_;
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
   std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never

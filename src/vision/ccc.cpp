@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -53,8 +55,11 @@ class PixelClassifier {
 using Assemblers = std::vector<BlobAssembler>;  // by signature slot, id - 1
 
 // Step 2 for one row: turns the row's hits into runs and hands them to their assemblers.
-void assembleRow(const ImageRgba8& img, int y, const PixelClassifier& classifier, int gap,
-                 Assemblers& assemblers) {
+// sig_at(x) is the signature hit at column x of this row (0 = none).
+// Columns are reported shifted by x_offset (sig_at(x) is column x_offset + x).
+template <class SigAt>
+void assembleRow(int width, int y, const SigAt& sig_at, int gap, Assemblers& assemblers,
+                 int x_offset = 0) {
   int run_sig = 0;  // signature of the open run, 0 = none
   Run run{y, 0, 0};
   int prev_sig = 0;
@@ -63,16 +68,16 @@ void assembleRow(const ImageRgba8& img, int y, const PixelClassifier& classifier
     if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
     run_sig = 0;
   };
-  for (int x = 0; x < img.width; ++x) {
-    const int sig = classifier.classify(img.at(x, y));
+  for (int x = 0; x < width; ++x) {
+    const int sig = sig_at(x);
     if (sig == 0) continue;
     const bool extends = sig == prev_sig && x - prev_x <= gap;  // implies run_sig == sig
     if (!extends) {
       close();
       run_sig = sig;
-      run.start = x;
+      run.start = x_offset + x;
     }
-    run.end = x;
+    run.end = x_offset + x;
     prev_sig = sig;
     prev_x = x;
   }
@@ -98,18 +103,55 @@ Block toBlock(const Box& b) {
   return Block{b.signature, b.left + width / 2, b.top + height / 2, width, height};
 }
 
-}  // namespace
+int checkedSig(std::uint8_t v) {
+  if (v > kNumSignatures) throw std::invalid_argument("detectBlocksInHits: signature outside 0..7");
+  return v;
+}
 
-std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
-                                const CccParams& params) {
-  if (!img.valid()) {
-    throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
+bool wordIs(const std::uint8_t* p, std::uint64_t pattern) {
+  std::uint64_t word;
+  std::memcpy(&word, p, sizeof word);
+  return word == pattern;
+}
+bool wordIsZero(const std::uint8_t* p) {
+  return wordIs(p, 0);
+}
+
+// Step 2 for a row of pre-classified hits, a stretch of equal values at a time (a word at a time
+// where it can): the same runs as assembleRow gives for run_merge_gap >= 1, since inside a
+// stretch each hit follows the previous one by one column.
+void assembleStretches(const std::uint8_t* row, std::size_t w, int y, int gap,
+                       Assemblers& assemblers) {
+  int run_sig = 0;
+  Run run{y, 0, 0};
+  std::size_t prev_x = 0;  // last hit column of the open run
+  std::size_t x = 0;
+  while (x < w) {
+    const std::uint8_t sig = static_cast<std::uint8_t>(checkedSig(row[x]));
+    if (sig == 0) {
+      while (x + 8 <= w && wordIsZero(row + x)) x += 8;
+      while (x < w && row[x] == 0) ++x;
+      continue;
+    }
+    const std::uint64_t pattern = 0x0101010101010101ull * sig;
+    std::size_t e = x + 1;
+    while (e + 8 <= w && wordIs(row + e, pattern)) e += 8;
+    while (e < w && row[e] == sig) ++e;
+    const bool extends = run_sig == sig && x - prev_x <= static_cast<std::size_t>(gap);
+    if (!extends) {
+      if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
+      run_sig = sig;
+      run.start = static_cast<int>(x);
+    }
+    run.end = static_cast<int>(e - 1);
+    prev_x = e - 1;
+    x = e;
   }
-  const PixelClassifier classifier(signatures, params.min_brightness);
-  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
-  for (int y = 0; y < img.height; ++y)
-    assembleRow(img, y, classifier, params.run_merge_gap, assemblers);
+  if (run_sig != 0) assemblers[static_cast<std::size_t>(run_sig - 1)].add(run);
+}
 
+// Steps 4-6 on the assembled blobs of every signature.
+std::vector<Block> blocksFrom(Assemblers& assemblers, const CccParams& params) {
   const std::size_t max_total =
       static_cast<std::size_t>(std::clamp(params.max_blocks, 0, kMaxBlobs));
   std::vector<Box> boxes;
@@ -129,6 +171,44 @@ std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signatu
     if (b.signature != 0) blocks.push_back(toBlock(b));
   }
   return blocks;
+}
+
+}  // namespace
+
+std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signature>& signatures,
+                                const CccParams& params) {
+  if (!img.valid()) {
+    throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
+  }
+  const PixelClassifier classifier(signatures, params.min_brightness);
+  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  for (int y = 0; y < img.height; ++y) {
+    assembleRow(
+        img.width, y, [&](int x) { return classifier.classify(img.at(x, y)); },
+        params.run_merge_gap, assemblers);
+  }
+  return blocksFrom(assemblers, params);
+}
+
+std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams& params) {
+  if (hits.width < 0 || hits.height < 0 ||
+      hits.sig.size() !=
+          static_cast<std::size_t>(hits.width) * static_cast<std::size_t>(hits.height)) {
+    throw std::invalid_argument("detectBlocksInHits: buffer does not hold width x height pixels");
+  }
+  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
+  const auto w = static_cast<std::size_t>(hits.width);
+  for (int y = 0; y < hits.height; ++y) {
+    const std::uint8_t* row = hits.sig.data() + static_cast<std::size_t>(y) * w;
+    if (params.run_merge_gap < 1) {  // every hit is its own run: the generic path
+      assembleRow(
+          hits.width, y, [&](int x) { return checkedSig(row[x]); }, params.run_merge_gap,
+          assemblers);
+      continue;
+    }
+    assembleStretches(row, w, y, params.run_merge_gap, assemblers);
+  }
+  return blocksFrom(assemblers, params);
 }
 
 }  // namespace zt::vision

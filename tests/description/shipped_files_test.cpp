@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 
 #include "core/error.hpp"
 #include "description/shape_loader.hpp"
@@ -71,26 +70,13 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
   }
 }
 
-// Experiment files that name a key or world another branch brings: each must fail with exactly this
-// field until then, and then load (remove it here when it does).
-const std::map<std::string, std::string> kAwaitingOtherBranches{
-    {"masks.yaml", "set.camera.mode"},  // camera.mode (Pixy camera branch)
-};
-
 TEST(ShippedFiles, EveryShippedExperimentLoads) {
   const fs::path root(ZT_SOURCE_ROOT);
   for (const fs::path& file : filesWithExtension(root / "worlds" / "experiments", ".yaml", false)) {
-    const auto awaiting = kAwaitingOtherBranches.find(file.filename().string());
     try {
       loadExperiment(file);
-      EXPECT_EQ(awaiting, kAwaitingOtherBranches.end())
-          << file << " loads now: remove it from kAwaitingOtherBranches";
     } catch (const InputError& e) {
-      if (awaiting == kAwaitingOtherBranches.end()) {
-        ADD_FAILURE() << file << ": " << e.what();
-      } else {
-        EXPECT_EQ(e.field(), awaiting->second) << e.what();
-      }
+      ADD_FAILURE() << file << ": " << e.what();
     }
   }
 }
