@@ -15,7 +15,7 @@ function(zt_add_test name)
                        PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir core control vision description physics sensors sim experiment scenarios)
+foreach(dir core skirt control vision description physics sensors sim experiment scenarios)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,5 +1,6 @@
-add_executable(zumotwin main.cpp run_command.cpp list_command.cpp bench_command.cpp)
-target_link_libraries(zumotwin PRIVATE zt_experiment zt_description CLI11::CLI11)
+add_executable(zumotwin main.cpp run_command.cpp list_command.cpp bench_command.cpp skirt_command.cpp
+  skirt_bench_command.cpp)
+target_link_libraries(zumotwin PRIVATE zt_experiment zt_description zt_skirt CLI11::CLI11)
 set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # `cmake --build build --target bench` prints the real-time-factor table (not a test).

@@ -16,5 +16,7 @@ struct Command {
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addSkirtCommand(CLI::App& app);
+Command addSkirtBenchCommand(CLI::App& app);
 
 }  // namespace zt::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
       zt::cli::addRunCommand(app),
       zt::cli::addListCommand(app),
       zt::cli::addBenchCommand(app),
+      zt::cli::addSkirtCommand(app),
+      zt::cli::addSkirtBenchCommand(app),
   };
 
   try {

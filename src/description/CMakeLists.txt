@@ -2,6 +2,7 @@
 # plain Def structs. The four parsers are private: no public header includes them.
 add_library(zt_description
   body_description.cpp
+  skirt_loader.cpp
   key_registry.cpp
   mesh.cpp
   png_file.cpp
@@ -10,5 +11,5 @@ add_library(zt_description
   world_loader.cpp)
 # control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
 target_link_libraries(zt_description
-  PUBLIC zt_core
+  PUBLIC zt_core zt_skirt
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG)

@@ -274,6 +274,24 @@ KeySpec imagePathKey(std::string key, std::string meaning, Ref ref) {
   return s;
 }
 
+// A SKIRT.yaml path: any string, "" meaning the robot URDF's own skirt; resolved later relative to
+// the world file.
+template <class Ref>
+KeySpec skirtPathKey(std::string key, std::string meaning, Ref ref) {
+  KeySpec s;
+  s.info = KeyInfo{key, "string", "-", "", std::move(meaning)};
+  s.apply = [key, ref](const YAML::Node& n, WorldDescription& w, const ParseContext& ctx) {
+    if (n.IsNull()) {
+      ref(w).clear();
+      return;
+    }
+    if (!n.IsScalar()) ctx.fail(key, "a path to a SKIRT.yaml file, or \"\" for the URDF's own skirt, got " + shown(n));
+    ref(w) = n.Scalar();
+  };
+  s.format = [ref](const WorldDescription& w) { return formatValue(ref(w)); };
+  return s;
+}
+
 // A list of exactly `count` distinct non-empty names (URDF frame names, checked against the URDF
 // later).
 template <class Ref>
@@ -535,6 +553,11 @@ std::vector<KeySpec> buildTable() {
                       "URDF of one Zumo 32U4 robot (tracks, skirt, Pixy camera, marker and sensor frames), "
                       "shared by every robot",
                       ZT_FIELD(robots.urdf)));
+  t.push_back(skirtPathKey("robots.skirt",
+                           "SKIRT.yaml (zumotwin skirt) whose skirt replaces the robot URDF's skirt link "
+                           "(collision and visuals; mass properties stay the URDF's) and whose friction "
+                           "replaces physics.skirt_friction; \"\" = the URDF's own skirt",
+                           ZT_FIELD(robots.skirt)));
   t.push_back(posesKey("robots.poses",
                        "Start pose [x, y, yaw] of each robot in the arena frame, one per robot; an empty list "
                        "places them at random without overlap, from trial.seed",

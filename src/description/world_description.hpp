@@ -10,6 +10,7 @@
 #include "core/image.hpp"
 #include "core/pose.hpp"
 #include "description/body_description.hpp"
+#include "skirt/skirt.hpp"
 
 namespace zt::desc {
 
@@ -65,15 +66,20 @@ struct PhototransistorDef {
 struct RobotsDef {
   int count = 4;
   std::string urdf = "urdf/zumo32u4.urdf";
+  std::string skirt;                 // SKIRT.yaml replacing the URDF's skirt; "" = the URDF's own
   std::vector<Pose2> poses;          // empty: random, non-overlapping, seeded
   double min_wall_distance = 0.05;   // m, random placement keeps the footprint this far from walls
   double control_rate = 50.0;        // Hz, controller ticks (the Pixy's frame rate); physics.rate
                                      // must be a whole multiple of it
   ControllerDef controller = ctl::WanderParams{};
+  // One controller per robot, replacing `controller` when not empty (no world key: set by programs
+  // such as the skirt bench, where one robot drives and another stands still).
+  std::vector<ControllerDef> controller_per_robot;
   MotorDef motor;
   DriveDef drive;
   PhototransistorDef phototransistors;
-  BodyDescription body;  // loaded
+  BodyDescription body;  // loaded, with the robots.skirt skirt when one is named
+  skirt::SkirtDef skirt_def;  // loaded from robots.skirt; the defaults (= the stock URDF) when ""
 };
 
 struct PucksDef {

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
+#include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
 
 namespace zt::desc {
@@ -189,6 +191,19 @@ void checkSensorFrames(const WorldDescription& w, const ParseContext& ctx) {
   }
 }
 
+// Allowed (the skirt bench shows such pucks get lost under the skirt), but rarely meant.
+void warnIfPucksFitUnder(const WorldDescription& w) {
+  if (w.robots.skirt.empty() || w.pucks.count == 0) return;
+  const double puck_top = collisionTop(w.pucks.body);
+  if (w.robots.skirt_def.clearance >= puck_top) {
+    std::fprintf(stderr,
+                 "zumotwin: warning: %s: robots.skirt: clearance %.4g m of %s is at or above the puck "
+                 "height %.4g m (%s): pucks can slip under the skirt\n",
+                 w.file.c_str(), w.robots.skirt_def.clearance, w.robots.skirt.c_str(), puck_top,
+                 w.pucks.urdf.c_str());
+  }
+}
+
 }  // namespace
 
 Override parseOverride(const std::string& text) {
@@ -230,9 +245,15 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   w.arena.height = area.height;
   w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
   checkSensorFrames(w, ctx);
+  if (!w.robots.skirt.empty()) {
+    w.robots.skirt_def = loadSkirtFile(resolvePath(w.robots.skirt, file));
+    w.robots.body = withSkirt(w.robots.body, skirt::buildSkirt(w.robots.skirt_def));
+    w.physics.skirt_friction = w.robots.skirt_def.friction;
+  }
   if (!w.arena.field.empty())
     w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
+  warnIfPucksFitUnder(w);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);
   checkInside(w.pucks.poses, "pucks.poses", w.arena, ctx);

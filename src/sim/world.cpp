@@ -77,14 +77,16 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
     physics_->addRobot(world.robots.body, world.robots.drive, placement.robots[i]);
     // The controller's random stream is named after it ("wander" kept for unchanged traces).
-    const char* stream =
-        std::holds_alternative<ctl::Oc2Params>(world.robots.controller) ? "oc2" : "wander";
+    const desc::ControllerDef& controller =
+        world.robots.controller_per_robot.empty() ? world.robots.controller
+                                                  : world.robots.controller_per_robot.at(i);
+    const char* stream = std::holds_alternative<ctl::Oc2Params>(controller) ? "oc2" : "wander";
     const auto seed =
         deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), stream);
     auto r = std::unique_ptr<Robot>(
         new Robot{phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
                   phys::TrackMotor(world.robots.motor, world.robots.drive.sprocket_radius),
-                  makeController(world.robots.controller, seed),
+                  makeController(controller, seed),
                   prox ? prox->pose : Iso3::Identity(),
                   sensors::Phototransistors(world, static_cast<int>(i)),
                   {},

@@ -34,7 +34,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
   std::set<std::string> keys;
   for (const KeyInfo& k : worldKeys()) keys.insert(k.key);
   for (const char* k :
-       {"arena.tv", "arena.field", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
+       {"arena.tv", "arena.field", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.skirt", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
         "robots.controller",
         "robots.controller.type", "robots.controller.left", "robots.controller.right", "robots.controller.steps",
         "robots.controller.cruise", "robots.controller.turn", "robots.controller.obstacle_level",

@@ -1,0 +1,66 @@
+// `zumotwin skirt-bench SKIRT.yaml [SKIRT2.yaml ...] --out DIR`: every skirt through every bench
+// scenario (experiment/skirt_bench.hpp), DIR/bench.csv + DIR/bench.md.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "experiment/skirt_bench.hpp"
+
+namespace zt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SkirtBenchArgs {
+  std::vector<std::string> skirts;
+  std::string out;
+  int trials = 20;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::string scenario_dir = "worlds/skirt";
+  std::vector<std::string> scenarios;
+};
+
+int runSkirtBenchCommand(const SkirtBenchArgs& a) {
+  exp::SkirtBenchOptions o;
+  o.trials = a.trials;
+  o.jobs = a.jobs;
+  o.seed = a.seed;
+  o.scenario_dir = a.scenario_dir;
+  o.scenarios = a.scenarios;
+  std::vector<fs::path> files(a.skirts.begin(), a.skirts.end());
+  const exp::SkirtBenchRun run = exp::runSkirtBench(files, o);
+  exp::writeSkirtBench(run, a.out);
+  int failed = 0;
+  for (const exp::SkirtTrialResult& r : run.rows) failed += r.ok ? 0 : 1;
+  std::fprintf(stderr, "zumotwin: skirt-bench: %zu trials (%zu skirts) in %.1f s on %d thread(s) -> %s\n",
+               run.rows.size(), run.skirts.size(), run.wall_time, run.jobs,
+               (fs::path(a.out) / "bench.md").string().c_str());
+  if (failed > 0) std::fprintf(stderr, "zumotwin: skirt-bench: %d trial(s) went non-finite\n", failed);
+  return 0;
+}
+
+}  // namespace
+
+Command addSkirtBenchCommand(CLI::App& app) {
+  auto args = std::make_shared<SkirtBenchArgs>();
+  CLI::App* cmd = app.add_subcommand("skirt-bench", "Skirt/wedge bench: extraction, lost pucks, stuck robots");
+  cmd->add_option("skirts", args->skirts, "Skirt files (worlds/skirt/skirts/*.yaml)")->required();
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--trials", args->trials, "Seeded trials per skirt and scenario")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("-j,--jobs", args->jobs, "Threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Experiment seed")->capture_default_str();
+  cmd->add_option("--scenario", args->scenarios, "Run only these scenarios (repeatable)");
+  cmd->add_option("--scenario-dir", args->scenario_dir, "Folder of the scenario worlds")->capture_default_str();
+  return {cmd, [args] { return runSkirtBenchCommand(*args); }};
+}
+
+}  // namespace zt::cli
