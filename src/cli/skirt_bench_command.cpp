@@ -37,10 +37,12 @@ int runSkirtBenchCommand(const SkirtBenchArgs& a) {
   exp::writeSkirtBench(run, a.out);
   int failed = 0;
   for (const exp::SkirtTrialResult& r : run.rows) failed += r.ok ? 0 : 1;
-  std::fprintf(stderr, "zumotwin: skirt-bench: %zu trials (%zu skirts) in %.1f s on %d thread(s) -> %s\n",
+  std::fprintf(stderr,
+               "zumotwin: skirt-bench: %zu trials (%zu skirts) in %.1f s on %d thread(s) -> %s\n",
                run.rows.size(), run.skirts.size(), run.wall_time, run.jobs,
                (fs::path(a.out) / "bench.md").string().c_str());
-  if (failed > 0) std::fprintf(stderr, "zumotwin: skirt-bench: %d trial(s) went non-finite\n", failed);
+  if (failed > 0)
+    std::fprintf(stderr, "zumotwin: skirt-bench: %d trial(s) went non-finite\n", failed);
   return 0;
 }
 
@@ -48,7 +50,8 @@ int runSkirtBenchCommand(const SkirtBenchArgs& a) {
 
 Command addSkirtBenchCommand(CLI::App& app) {
   auto args = std::make_shared<SkirtBenchArgs>();
-  CLI::App* cmd = app.add_subcommand("skirt-bench", "Skirt/wedge bench: extraction, lost pucks, stuck robots");
+  CLI::App* cmd =
+      app.add_subcommand("skirt-bench", "Skirt/wedge bench: extraction, lost pucks, stuck robots");
   cmd->add_option("skirts", args->skirts, "Skirt files (worlds/skirt/skirts/*.yaml)")->required();
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--trials", args->trials, "Seeded trials per skirt and scenario")
@@ -59,7 +62,8 @@ Command addSkirtBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Experiment seed")->capture_default_str();
   cmd->add_option("--scenario", args->scenarios, "Run only these scenarios (repeatable)");
-  cmd->add_option("--scenario-dir", args->scenario_dir, "Folder of the scenario worlds")->capture_default_str();
+  cmd->add_option("--scenario-dir", args->scenario_dir, "Folder of the scenario worlds")
+      ->capture_default_str();
   return {cmd, [args] { return runSkirtBenchCommand(*args); }};
 }
 

@@ -26,7 +26,9 @@ struct SkirtKey {
   std::function<void(const YAML::Node&, SkirtDef&, const std::string& file)> apply;
 };
 
-bool plainScalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
+bool plainScalar(const YAML::Node& n) {
+  return n.IsScalar() && n.Tag() != "!";
+}
 
 std::string shown(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
@@ -48,7 +50,8 @@ double number(const YAML::Node& n, const std::string& file, const std::string& k
   throw InputError(file, key, "a number, got " + shown(n));
 }
 
-SkirtKey numberKey(std::string key, std::string unit, std::string meaning, double SkirtDef::*field) {
+SkirtKey numberKey(std::string key, std::string unit, std::string meaning,
+                   double SkirtDef::*field) {
   const std::string k = key;
   return {{std::move(key), std::move(unit), std::move(meaning)},
           [k, field](const YAML::Node& n, SkirtDef& d, const std::string& file) {
@@ -66,48 +69,62 @@ bool validName(const std::string& s) {
 const std::vector<SkirtKey>& keyTable() {
   static const std::vector<SkirtKey> table = [] {
     std::vector<SkirtKey> t;
-    t.push_back({{"name", "-", "Skirt name, [A-Za-z0-9_-]; names zumo32u4_<name>.urdf; default: the file's stem"},
-                 [](const YAML::Node& n, SkirtDef& d, const std::string& file) {
-                   if (!plainScalar(n) || !validName(n.Scalar()))
-                     throw InputError(file, "name", "a name of letters, digits, _ and -, got " + shown(n));
-                   d.name = n.Scalar();
-                 }});
-    t.push_back({{"style", "-",
-                  "Front shape: tangent (pointed wedge, sides tangent to the circle), blunt (its apex cut "
-                  "by a flat), wide (wedge given by its apex half-angle), asymmetric (apex off the centre "
-                  "line), plough (straight blade), none (the circle alone)"},
-                 [](const YAML::Node& n, SkirtDef& d, const std::string& file) {
-                   const auto& names = skirt::styleNames();
-                   const auto it = plainScalar(n) ? std::find(names.begin(), names.end(), n.Scalar())
-                                                  : names.end();
-                   if (it == names.end()) {
-                     std::string all;
-                     for (const std::string& s : names) all += (all.empty() ? "" : ", ") + s;
-                     throw InputError(file, "style", "one of " + all + ", got " + shown(n));
-                   }
-                   d.style = static_cast<skirt::WedgeStyle>(it - names.begin());
-                 }});
-    t.push_back(numberKey("radius", "m", "Circle radius around the robot centre", &SkirtDef::radius));
-    t.push_back(numberKey("apex_distance", "m", "tangent, blunt, asymmetric: apex ahead of the centre",
+    t.push_back(
+        {{"name", "-",
+          "Skirt name, [A-Za-z0-9_-]; names zumo32u4_<name>.urdf; default: the file's stem"},
+         [](const YAML::Node& n, SkirtDef& d, const std::string& file) {
+           if (!plainScalar(n) || !validName(n.Scalar()))
+             throw InputError(file, "name", "a name of letters, digits, _ and -, got " + shown(n));
+           d.name = n.Scalar();
+         }});
+    t.push_back(
+        {{"style", "-",
+          "Front shape: tangent (pointed wedge, sides tangent to the circle), blunt (its apex cut "
+          "by a flat), wide (wedge given by its apex half-angle), asymmetric (apex off the centre "
+          "line), plough (straight blade), none (the circle alone)"},
+         [](const YAML::Node& n, SkirtDef& d, const std::string& file) {
+           const auto& names = skirt::styleNames();
+           const auto it =
+               plainScalar(n) ? std::find(names.begin(), names.end(), n.Scalar()) : names.end();
+           if (it == names.end()) {
+             std::string all;
+             for (const std::string& s : names) all += (all.empty() ? "" : ", ") + s;
+             throw InputError(file, "style", "one of " + all + ", got " + shown(n));
+           }
+           d.style = static_cast<skirt::WedgeStyle>(it - names.begin());
+         }});
+    t.push_back(
+        numberKey("radius", "m", "Circle radius around the robot centre", &SkirtDef::radius));
+    t.push_back(numberKey("apex_distance", "m",
+                          "tangent, blunt, asymmetric: apex ahead of the centre",
                           &SkirtDef::apex_distance));
-    t.push_back(numberKey("apex_offset", "m", "asymmetric: apex to the left (+) or right (-) of the centre line",
+    t.push_back(numberKey("apex_offset", "m",
+                          "asymmetric: apex to the left (+) or right (-) of the centre line",
                           &SkirtDef::apex_offset));
-    t.push_back(numberKey("apex_half_angle", "rad", "wide: half the wedge's apex angle (apex at radius / sin)",
+    t.push_back(numberKey("apex_half_angle", "rad",
+                          "wide: half the wedge's apex angle (apex at radius / sin)",
                           &SkirtDef::apex_half_angle));
-    t.push_back(numberKey("nose_width", "m", "blunt: width of the flat that cuts the apex", &SkirtDef::nose_width));
-    t.push_back(numberKey("blade_width", "m", "plough: blade length across the front", &SkirtDef::blade_width));
-    t.push_back(numberKey("blade_distance", "m", "plough: blade ahead of the centre", &SkirtDef::blade_distance));
+    t.push_back(numberKey("nose_width", "m", "blunt: width of the flat that cuts the apex",
+                          &SkirtDef::nose_width));
+    t.push_back(numberKey("blade_width", "m", "plough: blade length across the front",
+                          &SkirtDef::blade_width));
+    t.push_back(numberKey("blade_distance", "m", "plough: blade ahead of the centre",
+                          &SkirtDef::blade_distance));
     t.push_back(numberKey("height", "m", "Band height", &SkirtDef::height));
-    t.push_back(numberKey("clearance", "m", "Band bottom above the floor (below the puck height, or pucks slip under)",
-                          &SkirtDef::clearance));
+    t.push_back(
+        numberKey("clearance", "m",
+                  "Band bottom above the floor (below the puck height, or pucks slip under)",
+                  &SkirtDef::clearance));
     t.push_back(numberKey("thickness", "m", "Foam board thickness", &SkirtDef::thickness));
-    t.push_back(numberKey("friction", "-",
-                          "Friction of the skirt (and robot shell) on pucks, robots and walls; replaces "
-                          "physics.skirt_friction in a world that names this skirt",
-                          &SkirtDef::friction));
+    t.push_back(
+        numberKey("friction", "-",
+                  "Friction of the skirt (and robot shell) on pucks, robots and walls; replaces "
+                  "physics.skirt_friction in a world that names this skirt",
+                  &SkirtDef::friction));
     t.push_back(numberKey("plate_bottom", "m", "Acrylic plate underside above the floor (visual)",
                           &SkirtDef::plate_bottom));
-    t.push_back(numberKey("plate_thickness", "m", "Acrylic plate thickness (visual)", &SkirtDef::plate_thickness));
+    t.push_back(numberKey("plate_thickness", "m", "Acrylic plate thickness (visual)",
+                          &SkirtDef::plate_thickness));
     t.push_back({{"arc_segments", "-", "Segments on the circular arc of the outline and meshes"},
                  [](const YAML::Node& n, SkirtDef& d, const std::string& file) {
                    const double v = number(n, file, "arc_segments");
@@ -126,7 +143,8 @@ YAML::Node readSkirtYaml(const fs::path& file) {
   } catch (const YAML::BadFile&) {
     throw InputError(file.string(), "file", "a readable SKIRT.yaml file (cannot open it)");
   } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file", "a readable SKIRT.yaml file (" + detail::oneLine(e.what()) + ")");
+    throw InputError(file.string(), "file",
+                     "a readable SKIRT.yaml file (" + detail::oneLine(e.what()) + ")");
   }
 }
 
@@ -169,7 +187,7 @@ std::string portableMeshPaths(const std::string& text, const fs::path& stock_urd
       const fs::path root = fs::weakly_canonical(sourceRoot());
       const fs::path rel = resolved.lexically_relative(root);
       ref = !rel.empty() && *rel.begin() != ".." ? "package://zumotwin/" + rel.generic_string()
-                                                  : resolved.string();
+                                                 : resolved.string();
     }
     out += text.substr(pos, start - pos) + ref;
     pos = end;
@@ -177,27 +195,34 @@ std::string portableMeshPaths(const std::string& text, const fs::path& stock_urd
   return out + text.substr(pos);
 }
 
-std::string skirtLinkText(const skirt::SkirtGeometry& g, const SkirtFiles& files, const std::string& inertial,
-                          const std::string& skirt_file) {
+std::string skirtLinkText(const skirt::SkirtGeometry& g, const SkirtFiles& files,
+                          const std::string& inertial, const std::string& skirt_file) {
   const SkirtDef& d = g.def;
   std::ostringstream s;
   s << "<link name=\"skirt\">\n"
-    << "    <!-- Skirt '" << d.name << "' (style " << skirt::styleName(d.style) << ") generated by `zumotwin skirt "
-    << skirt_file << "`: radius " << num(d.radius) << " m, band z " << num(g.bottom()) << "-" << num(g.top())
-    << " m, " << num(d.thickness) << " m thick. Collision: a cylinder of the radius plus convex prisms -->\n"
-    << "    <!-- for the front shape (their union is the outline). Inertial: the stock URDF's. -->\n"
+    << "    <!-- Skirt '" << d.name << "' (style " << skirt::styleName(d.style)
+    << ") generated by `zumotwin skirt " << skirt_file << "`: radius " << num(d.radius)
+    << " m, band z " << num(g.bottom()) << "-" << num(g.top()) << " m, " << num(d.thickness)
+    << " m thick. Collision: a cylinder of the radius plus convex prisms -->\n"
+    << "    <!-- for the front shape (their union is the outline). Inertial: the stock URDF's. "
+       "-->\n"
     << "    <visual>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
     << "      <geometry><mesh filename=\"" << files.band << "\"/></geometry>\n"
-    << "      <material name=\"skirt_foam\"><color rgba=\"0.95 0.95 0.92 1\"/></material>\n    </visual>\n"
+    << "      <material name=\"skirt_foam\"><color rgba=\"0.95 0.95 0.92 1\"/></material>\n    "
+       "</visual>\n"
     << "    <visual>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
     << "      <geometry><mesh filename=\"" << files.plate << "\"/></geometry>\n"
-    << "      <material name=\"acrylic_clear\"><color rgba=\"0.75 0.8 0.85 0.3\"/></material>\n    </visual>\n"
-    << "    <collision name=\"skirt_circle\">\n      <origin xyz=\"0 0 " << num(0.5 * (g.bottom() + g.top()))
+    << "      <material name=\"acrylic_clear\"><color rgba=\"0.75 0.8 0.85 0.3\"/></material>\n    "
+       "</visual>\n"
+    << "    <collision name=\"skirt_circle\">\n      <origin xyz=\"0 0 "
+    << num(0.5 * (g.bottom() + g.top()))
     << "\" rpy=\"0 0 0\"/>\n      <geometry><cylinder radius=\"" << num(d.radius) << "\" length=\""
     << num(d.height) << "\"/></geometry>\n    </collision>\n";
   for (std::size_t k = 0; k < files.pieces.size(); ++k) {
-    s << "    <collision name=\"skirt_piece_" << k << "\">\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
-      << "      <geometry><mesh filename=\"" << files.pieces[k] << "\"/></geometry>\n    </collision>\n";
+    s << "    <collision name=\"skirt_piece_" << k
+      << "\">\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
+      << "      <geometry><mesh filename=\"" << files.pieces[k]
+      << "\"/></geometry>\n    </collision>\n";
   }
   s << "    " << inertial << "\n  </link>";
   return s.str();
@@ -217,7 +242,8 @@ const std::vector<SkirtKeyInfo>& skirtKeys() {
 skirt::SkirtDef loadSkirtFile(const fs::path& file) {
   const std::string name = file.string();
   const YAML::Node root = readSkirtYaml(file);
-  if (!root.IsNull() && !root.IsMap()) throw InputError(name, "file", "a YAML map of skirt keys (see skirt_loader.hpp)");
+  if (!root.IsNull() && !root.IsMap())
+    throw InputError(name, "file", "a YAML map of skirt keys (see skirt_loader.hpp)");
   SkirtDef d;
   d.name = file.stem().string();
   if (!validName(d.name)) d.name = "skirt";
@@ -299,8 +325,8 @@ double collisionTop(const BodyDescription& body) {
   return top;
 }
 
-std::string skirtUrdfText(const fs::path& stock_urdf, const skirt::SkirtGeometry& g, const SkirtFiles& files,
-                          const std::string& skirt_file) {
+std::string skirtUrdfText(const fs::path& stock_urdf, const skirt::SkirtGeometry& g,
+                          const SkirtFiles& files, const std::string& skirt_file) {
   std::ifstream in(stock_urdf);
   if (!in) throw InputError(stock_urdf.string(), "file", "a readable URDF file");
   std::stringstream buf;
@@ -309,14 +335,16 @@ std::string skirtUrdfText(const fs::path& stock_urdf, const skirt::SkirtGeometry
   const std::size_t begin = text.find("<link name=\"skirt\"");
   const std::size_t end = begin == std::string::npos ? begin : text.find("</link>", begin);
   if (end == std::string::npos) {
-    throw InputError(stock_urdf.string(), "link skirt", "a <link name=\"skirt\"> ... </link> block to replace");
+    throw InputError(stock_urdf.string(), "link skirt",
+                     "a <link name=\"skirt\"> ... </link> block to replace");
   }
   const std::string old_link = text.substr(begin, end - begin);
   const std::size_t ib = old_link.find("<inertial>");
   const std::size_t ie = old_link.find("</inertial>");
   const std::string inertial =
       ib != std::string::npos && ie != std::string::npos ? old_link.substr(ib, ie + 11 - ib) : "";
-  return portableMeshPaths(text.substr(0, begin), stock_urdf) + skirtLinkText(g, files, inertial, skirt_file) +
+  return portableMeshPaths(text.substr(0, begin), stock_urdf) +
+         skirtLinkText(g, files, inertial, skirt_file) +
          portableMeshPaths(text.substr(end + 7), stock_urdf);
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // SKIRT.yaml (yaml-cpp) -> skirt::SkirtDef, and a skirt applied to a robot: in memory (the robot
-// body's skirt-link shapes and visuals replaced) or as URDF text (the stock URDF with its skirt link
-// rewritten, for `zumotwin skirt`). Mass properties stay the URDF's: the foam band is a few grams
-// (0.3 kg/m^2 x ~0.5 m x 25 mm ~ 4 g, hardware.md §14) and the URDF's skirt link lumps it with the
-// acrylic plate.
+// body's skirt-link shapes and visuals replaced) or as URDF text (the stock URDF with its skirt
+// link rewritten, for `zumotwin skirt`). Mass properties stay the URDF's: the foam band is a few
+// grams (0.3 kg/m^2 x ~0.5 m x 25 mm ~ 4 g, hardware.md §14) and the URDF's skirt link lumps it
+// with the acrylic plate.
 //
 // SKIRT.yaml is a flat map of the SkirtDef fields (skirt/skirt.hpp), SI units:
 //   name: apex90            # [A-Za-z0-9_-]; default: the file's stem
@@ -35,7 +35,8 @@ const std::vector<SkirtKeyInfo>& skirtKeys();
 // plus the convex front pieces; band and plate meshes), placed in the skirt link's frame.
 BodyDescription withSkirt(const BodyDescription& robot, const skirt::SkirtGeometry& skirt);
 
-// Highest point of a body's collision shapes (m, body frame): the puck height for the clearance check.
+// Highest point of a body's collision shapes (m, body frame): the puck height for the clearance
+// check.
 double collisionTop(const BodyDescription& body);
 
 // File names `zumotwin skirt` writes beside the URDF.
@@ -49,7 +50,8 @@ struct SkirtFiles {
 // `files`, relative to the new URDF) and every other relative mesh path rewritten so it resolves
 // from anywhere (package://zumotwin/... inside the project, absolute otherwise). Throws InputError
 // when the URDF has no skirt link.
-std::string skirtUrdfText(const std::filesystem::path& stock_urdf, const skirt::SkirtGeometry& skirt,
-                          const SkirtFiles& files, const std::string& skirt_file);
+std::string skirtUrdfText(const std::filesystem::path& stock_urdf,
+                          const skirt::SkirtGeometry& skirt, const SkirtFiles& files,
+                          const std::string& skirt_file);
 
 }  // namespace zt::desc

@@ -30,14 +30,18 @@ using Vec2 = Eigen::Vector2d;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSpinUp = 0.1;  // s, motor lag (time constant 0.05 s) lost at the start
 
-double beltSpeed(int command) { return kFullSpeed * command / 400.0; }
+double beltSpeed(int command) {
+  return kFullSpeed * command / 400.0;
+}
 
 // Half the larger footprint side of a puck (boxes: the Lego parts).
 double puckHalfSize(const desc::BodyDescription& puck) {
   double half = 0.0;
   for (const desc::CollisionShape& s : puck.shapes) {
-    if (s.kind == desc::ShapeKind::Box) half = std::max({half, 0.5 * s.box_size.x(), 0.5 * s.box_size.y()});
-    if (s.kind == desc::ShapeKind::Cylinder || s.kind == desc::ShapeKind::Sphere) half = std::max(half, s.radius);
+    if (s.kind == desc::ShapeKind::Box)
+      half = std::max({half, 0.5 * s.box_size.x(), 0.5 * s.box_size.y()});
+    if (s.kind == desc::ShapeKind::Cylinder || s.kind == desc::ShapeKind::Sphere)
+      half = std::max(half, s.radius);
     for (const Vec3& p : s.hull_points) half = std::max(half, (s.pose * p).head<2>().norm());
   }
   return half;
@@ -64,7 +68,8 @@ Approach randomApproach(const Pose2& nominal, const Vec2& target, const SkirtSce
   Approach a;
   a.angle = rng.uniform(-sc.angle_spread, sc.angle_spread);
   a.offset = rng.uniform(-sc.offset_spread, sc.offset_spread);
-  a.speed = sc.speed_min + static_cast<int>(std::floor(rng.uniform() * (sc.speed_max - sc.speed_min + 1)));
+  a.speed = sc.speed_min +
+            static_cast<int>(std::floor(rng.uniform() * (sc.speed_max - sc.speed_min + 1)));
   const bool tie_left = rng.uniform() < 0.5;
   const double distance = (target - Vec2(nominal.x, nominal.y)).norm();
   const double yaw = nominal.yaw + a.angle;
@@ -76,7 +81,9 @@ Approach randomApproach(const Pose2& nominal, const Vec2& target, const SkirtSce
   return a;
 }
 
-std::int16_t cmd(double v) { return static_cast<std::int16_t>(std::lround(v)); }
+std::int16_t cmd(double v) {
+  return static_cast<std::int16_t>(std::lround(v));
+}
 
 struct Script {
   ctl::ScriptedParams params;
@@ -101,8 +108,9 @@ Script manoeuvre(const Approach& a, double t_in, double t_turn, double back_out)
 
 // The world with each driving robot at its approach start running its manoeuvre script, the
 // others standing still, and the trial long enough to settle after the last command.
-desc::WorldDescription scriptedWorld(const desc::WorldDescription& base, const std::vector<Approach>& approach,
-                                     double t_in, double t_turn, double back_out) {
+desc::WorldDescription scriptedWorld(const desc::WorldDescription& base,
+                                     const std::vector<Approach>& approach, double t_in,
+                                     double t_turn, double back_out) {
   desc::WorldDescription w = base;
   w.robots.controller_per_robot.clear();
   double end = 0.0;
@@ -168,7 +176,9 @@ struct EndState {
   bool all_free = true;
 };
 
-EndState judge(const sim::World& sw, const skirt::Outline& outline, double half) {
+// under_ever[k] becomes true once puck k's centre is inside a skirt outline.
+EndState judge(const sim::World& sw, const skirt::Outline& outline, double half,
+               std::vector<bool>* under_ever) {
   const desc::WorldDescription& w = sw.description();
   EndState e;
   for (int k = 0; k < sw.puckCount(); ++k) {
@@ -192,6 +202,7 @@ EndState judge(const sim::World& sw, const skirt::Outline& outline, double half)
       clear = std::min(clear, dist);
     }
     e.lost += under ? 1 : 0;
+    if (under) (*under_ever)[static_cast<std::size_t>(k)] = true;
     e.extracted += (!under && wall >= kExtractWallDistance) ? 1 : 0;
     e.all_free = e.all_free && !under && clear >= half + kFreeGap;
   }
@@ -220,7 +231,8 @@ std::string fmt(const char* f, double v) {
 
 class PartFile {
  public:
-  explicit PartFile(fs::path path) : final_(std::move(path)), part_(final_.string() + ".part"), out_(part_) {
+  explicit PartFile(fs::path path)
+      : final_(std::move(path)), part_(final_.string() + ".part"), out_(part_) {
     if (!out_) throw std::runtime_error("cannot write " + part_.string());
   }
   std::ofstream& stream() { return out_; }
@@ -241,11 +253,13 @@ class PartFile {
 const char* criterionText(SkirtCriterion c) {
   switch (c) {
     case SkirtCriterion::Extract:
-      return "every puck's centre ends >= 0.03 m from every wall, none under a skirt or off the screen";
+      return "every puck's centre ends >= 0.03 m from every wall, none under a skirt or off the "
+             "screen";
     case SkirtCriterion::Free:
       return "every puck ends >= 0.01 m clear of both skirts, none under a skirt or off the screen";
     case SkirtCriterion::NotLost:
-      return "the puck's centre is never inside the skirt outline (control ticks) and it stays on the screen";
+      return "the puck's centre is never inside the skirt outline (control ticks) and it stays on "
+             "the screen";
     case SkirtCriterion::NoLock:
       return "neither robot is stuck (< 5 mm and < 0.05 rad in 1 s while commanded)";
   }
@@ -260,14 +274,15 @@ const std::vector<SkirtScenario>& skirtScenarios() {
     wall.offset_spread = 0.03;
     wall.turn_angle = 90 * kDeg;
     t.push_back(wall);
-    SkirtScenario corner{"corner", SkirtCriterion::Extract, "a puck in a corner, flush with both walls"};
-    corner.angle_spread = 20 * kDeg;
+    SkirtScenario corner{"corner", SkirtCriterion::Extract,
+                         "a puck in a corner, flush with both walls"};
+    corner.angle_spread = 30 * kDeg;  // 15-75 deg off a wall; wider puts the robot off the screen
     corner.offset_spread = 0.02;
     corner.turn_angle = 90 * kDeg;
     t.push_back(corner);
     SkirtScenario two{"corner_two", SkirtCriterion::Extract,
                       "two pucks side by side along one wall, the first in the corner"};
-    two.angle_spread = 20 * kDeg;
+    two.angle_spread = 30 * kDeg;
     two.offset_spread = 0.02;
     two.turn_angle = 90 * kDeg;
     t.push_back(two);
@@ -279,7 +294,7 @@ const std::vector<SkirtScenario>& skirtScenarios() {
     pinned.turn_angle = 90 * kDeg;
     t.push_back(pinned);
     SkirtScenario clearance{"clearance", SkirtCriterion::NotLost,
-                            "a 4x4 Lego plate (3.2 mm) in the open, pushed 0.2 m: does it slip under?"};
+                            "a 4x4 Lego plate (3.2 mm thick) in the open, pushed 0.2 m"};
     clearance.angle_spread = 30 * kDeg;
     clearance.offset_spread = 0.03;
     clearance.speed_min = 150;
@@ -288,7 +303,7 @@ const std::vector<SkirtScenario>& skirtScenarios() {
     clearance.push_distance = 0.2;
     t.push_back(clearance);
     SkirtScenario wedge{"wedge", SkirtCriterion::NoLock,
-                        "two robots driving wedge to wedge: do they lock?"};
+                        "two robots driving wedge to wedge, pushing on 1.5 s after contact"};
     wedge.angle_spread = 20 * kDeg;
     wedge.offset_spread = 0.03;
     wedge.both_drive = true;
@@ -299,7 +314,8 @@ const std::vector<SkirtScenario>& skirtScenarios() {
   return table;
 }
 
-SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtScenario& sc, int trial) {
+SkirtTrialSetup skirtTrialWorld(const desc::WorldDescription& world, const SkirtScenario& sc,
+                                int trial) {
   desc::WorldDescription w = world;
   w.trial.index = static_cast<std::uint64_t>(trial);
   w.trial.record_rate = 0.0;
@@ -311,11 +327,13 @@ SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtS
   const auto index = w.trial.index;
 
   std::vector<Approach> approach{randomApproach(w.robots.poses.at(0), target, sc, seed, index, 0)};
-  if (sc.both_drive) approach.push_back(randomApproach(w.robots.poses.at(1), target, sc, seed, index, 1));
+  if (sc.both_drive)
+    approach.push_back(randomApproach(w.robots.poses.at(1), target, sc, seed, index, 1));
   double t_contact = 0.0;
   const Approach& a0 = approach[0];
   if (sc.both_drive) {
-    const Vec2 p0(approach[0].start.x, approach[0].start.y), p1(approach[1].start.x, approach[1].start.y);
+    const Vec2 p0(approach[0].start.x, approach[0].start.y),
+        p1(approach[1].start.x, approach[1].start.y);
     t_contact = std::max(0.0, (p1 - p0).norm() - 2.0 * reach) /
                 (beltSpeed(approach[0].speed) + beltSpeed(approach[1].speed));
   } else {
@@ -338,40 +356,50 @@ SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtS
     const double side = pucksLateral(pw, 0);
     if (std::abs(side) > 1e-3) approach[0].turn_dir = side > 0 ? 1 : -1;
   }
-  w = scriptedWorld(w, approach, t_in, t_turn, sc.back_out);
+  return {scriptedWorld(w, approach, t_in, t_turn, sc.back_out), a0.angle, a0.offset, a0.speed};
+}
+
+SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtScenario& sc,
+                               int trial) {
+  const SkirtTrialSetup setup = skirtTrialWorld(world, sc, trial);
+  const desc::WorldDescription& w = setup.world;
+  const skirt::SkirtGeometry g = skirt::buildSkirt(w.robots.skirt_def);
+  const double half = puckHalfSize(w.pucks.body);
 
   SkirtTrialResult r;
   r.scenario = sc.name;
   r.skirt = w.robots.skirt_def.name;
   r.trial = trial;
   r.pucks = w.pucks.count;
-  r.approach_angle = a0.angle;
-  r.approach_offset = a0.offset;
-  r.approach_speed = a0.speed;
+  r.approach_angle = setup.approach_angle;
+  r.approach_offset = setup.approach_offset;
+  r.approach_speed = setup.approach_speed;
 
   sim::World sw(w);
   const std::int64_t per_tick =
       std::max<std::int64_t>(1, std::llround(w.physics.rate / w.robots.control_rate));
   std::vector<StuckWatch> watch(static_cast<std::size_t>(sw.robotCount()));
-  for (int i = 0; i < sw.robotCount(); ++i) watch[static_cast<std::size_t>(i)].ref = sw.robot(i).pose;
+  for (int i = 0; i < sw.robotCount(); ++i)
+    watch[static_cast<std::size_t>(i)].ref = sw.robot(i).pose;
   double last_bad = 0.0;
-  bool lost_ever = false;
+  std::vector<bool> under_ever(static_cast<std::size_t>(sw.puckCount()), false);
   EndState e;
   const std::int64_t total = sw.totalSteps();
   for (std::int64_t s = 0; s < total && !sw.failed(); ++s) {
     sw.step();
     if (sw.stepCount() % per_tick != 0 && sw.stepCount() != total) continue;
     const double t = sw.time();
-    for (int i = 0; i < sw.robotCount(); ++i) watch[static_cast<std::size_t>(i)].update(sw.robot(i), t);
-    e = judge(sw, g.outline, half);
-    lost_ever = lost_ever || e.lost > 0;
+    for (int i = 0; i < sw.robotCount(); ++i)
+      watch[static_cast<std::size_t>(i)].update(sw.robot(i), t);
+    e = judge(sw, g.outline, half, &under_ever);
     if (!holds(sc.criterion, e, r.pucks)) last_bad = t;
   }
   r.sim_time = sw.time();
   r.ok = !sw.failed();
   r.pucks_extracted = e.extracted;
-  r.wall_distance = std::isfinite(e.wall) ? e.wall : 0.0;
+  r.wall_distance = std::isfinite(e.wall) ? e.wall : -1.0;
   r.escaped = e.escaped;
+  r.passed_under = static_cast<int>(std::count(under_ever.begin(), under_ever.end(), true));
   r.lost = e.lost;
   r.stuck = std::any_of(watch.begin(), watch.end(), [](const StuckWatch& s) { return s.stuck; });
   switch (sc.criterion) {
@@ -380,14 +408,15 @@ SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtS
       r.success = holds(sc.criterion, e, r.pucks);
       break;
     case SkirtCriterion::NotLost:
-      r.success = !lost_ever && e.escaped == 0;
+      r.success = r.passed_under == 0 && e.escaped == 0;
       break;
     case SkirtCriterion::NoLock:
       r.success = !r.stuck;
       break;
   }
   r.success = r.success && r.ok;
-  if (r.success && (sc.criterion == SkirtCriterion::Extract || sc.criterion == SkirtCriterion::Free))
+  if (r.success &&
+      (sc.criterion == SkirtCriterion::Extract || sc.criterion == SkirtCriterion::Free))
     r.time_to_extract = last_bad + static_cast<double>(per_tick) / w.physics.rate;
   return r;
 }
@@ -396,11 +425,13 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
   const auto start = std::chrono::steady_clock::now();
   std::vector<const SkirtScenario*> scenarios;
   for (const SkirtScenario& s : skirtScenarios()) {
-    if (o.scenarios.empty() || std::find(o.scenarios.begin(), o.scenarios.end(), s.name) != o.scenarios.end())
+    if (o.scenarios.empty() ||
+        std::find(o.scenarios.begin(), o.scenarios.end(), s.name) != o.scenarios.end())
       scenarios.push_back(&s);
   }
   for (const std::string& name : o.scenarios) {
-    if (std::none_of(scenarios.begin(), scenarios.end(), [&](const SkirtScenario* s) { return s->name == name; })) {
+    if (std::none_of(scenarios.begin(), scenarios.end(),
+                     [&](const SkirtScenario* s) { return s->name == name; })) {
       std::string all;
       for (const SkirtScenario& s : skirtScenarios()) all += (all.empty() ? "" : ", ") + s.name;
       throw InputError("--scenario", name, "one of " + all);
@@ -416,13 +447,15 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
     const std::string abs = fs::absolute(file).string();
     for (const SkirtScenario* sc : scenarios) {
       const fs::path world_file = o.scenario_dir / (sc->name + ".yaml");
-      desc::WorldDescription w = desc::loadWorld(
-          world_file, {{"robots.skirt", "'" + abs + "'"}, {"trial.seed", std::to_string(o.seed)},
-                       {"trial.record_rate", "0"}});
+      desc::WorldDescription w =
+          desc::loadWorld(world_file, {{"robots.skirt", "'" + abs + "'"},
+                                       {"trial.seed", std::to_string(o.seed)},
+                                       {"trial.record_rate", "0"}});
       const std::size_t need = sc->both_drive || sc->other_idle ? 2 : 1;
       if (w.robots.poses.size() < need || w.pucks.poses.size() < (sc->both_drive ? 0u : 1u)) {
-        throw InputError(world_file.string(), "robots.poses",
-                         "the scenario's layout: " + std::to_string(need) + " robot pose(s) and puck poses");
+        throw InputError(
+            world_file.string(), "robots.poses",
+            "the scenario's layout: " + std::to_string(need) + " robot pose(s) and puck poses");
       }
       worlds.push_back(std::move(w));
     }
@@ -467,16 +500,20 @@ struct Cell {
   int success = 0;
   int lost_trials = 0;
   int escaped_trials = 0;
+  int under_trials = 0;
   int stuck = 0;
   int failed = 0;
   double time_sum = 0.0;
   int timed = 0;
-  double wall_sum = 0.0;
+  double wall_sum = 0.0;  // m, over trials with every puck on the screen
+  int walled = 0;
   int first_success = -1;
   int first_failure = -1;
 };
 
-std::string percent(int k, int n) { return n > 0 ? fmt("%.0f %%", 100.0 * k / n) : "-"; }
+std::string percent(int k, int n) {
+  return n > 0 ? fmt("%.0f %%", 100.0 * k / n) : "-";
+}
 
 }  // namespace
 
@@ -484,16 +521,18 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
   fs::create_directories(out_dir);
   fs::remove(out_dir / "bench.md");
   PartFile csv(out_dir / "bench.csv");
-  csv.stream() << "skirt,scenario,trial,ok,success,pucks,pucks_extracted,wall_distance_m,time_to_extract_s,lost,escaped,stuck,"
+  csv.stream() << "skirt,scenario,trial,ok,success,pucks,pucks_extracted,wall_distance_m,time_to_"
+                  "extract_s,lost,passed_under,escaped,stuck,"
                   "approach_angle_rad,approach_offset_m,approach_speed,sim_time_s\n";
   std::vector<std::string> scenario_order;
   std::map<std::pair<std::string, std::string>, Cell> cells;
   for (const SkirtTrialResult& r : run.rows) {
     char line[256];
-    std::snprintf(line, sizeof line, "%s,%s,%d,%d,%d,%d,%d,%.4f,%.4f,%d,%d,%d,%.6f,%.6f,%d,%.4f\n", r.skirt.c_str(),
-                  r.scenario.c_str(), r.trial, r.ok ? 1 : 0, r.success ? 1 : 0, r.pucks, r.pucks_extracted,
-                  r.wall_distance, r.time_to_extract, r.lost, r.escaped, r.stuck ? 1 : 0, r.approach_angle, r.approach_offset,
-                  r.approach_speed, r.sim_time);
+    std::snprintf(
+        line, sizeof line, "%s,%s,%d,%d,%d,%d,%d,%.4f,%.4f,%d,%d,%d,%d,%.6f,%.6f,%d,%.4f\n",
+        r.skirt.c_str(), r.scenario.c_str(), r.trial, r.ok ? 1 : 0, r.success ? 1 : 0, r.pucks,
+        r.pucks_extracted, r.wall_distance, r.time_to_extract, r.lost, r.passed_under, r.escaped,
+        r.stuck ? 1 : 0, r.approach_angle, r.approach_offset, r.approach_speed, r.sim_time);
     csv.stream() << line;
     if (std::find(scenario_order.begin(), scenario_order.end(), r.scenario) == scenario_order.end())
       scenario_order.push_back(r.scenario);
@@ -502,9 +541,13 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
     c.success += r.success ? 1 : 0;
     c.lost_trials += r.lost > 0 ? 1 : 0;
     c.escaped_trials += r.escaped > 0 ? 1 : 0;
+    c.under_trials += r.passed_under > 0 ? 1 : 0;
     c.stuck += r.stuck ? 1 : 0;
     c.failed += r.ok ? 0 : 1;
-    c.wall_sum += r.wall_distance;
+    if (r.escaped == 0 && r.pucks > 0) {
+      c.wall_sum += r.wall_distance;
+      ++c.walled;
+    }
     if (r.time_to_extract >= 0) {
       c.time_sum += r.time_to_extract;
       ++c.timed;
@@ -516,8 +559,9 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
 
   PartFile md(out_dir / "bench.md");
   std::ostream& m = md.stream();
-  m << "# Skirt bench\n\n" << run.trials << " trials per skirt and scenario, seed " << run.seed << ", "
-    << run.jobs << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
+  m << "# Skirt bench\n\n"
+    << run.trials << " trials per skirt and scenario, seed " << run.seed << ", " << run.jobs
+    << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
   for (std::size_t i = 0; i < run.skirts.size(); ++i)
     m << (i ? ", " : " ") << "`" << run.skirts[i] << "` (" << run.skirt_files[i] << ")";
   m << ".\n\n## Success rate\n\n| skirt |";
@@ -533,15 +577,18 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
     }
     m << "\n";
   }
-  m << "\n## Per scenario\n\n| scenario | skirt | success | time to extract (s, mean of successes) | "
-       "trials with a puck lost under a skirt | trials with a puck off the screen | robot stuck | physics failures | typical success / failure "
+  m << "\n## Per scenario\n\n| scenario | skirt | success | time to extract (s, mean of successes) "
+       "| "
+       "trials with a puck under a skirt at the end / at some time | trials with a puck off the "
+       "screen | robot stuck | physics failures | typical success / failure "
        "(trial) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& s : scenario_order) {
     for (const std::string& skirt : run.skirts) {
       const Cell& c = cells[{skirt, s}];
       m << "| " << s << " | " << skirt << " | " << c.success << "/" << c.n << " | "
         << (c.timed > 0 ? fmt("%.2f", c.time_sum / c.timed) : "-") << " | "
-        << (c.n > 0 ? fmt("%.0f", 1000.0 * c.wall_sum / c.n) : "-") << " | " << c.lost_trials << " | " << c.escaped_trials << " | "
+        << (c.walled > 0 ? fmt("%.0f", 1000.0 * c.wall_sum / c.walled) : "-") << " | "
+        << c.lost_trials << " / " << c.under_trials << " | " << c.escaped_trials << " | "
         << percent(c.stuck, c.n) << " | " << c.failed << " | "
         << (c.first_success >= 0 ? std::to_string(c.first_success) : "-") << " / "
         << (c.first_failure >= 0 ? std::to_string(c.first_failure) : "-") << " |\n";
@@ -549,7 +596,8 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
   }
   m << "\n## Scenarios and pass criteria\n\n";
   for (const SkirtScenario& sc : skirtScenarios()) {
-    if (std::find(scenario_order.begin(), scenario_order.end(), sc.name) == scenario_order.end()) continue;
+    if (std::find(scenario_order.begin(), scenario_order.end(), sc.name) == scenario_order.end())
+      continue;
     m << "- `" << sc.name << "`: " << sc.what << ". Pass: " << criterionText(sc.criterion) << ".\n";
   }
   md.commit();

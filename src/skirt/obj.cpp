@@ -13,7 +13,9 @@ std::string num(double v) {
   return s == "-0.000000" ? "0.000000" : s;
 }
 
-std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string vec(const Vec3& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
 
 std::string param(const char* name, double v, const char* unit) {
   char buf[96];

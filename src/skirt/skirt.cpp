@@ -17,10 +17,18 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-double angleOf(const Vec2& p) { return std::atan2(p.y(), p.x()); }
-Vec2 onCircle(double r, double a) { return {r * std::cos(a), r * std::sin(a)}; }
-Vec2 leftNormal(const Vec2& e) { return Vec2(-e.y(), e.x()).normalized(); }
+double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+double angleOf(const Vec2& p) {
+  return std::atan2(p.y(), p.x());
+}
+Vec2 onCircle(double r, double a) {
+  return {r * std::cos(a), r * std::sin(a)};
+}
+Vec2 leftNormal(const Vec2& e) {
+  return Vec2(-e.y(), e.x()).normalized();
+}
 
 std::string metres(double v) {
   char buf[48];
@@ -228,12 +236,14 @@ struct MeshBuilder {
 }  // namespace
 
 const std::vector<std::string>& styleNames() {
-  static const std::vector<std::string> names{"tangent", "blunt",  "wide",
+  static const std::vector<std::string> names{"tangent",    "blunt",  "wide",
                                               "asymmetric", "plough", "none"};
   return names;
 }
 
-const char* styleName(WedgeStyle s) { return styleNames()[static_cast<std::size_t>(s)].c_str(); }
+const char* styleName(WedgeStyle s) {
+  return styleNames()[static_cast<std::size_t>(s)].c_str();
+}
 
 std::vector<Problem> problems(const SkirtDef& d) {
   std::vector<Problem> out;
@@ -252,20 +262,22 @@ std::vector<Problem> problems(const SkirtDef& d) {
   need(d.plate_thickness > 0.0, "plate_thickness", "a number > 0 m");
   need(d.arc_segments >= 8 && d.arc_segments <= 4096, "arc_segments", "an integer in [8, 4096]");
   if (!(d.radius > 0.0)) return out;
-  const std::string outside = "a number > radius (" + metres(d.radius) +
-                              "): the apex must lie outside the circle";
+  const std::string outside =
+      "a number > radius (" + metres(d.radius) + "): the apex must lie outside the circle";
   switch (d.style) {
     case WedgeStyle::Tangent:
       need(d.apex_distance > d.radius, "apex_distance", outside);
       break;
     case WedgeStyle::Wide:
-      need(d.apex_half_angle > 0.0 && d.apex_half_angle < 0.5 * std::numbers::pi,
-           "apex_half_angle", "a number in (0, pi/2) rad");
+      need(d.apex_half_angle > 0.0 && d.apex_half_angle < 0.5 * std::numbers::pi, "apex_half_angle",
+           "a number in (0, pi/2) rad");
       break;
     case WedgeStyle::Asymmetric:
       need(d.apex_distance > 0.0 && std::hypot(d.apex_distance, d.apex_offset) > d.radius,
-           "apex_distance", "a number > 0 m with the apex (apex_distance, apex_offset) outside "
-                            "the circle of radius " + metres(d.radius));
+           "apex_distance",
+           "a number > 0 m with the apex (apex_distance, apex_offset) outside "
+           "the circle of radius " +
+               metres(d.radius));
       break;
     case WedgeStyle::Blunt: {
       need(d.apex_distance > d.radius, "apex_distance", outside);
@@ -297,7 +309,8 @@ std::vector<Vec3> Prism::points() const {
 
 SkirtGeometry buildSkirt(const SkirtDef& def) {
   const std::vector<Problem> bad = problems(def);
-  if (!bad.empty()) throw std::invalid_argument("skirt: " + bad.front().field + ": " + bad.front().expected);
+  if (!bad.empty())
+    throw std::invalid_argument("skirt: " + bad.front().field + ": " + bad.front().expected);
   SkirtGeometry g;
   g.def = def;
   g.corners = cornersOf(def);
@@ -343,7 +356,9 @@ TriMesh prismMesh(const Prism& p) {
   return b.m;
 }
 
-bool insideOutline(const Outline& o, const Vec2& p) { return signedDistance(o, p) < 0.0; }
+bool insideOutline(const Outline& o, const Vec2& p) {
+  return signedDistance(o, p) < 0.0;
+}
 
 double signedDistance(const Outline& o, const Vec2& p) {
   const std::size_t n = o.points.size();

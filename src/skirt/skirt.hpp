@@ -19,29 +19,29 @@ enum class WedgeStyle {
   Blunt,       // the tangent wedge with its apex cut off by a flat nose of nose_width
   Wide,        // a tangent wedge given by its apex half-angle (apex at radius / sin(half-angle))
   Asymmetric,  // apex at (apex_distance, apex_offset): the two sides tangent, of different length
-  Plough,      // a straight front blade of blade_width at blade_distance, ends tangent to the circle
-  None,        // the circle alone
+  Plough,  // a straight front blade of blade_width at blade_distance, ends tangent to the circle
+  None,    // the circle alone
 };
 
 // Defaults are urdf/zumo32u4.urdf's skirt (models/generate.py), sources in hardware.md.
 struct SkirtDef {
-  std::string name = "default";          // names the generated URDF (zumo32u4_<name>.urdf)
-  double radius = 0.069;                 // m, circle radius r; hardware.md §14 (L), §15
+  std::string name = "default";  // names the generated URDF (zumo32u4_<name>.urdf)
+  double radius = 0.069;         // m, circle radius r; hardware.md §14 (L), §15
   WedgeStyle style = WedgeStyle::Tangent;
-  double apex_distance = 0.119;          // m, apex ahead of the centre; hardware.md §14 (L), §15
-  double apex_offset = 0.0;              // m, asymmetric: apex to the left (+) or right (-) of x
-  double apex_half_angle = 0.6200566;    // rad, wide: half the apex angle; default asin(r/L)
-                                         // = 35.5 deg, the tangent wedge's (hardware.md §14)
-  double nose_width = 0.02;              // m, blunt: width of the flat across the nose (EST)
-  double blade_width = 0.10;             // m, plough: blade length across the front (EST)
-  double blade_distance = 0.09;          // m, plough: blade ahead of the centre (EST)
-  double height = 0.025;                 // m, band height; hardware.md §15 (EST)
-  double clearance = 0.002;              // m, band bottom above the floor; hardware.md §15 (EST)
-  double thickness = 0.005;              // m, foam board; hardware.md §14 (EST)
-  double friction = 0.4;                 // -, foam on pucks/robots/walls; hardware.md §15 (EST)
-  double plate_bottom = 0.040;           // m, acrylic plate on the board stack (generate.py)
-  double plate_thickness = 0.003;        // m, hardware.md §1 "2-3 mm acrylic" (EST)
-  int arc_segments = 64;                 // segments on the circular arc (generate.py)
+  double apex_distance = 0.119;        // m, apex ahead of the centre; hardware.md §14 (L), §15
+  double apex_offset = 0.0;            // m, asymmetric: apex to the left (+) or right (-) of x
+  double apex_half_angle = 0.6200566;  // rad, wide: half the apex angle; default asin(r/L)
+                                       // = 35.5 deg, the tangent wedge's (hardware.md §14)
+  double nose_width = 0.02;            // m, blunt: width of the flat across the nose (EST)
+  double blade_width = 0.10;           // m, plough: blade length across the front (EST)
+  double blade_distance = 0.09;        // m, plough: blade ahead of the centre (EST)
+  double height = 0.025;               // m, band height; hardware.md §15 (EST)
+  double clearance = 0.002;            // m, band bottom above the floor; hardware.md §15 (EST)
+  double thickness = 0.005;            // m, foam board; hardware.md §14 (EST)
+  double friction = 0.4;               // -, foam on pucks/robots/walls; hardware.md §15 (EST)
+  double plate_bottom = 0.040;         // m, acrylic plate on the board stack (generate.py)
+  double plate_thickness = 0.003;      // m, hardware.md §1 "2-3 mm acrylic" (EST)
+  int arc_segments = 64;               // segments on the circular arc (generate.py)
 };
 
 const char* styleName(WedgeStyle s);
@@ -78,16 +78,16 @@ struct TriMesh {
 // A right prism: a convex CCW polygon extruded from z0 to z1 (a collision piece).
 struct Prism {
   std::vector<Vec2> polygon;
-  double z0 = 0.0;  // m
-  double z1 = 0.0;  // m
+  double z0 = 0.0;                   // m
+  double z1 = 0.0;                   // m
   std::vector<Vec3> points() const;  // the 2n corners
 };
 
 struct SkirtGeometry {
   SkirtDef def;
-  Outline outline;                // outer edge of the band
-  Outline inner;                  // inner edge, outline offset inward by the thickness
-  std::vector<Vec2> corners;      // the front shape's corner points (empty for none)
+  Outline outline;                   // outer edge of the band
+  Outline inner;                     // inner edge, outline offset inward by the thickness
+  std::vector<Vec2> corners;         // the front shape's corner points (empty for none)
   std::vector<Vec2> tangent_points;  // where the front shape meets the circle, CW one first
   // Collision: a cylinder of `radius` from clearance to clearance + height (the circle) plus
   // convex prisms for the front shape outside it; their union is exactly the outline.
