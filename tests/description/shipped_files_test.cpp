@@ -1,4 +1,5 @@
-// Every URDF in urdf/ and every world in worlds/ that the project ships must load. Passes vacuously
+// Every URDF in urdf/ and every world in worlds/ (and skirt file in worlds/**/skirts/) that the
+// project ships must load. Passes vacuously
 // while those folders are empty.
 #include <gtest/gtest.h>
 
@@ -6,6 +7,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -54,6 +56,10 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
   }
   for (const fs::path& world : filesWithExtension(root / "worlds", ".yaml", true)) {
     try {
+      if (world.parent_path().filename() == "skirts") {
+        loadSkirtFile(world);  // SKIRT.yaml files (worlds/skirt/skirts/), not worlds
+        continue;
+      }
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
