@@ -16,6 +16,9 @@ struct Command {
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addRenderBenchCommand(CLI::App& app);
+Command addTeachCommand(CLI::App& app);
 Command addSkirtCommand(CLI::App& app);
 Command addSkirtBenchCommand(CLI::App& app);
 

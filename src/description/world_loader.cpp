@@ -165,6 +165,20 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
                                                  detail::formatNumber(wander->turn_max));
     }
   }
+  if (const auto* oc2 = std::get_if<ctl::Oc2Params>(&w.robots.controller)) {
+    if (oc2->recovery_speed_max < oc2->recovery_speed_min) {
+      ctx.fail("robots.controller.recovery_speed_max",
+               "a number >= robots.controller.recovery_speed_min (" +
+                   detail::formatNumber(oc2->recovery_speed_min) + " m/s), got " +
+                   detail::formatNumber(oc2->recovery_speed_max));
+    }
+    if (oc2->recovery_omega_max < oc2->recovery_omega_min) {
+      ctx.fail("robots.controller.recovery_omega_max",
+               "a number >= robots.controller.recovery_omega_min (" +
+                   detail::formatNumber(oc2->recovery_omega_min) + " rad/s), got " +
+                   detail::formatNumber(oc2->recovery_omega_max));
+    }
+  }
 }
 
 void checkInside(const std::vector<Pose2>& poses, const std::string& key, const ArenaDef& arena,
