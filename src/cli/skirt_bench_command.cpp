@@ -23,6 +23,7 @@ struct SkirtBenchArgs {
   std::uint64_t seed = 1;
   std::string scenario_dir = "worlds/skirt";
   std::vector<std::string> scenarios;
+  int render_width = 1100;  // px for the whole arena (~1.5 mm/px); 0 = no renders
 };
 
 int runSkirtBenchCommand(const SkirtBenchArgs& a) {
@@ -34,7 +35,7 @@ int runSkirtBenchCommand(const SkirtBenchArgs& a) {
   o.scenarios = a.scenarios;
   std::vector<fs::path> files(a.skirts.begin(), a.skirts.end());
   const exp::SkirtBenchRun run = exp::runSkirtBench(files, o);
-  exp::writeSkirtBench(run, a.out);
+  exp::writeSkirtBench(run, a.out, a.render_width);
   int failed = 0;
   for (const exp::SkirtTrialResult& r : run.rows) failed += r.ok ? 0 : 1;
   std::fprintf(stderr,
@@ -62,6 +63,11 @@ Command addSkirtBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Experiment seed")->capture_default_str();
   cmd->add_option("--scenario", args->scenarios, "Run only these scenarios (repeatable)");
+  cmd->add_option("--render-width", args->render_width,
+                  "Overhead renders of a typical success and failure per cell: px across the whole "
+                  "arena; 0 = none")
+      ->check(CLI::Range(0, 8000))
+      ->capture_default_str();
   cmd->add_option("--scenario-dir", args->scenario_dir, "Folder of the scenario worlds")
       ->capture_default_str();
   return {cmd, [args] { return runSkirtBenchCommand(*args); }};

@@ -17,7 +17,9 @@
 #include "control/params.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "description/image_file.hpp"
 #include "description/world_loader.hpp"
+#include "render/renderer.hpp"
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
 
@@ -489,11 +491,87 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
   worker();
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+  run.worlds = std::move(worlds);
+  run.scenarios = scenarios;
   run.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
 namespace {
+
+// Overhead frames of one trial, start and end side by side, cropped to the bodies' region.
+class TrialRenderer {
+ public:
+  TrialRenderer(const desc::WorldDescription& world, int width) : renderer_(world), width_(width) {
+    for (const desc::Visual& v : world.arena.body.visuals)  // the view Renderer::renderOverhead
+      for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)  // spans
+        bounds_.extend(v.pose *
+                       Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
+  }
+
+  ImageRgba8 startAndEnd(const desc::WorldDescription& trial_world) {
+    sim::World sw(trial_world);
+    const render::SceneState start = sceneOf(sw);
+    Eigen::AlignedBox2d region = regionOf(sw);
+    while (sw.stepCount() < sw.totalSteps() && !sw.failed()) sw.step();
+    const render::SceneState end = sceneOf(sw);
+    region.extend(regionOf(sw));
+    const ImageRgba8 a = crop(renderer_.renderOverhead(start, width_), region);
+    const ImageRgba8 b = crop(renderer_.renderOverhead(end, width_), region);
+    constexpr int kGap = 6;  // px between the two frames
+    ImageRgba8 out = ImageRgba8::filled(a.width + kGap + b.width, a.height, Rgba8{0, 0, 0, 255});
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = 0; x < a.width; ++x) out.set(x, y, a.at(x, y));
+      for (int x = 0; x < b.width; ++x) out.set(a.width + kGap + x, y, b.at(x, y));
+    }
+    return out;
+  }
+
+ private:
+  static render::SceneState sceneOf(const sim::World& sw) {
+    render::SceneState s;
+    for (int i = 0; i < sw.robotCount(); ++i) s.robots.push_back(sw.physics().robotPose(i));
+    for (int i = 0; i < sw.puckCount(); ++i) s.pucks.push_back(sw.physics().puckPose(i));
+    return s;
+  }
+
+  static Eigen::AlignedBox2d regionOf(const sim::World& sw) {
+    constexpr double kRobotMargin = 0.17;  // m, beyond a robot's centre (the longest wedge)
+    constexpr double kPuckMargin = 0.05;   // m
+    Eigen::AlignedBox2d box;
+    for (int i = 0; i < sw.robotCount(); ++i) {
+      const Vec2 c(sw.robot(i).pose.x, sw.robot(i).pose.y);
+      box.extend(c - Vec2::Constant(kRobotMargin));
+      box.extend(c + Vec2::Constant(kRobotMargin));
+    }
+    for (int i = 0; i < sw.puckCount(); ++i) {
+      const Vec2 c = sw.puckPosition(i).head<2>();
+      box.extend(c - Vec2::Constant(kPuckMargin));
+      box.extend(c + Vec2::Constant(kPuckMargin));
+    }
+    return box;
+  }
+
+  // The pixels of `region` (arena metres) in an overhead image: x right, y up.
+  ImageRgba8 crop(const ImageRgba8& full, const Eigen::AlignedBox2d& region) const {
+    const double sx = full.width / bounds_.sizes().x(), sy = full.height / bounds_.sizes().y();
+    const auto clampX = [&](double v) { return std::clamp(static_cast<int>(v), 0, full.width); };
+    const auto clampY = [&](double v) { return std::clamp(static_cast<int>(v), 0, full.height); };
+    const int x0 = clampX((region.min().x() - bounds_.min().x()) * sx);
+    const int x1 = clampX((region.max().x() - bounds_.min().x()) * sx);
+    const int y0 = clampY((bounds_.max().y() - region.max().y()) * sy);
+    const int y1 = clampY((bounds_.max().y() - region.min().y()) * sy);
+    ImageRgba8 out = ImageRgba8::filled(std::max(1, x1 - x0), std::max(1, y1 - y0), Rgba8{});
+    for (int y = 0; y < out.height && y0 + y < full.height; ++y)
+      for (int x = 0; x < out.width && x0 + x < full.width; ++x)
+        out.set(x, y, full.at(x0 + x, y0 + y));
+    return out;
+  }
+
+  render::Renderer renderer_;
+  int width_;
+  Eigen::AlignedBox3d bounds_;
+};
 
 struct Cell {
   int n = 0;
@@ -515,9 +593,35 @@ std::string percent(int k, int n) {
   return n > 0 ? fmt("%.0f %%", 100.0 * k / n) : "-";
 }
 
+using Cells = std::map<std::pair<std::string, std::string>, Cell>;
+
+// One start|end overhead PNG per cell for its first success and first failure, linked from md.
+void writeRenders(const SkirtBenchRun& run, const Cells& cells, const fs::path& out_dir, int width,
+                  std::ostream& md) {
+  fs::create_directories(out_dir / "renders");
+  md << "\n## Renders\n\nOverhead view at the start and at the end of the first successful and "
+        "the first failed trial of each cell (trial numbers as in bench.csv).\n\n";
+  for (std::size_t c = 0; c < run.worlds.size(); ++c) {
+    const SkirtScenario& sc = *run.scenarios[c % run.scenarios.size()];
+    const std::string& skirt = run.skirts[c / run.scenarios.size()];
+    const Cell& cell = cells.at({skirt, sc.name});
+    TrialRenderer tr(run.worlds[c], width);
+    md << "- `" << sc.name << "`, `" << skirt << "`:";
+    for (const auto& [trial, kind] :
+         {std::pair{cell.first_success, "success"}, std::pair{cell.first_failure, "failure"}}) {
+      if (trial < 0) continue;
+      const std::string name = sc.name + "_" + skirt + "_" + kind + ".png";
+      desc::writePngFile(out_dir / "renders" / name,
+                         tr.startAndEnd(skirtTrialWorld(run.worlds[c], sc, trial).world));
+      md << " [" << kind << " (trial " << trial << ")](renders/" << name << ")";
+    }
+    md << "\n";
+  }
+}
+
 }  // namespace
 
-void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
+void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int render_width) {
   fs::create_directories(out_dir);
   fs::remove(out_dir / "bench.md");
   PartFile csv(out_dir / "bench.csv");
@@ -525,7 +629,7 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
                   "extract_s,lost,passed_under,escaped,stuck,"
                   "approach_angle_rad,approach_offset_m,approach_speed,sim_time_s\n";
   std::vector<std::string> scenario_order;
-  std::map<std::pair<std::string, std::string>, Cell> cells;
+  Cells cells;
   for (const SkirtTrialResult& r : run.rows) {
     char line[256];
     std::snprintf(
@@ -600,6 +704,7 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir) {
       continue;
     m << "- `" << sc.name << "`: " << sc.what << ". Pass: " << criterionText(sc.criterion) << ".\n";
   }
+  if (render_width > 0) writeRenders(run, cells, out_dir, render_width, m);
   md.commit();
 }
 

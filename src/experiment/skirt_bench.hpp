@@ -112,7 +112,11 @@ struct SkirtBenchRun {
   std::vector<std::string> skirts;  // skirt names, in the order given
   std::vector<std::string> skirt_files;
   std::vector<SkirtTrialResult> rows;  // skirt-major, then scenario, then trial
-  double wall_time = 0.0;              // s
+  // The scenario worlds with each skirt (skirt-major, then scenario) and the scenarios run, to
+  // rebuild any trial (skirtTrialWorld) for renders.
+  std::vector<desc::WorldDescription> worlds;
+  std::vector<const SkirtScenario*> scenarios;
+  double wall_time = 0.0;  // s
   int jobs = 1;
   int trials = 0;
   std::uint64_t seed = 1;
@@ -123,7 +127,11 @@ SkirtBenchRun runSkirtBench(const std::vector<std::filesystem::path>& skirt_file
                             const SkirtBenchOptions& options);
 
 // DIR/bench.csv (one row per trial, identical for any thread count) and DIR/bench.md (skirt x
-// scenario tables), each written as .part and renamed.
-void writeSkirtBench(const SkirtBenchRun& run, const std::filesystem::path& out_dir);
+// scenario tables), each written as .part and renamed. With render_width > 0 also
+// DIR/renders/<scenario>_<skirt>_{success,failure}.png: the overhead view (render/) of the first
+// successful and the first failed trial of every cell, start and end side by side, cropped to
+// where the bodies were, render_width px for the whole arena (linked from bench.md).
+void writeSkirtBench(const SkirtBenchRun& run, const std::filesystem::path& out_dir,
+                     int render_width = 0);
 
 }  // namespace zt::exp

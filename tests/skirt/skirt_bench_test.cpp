@@ -108,6 +108,20 @@ TEST(SkirtBench, RowsDoNotDependOnTheThreadCount) {
   fs::remove_all(b);
 }
 
+TEST(SkirtBench, RendersATypicalSuccessAndFailurePerCell) {
+  const SkirtBenchRun run = bench({"default"}, "wall", 3);
+  const fs::path dir = fs::temp_directory_path() / ("zt_sb_r_" + std::to_string(::getpid()));
+  writeSkirtBench(run, dir, 300);
+  int successes_seen = 0;
+  for (const SkirtTrialResult& r : run.rows) successes_seen += r.success ? 1 : 0;
+  EXPECT_EQ(fs::exists(dir / "renders/wall_default_success.png"), successes_seen > 0);
+  EXPECT_EQ(fs::exists(dir / "renders/wall_default_failure.png"), successes_seen < 3);
+  std::ifstream md(dir / "bench.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("](renders/wall_default_"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 struct Exit {
   int code;
   std::string err;
