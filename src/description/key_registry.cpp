@@ -285,7 +285,9 @@ KeySpec skirtPathKey(std::string key, std::string meaning, Ref ref) {
       ref(w).clear();
       return;
     }
-    if (!n.IsScalar()) ctx.fail(key, "a path to a SKIRT.yaml file, or \"\" for the URDF's own skirt, got " + shown(n));
+    if (!n.IsScalar())
+      ctx.fail(key,
+               "a path to a SKIRT.yaml file, or \"\" for the URDF's own skirt, got " + shown(n));
     ref(w) = n.Scalar();
   };
   s.format = [ref](const WorldDescription& w) { return formatValue(ref(w)); };
@@ -553,11 +555,12 @@ std::vector<KeySpec> buildTable() {
                       "URDF of one Zumo 32U4 robot (tracks, skirt, Pixy camera, marker and sensor frames), "
                       "shared by every robot",
                       ZT_FIELD(robots.urdf)));
-  t.push_back(skirtPathKey("robots.skirt",
-                           "SKIRT.yaml (zumotwin skirt) whose skirt replaces the robot URDF's skirt link "
-                           "(collision and visuals; mass properties stay the URDF's) and whose friction "
-                           "replaces physics.skirt_friction; \"\" = the URDF's own skirt",
-                           ZT_FIELD(robots.skirt)));
+  t.push_back(
+      skirtPathKey("robots.skirt",
+                   "SKIRT.yaml (zumotwin skirt) whose skirt replaces the robot URDF's skirt link "
+                   "(collision and visuals; mass properties stay the URDF's) and whose friction "
+                   "replaces physics.skirt_friction; \"\" = the URDF's own skirt",
+                   ZT_FIELD(robots.skirt)));
   t.push_back(posesKey("robots.poses",
                        "Start pose [x, y, yaw] of each robot in the arena frame, one per robot; an empty list "
                        "places them at random without overlap, from trial.seed",

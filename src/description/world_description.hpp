@@ -78,7 +78,7 @@ struct RobotsDef {
   MotorDef motor;
   DriveDef drive;
   PhototransistorDef phototransistors;
-  BodyDescription body;  // loaded, with the robots.skirt skirt when one is named
+  BodyDescription body;       // loaded, with the robots.skirt skirt when one is named
   skirt::SkirtDef skirt_def;  // loaded from robots.skirt; the defaults (= the stock URDF) when ""
 };
 

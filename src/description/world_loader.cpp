@@ -210,11 +210,12 @@ void warnIfPucksFitUnder(const WorldDescription& w) {
   if (w.robots.skirt.empty() || w.pucks.count == 0) return;
   const double puck_top = collisionTop(w.pucks.body);
   if (w.robots.skirt_def.clearance >= puck_top) {
-    std::fprintf(stderr,
-                 "zumotwin: warning: %s: robots.skirt: clearance %.4g m of %s is at or above the puck "
-                 "height %.4g m (%s): pucks can slip under the skirt\n",
-                 w.file.c_str(), w.robots.skirt_def.clearance, w.robots.skirt.c_str(), puck_top,
-                 w.pucks.urdf.c_str());
+    std::fprintf(
+        stderr,
+        "zumotwin: warning: %s: robots.skirt: clearance %.4g m of %s is at or above the puck "
+        "height %.4g m (%s): pucks can slip under the skirt\n",
+        w.file.c_str(), w.robots.skirt_def.clearance, w.robots.skirt.c_str(), puck_top,
+        w.pucks.urdf.c_str());
   }
 }
 

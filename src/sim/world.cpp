@@ -77,9 +77,9 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
     physics_->addRobot(world.robots.body, world.robots.drive, placement.robots[i]);
     // The controller's random stream is named after it ("wander" kept for unchanged traces).
-    const desc::ControllerDef& controller =
-        world.robots.controller_per_robot.empty() ? world.robots.controller
-                                                  : world.robots.controller_per_robot.at(i);
+    const desc::ControllerDef& controller = world.robots.controller_per_robot.empty()
+                                                ? world.robots.controller
+                                                : world.robots.controller_per_robot.at(i);
     const char* stream = std::holds_alternative<ctl::Oc2Params>(controller) ? "oc2" : "wander";
     const auto seed =
         deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), stream);
