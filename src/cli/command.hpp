@@ -19,6 +19,7 @@ Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addRenderBenchCommand(CLI::App& app);
 Command addTeachCommand(CLI::App& app);
+Command addFieldCommand(CLI::App& app);
 Command addSkirtCommand(CLI::App& app);
 Command addSkirtBenchCommand(CLI::App& app);
 
