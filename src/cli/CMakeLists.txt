@@ -7,6 +7,8 @@ add_executable(zumotwin
   render_bench_command.cpp
   teach_command.cpp
   field_command.cpp
+  experiment_command.cpp
+  report_command.cpp
   skirt_command.cpp
   skirt_bench_command.cpp)
 target_link_libraries(zumotwin PRIVATE

@@ -20,6 +20,9 @@ Command addRenderCommand(CLI::App& app);
 Command addRenderBenchCommand(CLI::App& app);
 Command addTeachCommand(CLI::App& app);
 Command addFieldCommand(CLI::App& app);
+Command addExperimentCommand(CLI::App& app);
+Command addAggregateCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
 Command addSkirtCommand(CLI::App& app);
 Command addSkirtBenchCommand(CLI::App& app);
 

@@ -93,12 +93,14 @@ class World {
   void controlTick();
   void recordHealth(const phys::StepHealth& h);
   void recordStuck(double control_dt);
+  void repositionPucks();
 
   desc::WorldDescription desc_;
   std::unique_ptr<phys::PhysicsWorld> physics_;
   std::unique_ptr<sensors::TvScreen> screen_;  // reads desc_.arena (its field image)
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
+  std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never
   Health health_;
   StuckStats stuck_;
   // Robot pairs touching at the last control tick -> (time contact began, s; already counted).
