@@ -9,7 +9,9 @@ add_executable(zumotwin
   field_command.cpp
   experiment_command.cpp
   report_command.cpp
-  camera_check_command.cpp)
+  camera_check_command.cpp
+  skirt_command.cpp
+  skirt_bench_command.cpp)
 target_link_libraries(zumotwin PRIVATE
   zt_experiment
   zt_sim
@@ -17,6 +19,7 @@ target_link_libraries(zumotwin PRIVATE
   zt_vision
   zt_field
   zt_description
+  zt_skirt
   CLI11::CLI11)
 set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -24,5 +24,7 @@ Command addExperimentCommand(CLI::App& app);
 Command addAggregateCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
 Command addCameraCheckCommand(CLI::App& app);
+Command addSkirtCommand(CLI::App& app);
+Command addSkirtBenchCommand(CLI::App& app);
 
 }  // namespace zt::cli

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
       zt::cli::addAggregateCommand(app),
       zt::cli::addReportCommand(app),
       zt::cli::addCameraCheckCommand(app),
+      zt::cli::addSkirtCommand(app),
+      zt::cli::addSkirtBenchCommand(app),
       // clang-format on
   };
 

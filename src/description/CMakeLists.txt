@@ -3,6 +3,7 @@
 add_library(zt_description
   body_description.cpp
   experiment_loader.cpp
+  skirt_loader.cpp
   key_registry.cpp
   mesh.cpp
   png_file.cpp
@@ -12,5 +13,5 @@ add_library(zt_description
   world_loader.cpp)
 # control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
 target_link_libraries(zt_description
-  PUBLIC zt_core
+  PUBLIC zt_core zt_skirt
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 #include "core/lens.hpp"
@@ -12,6 +13,7 @@
 #include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
 #include "description/signature_file.hpp"
+#include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
 
 namespace zt::desc {
@@ -212,6 +214,20 @@ void checkSensorFrames(const WorldDescription& w, const ParseContext& ctx) {
   }
 }
 
+// Allowed (the skirt bench shows such pucks get lost under the skirt), but rarely meant.
+void warnIfPucksFitUnder(const WorldDescription& w) {
+  if (w.robots.skirt.empty() || w.pucks.count == 0) return;
+  const double puck_top = collisionTop(w.pucks.body);
+  if (w.robots.skirt_def.clearance >= puck_top) {
+    std::fprintf(
+        stderr,
+        "zumotwin: warning: %s: robots.skirt: clearance %.4g m of %s is at or above the puck "
+        "height %.4g m (%s): pucks can slip under the skirt\n",
+        w.file.c_str(), w.robots.skirt_def.clearance, w.robots.skirt.c_str(), puck_top,
+        w.pucks.urdf.c_str());
+  }
+}
+
 // The eval mask is scored in the field image's pixels: a different size would shift the goal.
 void checkEvalSize(const WorldDescription& w, const ParseContext& ctx) {
   const ImageRgba8& f = w.arena.field_image;
@@ -265,6 +281,11 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   w.arena.height = area.height;
   w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
   checkSensorFrames(w, ctx);
+  if (!w.robots.skirt.empty()) {
+    w.robots.skirt_def = loadSkirtFile(resolvePath(w.robots.skirt, file));
+    w.robots.body = withSkirt(w.robots.body, skirt::buildSkirt(w.robots.skirt_def));
+    w.physics.skirt_friction = w.robots.skirt_def.friction;
+  }
   if (!w.arena.field.empty())
     w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
   if (!w.arena.eval.empty()) {
@@ -274,6 +295,7 @@ WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
   if (w.camera.mode == CameraMode::Rendered)
     w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
+  warnIfPucksFitUnder(w);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);
   checkInside(w.pucks.poses, "pucks.poses", w.arena, ctx);

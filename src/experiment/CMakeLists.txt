@@ -1,3 +1,4 @@
 add_library(zt_experiment trial.cpp bench.cpp runner.cpp aggregate.cpp stats.cpp files.cpp report.cpp
-  camera_check.cpp)
-target_link_libraries(zt_experiment PUBLIC zt_sim zt_description PRIVATE nlohmann_json::nlohmann_json)
+  camera_check.cpp skirt_bench.cpp)
+target_link_libraries(zt_experiment PUBLIC zt_sim zt_description zt_skirt
+                                    PRIVATE zt_render nlohmann_json::nlohmann_json)

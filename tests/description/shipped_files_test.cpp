@@ -1,4 +1,5 @@
-// Every URDF in urdf/ and every world in worlds/ that the project ships must load. Passes vacuously
+// Every URDF in urdf/ and every world in worlds/ (and skirt file in worlds/**/skirts/) that the
+// project ships must load. Passes vacuously
 // while those folders are empty.
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include "core/error.hpp"
 #include "description/shape_loader.hpp"
 #include "description/experiment_description.hpp"
+#include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -61,6 +63,10 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
     try {
       if (world.filename() == "shape.yaml") {
         loadShape(world);  // worlds/fields/<name>/shape.yaml: a field's shape, not a world
+        continue;
+      }
+      if (world.parent_path().filename() == "skirts") {
+        loadSkirtFile(world);  // SKIRT.yaml files (worlds/skirt/skirts/), not worlds
         continue;
       }
       loadWorld(world);
