@@ -24,13 +24,13 @@ struct ScriptedParams {
 
 // Drive, and turn away at random from what the front proximity sensors see (walls, robots).
 struct WanderParams {
-  std::int16_t cruise = 300;       // setSpeeds units, forward command when the way is clear
-  std::int16_t turn = 250;         // setSpeeds units, per-track magnitude while spinning away
-  std::uint8_t obstacle_level = 3; // proximity counts (0..6) at or above which a turn starts
-  double turn_min = 0.3;           // s, shortest turn-away
-  double turn_max = 1.2;           // s, longest turn-away
-  double random_turn_rate = 0.2;   // 1/s, Poisson rate of spontaneous turns in the open
-  std::uint64_t seed = 0;          // set per robot by the simulator: deriveSeed(.., robot, "wander")
+  std::int16_t cruise = 300;        // setSpeeds units, forward command when the way is clear
+  std::int16_t turn = 250;          // setSpeeds units, per-track magnitude while spinning away
+  std::uint8_t obstacle_level = 3;  // proximity counts (0..6) at or above which a turn starts
+  double turn_min = 0.3;            // s, shortest turn-away
+  double turn_max = 1.2;            // s, longest turn-away
+  double random_turn_rate = 0.2;    // 1/s, Poisson rate of spontaneous turns in the open
+  std::uint64_t seed = 0;  // set per robot by the simulator: deriveSeed(.., robot, "wander")
 };
 
 // What the firmware knows about its own drive, to turn a (v, omega) twist into setSpeeds

@@ -1,6 +1,6 @@
 #pragma once
-// Every world key with its unit, default and meaning: the single table `zumotwin list` prints and the
-// loader validates against.
+// Every world key with its unit, default and meaning: the single table `zumotwin list` prints and
+// the loader validates against.
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +20,8 @@ struct KeyInfo {
 const std::vector<KeyInfo>& worldKeys();
 
 // Every key of worldKeys() with its value in `world` as YAML text, in the same order: what a trial
-// actually ran with (defaults, file and --set merged). Each value reads back through --set unchanged.
+// actually ran with (defaults, file and --set merged). Each value reads back through --set
+// unchanged.
 std::vector<std::pair<std::string, std::string>> worldValues(const WorldDescription& world);
 
 }  // namespace zt::desc

@@ -1,9 +1,10 @@
-// Meshes: files read with assimp (loadMesh) and URDF primitives tessellated (detail/primitives.hpp).
-#include <assimp/Importer.hpp>
+// Meshes: files read with assimp (loadMesh) and URDF primitives tessellated
+// (detail/primitives.hpp).
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <numbers>
 
@@ -17,7 +18,8 @@ namespace {
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
-  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return e;
 }
 
@@ -39,8 +41,9 @@ struct Gather {
     const Eigen::Matrix3d linear = scale.asDiagonal() * global.topLeftCorner<3, 3>();
     const Vec3 offset = scale.cwiseProduct(global.topRightCorner<3, 1>());
     const double det = linear.determinant();
-    const Eigen::Matrix3d normal_map =
-        std::abs(det) > 0.0 ? Eigen::Matrix3d(linear.inverse().transpose()) : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d normal_map = std::abs(det) > 0.0
+                                           ? Eigen::Matrix3d(linear.inverse().transpose())
+                                           : Eigen::Matrix3d::Identity();
     const bool mirrored = det < 0.0;  // a mirroring transform turns the winding inside out
 
     const auto base = static_cast<std::uint32_t>(out.positions.size() / 3);
@@ -49,16 +52,18 @@ struct Gather {
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
       const aiVector3D& p = m->mVertices[v];
       const Vec3 q = linear * Vec3(p.x, p.y, p.z) + offset;
-      out.positions.insert(out.positions.end(),
-                           {static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())});
+      out.positions.insert(
+          out.positions.end(),
+          {static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z())});
       Vec3 nrm = Vec3::UnitZ();
       if (m->HasNormals()) {
         const aiVector3D& a = m->mNormals[v];
         const Vec3 t = normal_map * Vec3(a.x, a.y, a.z);
         if (t.norm() > 1e-12 && std::isfinite(t.norm())) nrm = t.normalized();
       }
-      out.normals.insert(out.normals.end(),
-                         {static_cast<float>(nrm.x()), static_cast<float>(nrm.y()), static_cast<float>(nrm.z())});
+      out.normals.insert(
+          out.normals.end(),
+          {static_cast<float>(nrm.x()), static_cast<float>(nrm.y()), static_cast<float>(nrm.z())});
       if (has_uv) {
         out.texcoords.push_back(m->mTextureCoords[0][v].x);
         out.texcoords.push_back(m->mTextureCoords[0][v].y);
@@ -105,8 +110,9 @@ Mesh loadMesh(const std::filesystem::path& mesh_path, const Vec3& scale) {
   // URDF meshes are z-up in their own coordinates: keep a Collada file's axes as written instead of
   // letting assimp rotate a Z_UP file into y-up (the root node conversion ROS tools also skip).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(
-      mesh_path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals);
+  const aiScene* scene = importer.ReadFile(mesh_path.string(), aiProcess_Triangulate |
+                                                                   aiProcess_JoinIdenticalVertices |
+                                                                   aiProcess_GenNormals);
   const std::string file = mesh_path.string();
   if (scene == nullptr) {
     throw InputError(file, "mesh",
@@ -189,7 +195,8 @@ Mesh sphereMesh(double radius) {
     const double theta = std::numbers::pi * i / stacks;  // 0 at +z
     for (int j = 0; j <= slices; ++j) {
       const double phi = 2.0 * std::numbers::pi * j / slices;
-      const Vec3 n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      const Vec3 n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                   std::cos(theta));
       addVertex(m, radius * n, n, static_cast<float>(j) / static_cast<float>(slices),
                 1.0f - static_cast<float>(i) / static_cast<float>(stacks));
     }

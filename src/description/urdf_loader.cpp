@@ -1,5 +1,5 @@
-// URDF (urdfdom) -> BodyDescription: fixed-joint merge, shapes, visuals, frames, combined inertia and
-// the per-role checks listed in urdf_loader.hpp.
+// URDF (urdfdom) -> BodyDescription: fixed-joint merge, shapes, visuals, frames, combined inertia
+// and the per-role checks listed in urdf_loader.hpp.
 #include "description/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
@@ -30,7 +30,9 @@ Iso3 toIso(const urdf::Pose& p) {
   return t;
 }
 
-std::string num(double v) { return detail::formatNumber(v); }
+std::string num(double v) {
+  return detail::formatNumber(v);
+}
 
 // urdfdom reports through console_bridge; collect its messages for the error instead of stderr.
 // console_bridge's handler is process-wide, so parses are serialised.
@@ -66,7 +68,8 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const fs::path& path) {
 
 class Builder {
  public:
-  Builder(const fs::path& urdf_path, BodyRole role) : path_(urdf_path), file_(urdf_path.string()), role_(role) {}
+  Builder(const fs::path& urdf_path, BodyRole role)
+      : path_(urdf_path), file_(urdf_path.string()), role_(role) {}
 
   BodyDescription build() {
     const urdf::ModelInterfaceSharedPtr model = parseUrdf(path_);
@@ -84,7 +87,7 @@ class Builder {
  private:
   struct Part {
     double mass;
-    Vec3 com;               // root frame
+    Vec3 com;                 // root frame
     Eigen::Matrix3d inertia;  // about its own COM, root axes
   };
 
@@ -99,11 +102,13 @@ class Builder {
     }
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
       if (joint->type != urdf::Joint::FIXED) {
-        throw InputError(file_, "joint " + joint->name, "type fixed (links are merged into one rigid body)");
+        throw InputError(file_, "joint " + joint->name,
+                         "type fixed (links are merged into one rigid body)");
       }
       const urdf::LinkConstSharedPtr child = model_->getLink(joint->child_link_name);
       if (!child) {
-        throw InputError(file_, "joint " + joint->name, "a child link that exists (" + joint->child_link_name + ")");
+        throw InputError(file_, "joint " + joint->name,
+                         "a child link that exists (" + joint->child_link_name + ")");
       }
       visit(*child, pose * toIso(joint->parent_to_joint_origin_transform));
     }
@@ -112,7 +117,8 @@ class Builder {
   void addInertial(const urdf::Link& link, const Iso3& link_pose) {
     const urdf::Inertial& in = *link.inertial;
     if (!std::isfinite(in.mass) || in.mass < 0.0) {
-      throw InputError(file_, "link " + link.name + " inertial", "a mass >= 0 kg, got " + num(in.mass));
+      throw InputError(file_, "link " + link.name + " inertial",
+                       "a mass >= 0 kg, got " + num(in.mass));
     }
     const Iso3 frame = link_pose * toIso(in.origin);
     Eigen::Matrix3d local;
@@ -137,7 +143,8 @@ class Builder {
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
     for (const Part& p : parts_) {
       const Vec3 d = p.com - body_.com;  // parallel-axis theorem
-      inertia += p.inertia + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      inertia +=
+          p.inertia + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
     }
     body_.inertia = inertia;
   }
@@ -161,7 +168,8 @@ class Builder {
     const fs::path p = resolveMesh(m.filename, field);
     const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
     *resolved = p.string();
-    const auto key = std::make_pair(*resolved, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+    const auto key =
+        std::make_pair(*resolved, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
     auto it = meshes_.find(key);
     if (it != meshes_.end()) return it->second;
     try {
@@ -172,7 +180,8 @@ class Builder {
   }
 
   void positive(double v, const std::string& field, const std::string& what) const {
-    if (!(std::isfinite(v) && v > 0.0)) throw InputError(file_, field, what + " > 0 m, got " + num(v));
+    if (!(std::isfinite(v) && v > 0.0))
+      throw InputError(file_, field, what + " > 0 m, got " + num(v));
   }
 
   void addCollision(const std::string& link, const urdf::Collision& c, const Iso3& link_pose) {
@@ -262,7 +271,8 @@ class Builder {
     }
     if (v.material) {
       out.material = v.material->name;
-      out.rgba = {v.material->color.r, v.material->color.g, v.material->color.b, v.material->color.a};
+      out.rgba = {v.material->color.r, v.material->color.g, v.material->color.b,
+                  v.material->color.a};
     } else {
       out.material = v.material_name;
     }
@@ -299,26 +309,31 @@ class Builder {
         requireLink("pixy_optical", "Pixy camera optical frame");
         requireLink("marker", "colour marker other robots' Pixy cameras see");
         requireLink("proximity_front", "front proximity sensor frame");
-        for (int i = 1; i <= 5; ++i) requireLink("line_sensor_dn" + std::to_string(i), "front line sensor frame");
+        for (int i = 1; i <= 5; ++i)
+          requireLink("line_sensor_dn" + std::to_string(i), "front line sensor frame");
         if (!(body_.mass > 0.0)) {
-          throw InputError(file_, "link " + root,
-                           "a total <inertial> mass > 0 kg (a robot is a dynamic body), got " + num(body_.mass));
+          throw InputError(
+              file_, "link " + root,
+              "a total <inertial> mass > 0 kg (a robot is a dynamic body), got " + num(body_.mass));
         }
         break;
       }
       case BodyRole::Puck:
         if (!(body_.mass > 0.0)) {
-          throw InputError(file_, "link " + root,
-                           "a total <inertial> mass > 0 kg (a puck is a dynamic body), got " + num(body_.mass));
+          throw InputError(
+              file_, "link " + root,
+              "a total <inertial> mass > 0 kg (a puck is a dynamic body), got " + num(body_.mass));
         }
         if (body_.shapes.empty()) {
-          throw InputError(file_, "link " + root, "at least one <collision> (a puck must be pushable)");
+          throw InputError(file_, "link " + root,
+                           "at least one <collision> (a puck must be pushable)");
         }
         break;
       case BodyRole::Arena: {
         if (body_.mass != 0.0) {
-          throw InputError(file_, "link " + root,
-                           "a total <inertial> mass of 0 kg (the arena is static), got " + num(body_.mass));
+          throw InputError(
+              file_, "link " + root,
+              "a total <inertial> mass of 0 kg (the arena is static), got " + num(body_.mass));
         }
         requireLink("screen", "the TV's active screen area");
         const detail::ScreenArea area = detail::screenArea(body_);
@@ -355,8 +370,8 @@ ScreenArea screenArea(const BodyDescription& arena) {
     box = &s;
   }
   if (count != 1 || box->kind != ShapeKind::Box) {
-    area.problem = "exactly one box collision (the TV's active area), got " + std::to_string(count) +
-                   (count == 1 ? " non-box collision" : " collisions");
+    area.problem = "exactly one box collision (the TV's active area), got " +
+                   std::to_string(count) + (count == 1 ? " non-box collision" : " collisions");
     return area;
   }
   const Eigen::Matrix3d r = box->pose.linear();
@@ -374,9 +389,11 @@ ScreenArea screenArea(const BodyDescription& arena) {
   const Vec3 hi = box->pose.translation() + half;
   if (std::abs(hi.z()) > kScreenTolerance || std::abs(lo.x()) > kScreenTolerance ||
       std::abs(lo.y()) > kScreenTolerance) {
-    area.problem = "one box collision with its top face at z = 0 and its footprint [0, W] x [0, H] in the "
-                   "root frame, got x [" + formatNumber(lo.x()) + ", " + formatNumber(hi.x()) + "], y [" +
-                   formatNumber(lo.y()) + ", " + formatNumber(hi.y()) + "], top z = " + formatNumber(hi.z());
+    area.problem =
+        "one box collision with its top face at z = 0 and its footprint [0, W] x [0, H] in the "
+        "root frame, got x [" +
+        formatNumber(lo.x()) + ", " + formatNumber(hi.x()) + "], y [" + formatNumber(lo.y()) +
+        ", " + formatNumber(hi.y()) + "], top z = " + formatNumber(hi.z());
     return area;
   }
   area.ok = true;

@@ -11,9 +11,9 @@
 #include "core/lens.hpp"
 #include "core/pose.hpp"
 #include "description/body_description.hpp"
+#include "skirt/skirt.hpp"
 #include "vision/ccc.hpp"
 #include "vision/signature.hpp"
-#include "skirt/skirt.hpp"
 
 namespace zt::desc {
 
@@ -23,32 +23,32 @@ using ControllerDef =
     std::variant<ctl::ConstantParams, ctl::ScriptedParams, ctl::WanderParams, ctl::Oc2Params>;
 
 struct MotorDef {
-  int gear_ratio = 75;           // nominal 50, 75 or 100 (:1, Pololu HP micro metal gearmotor)
-  double free_speed = 0.0;       // m/s, belt speed at full duty, no load; 0 = from gear ratio
-  double stall_force = 0.0;      // N per track at full duty, stalled; 0 = from gear ratio
-  double time_constant = 0.05;   // s, no-load first-order lag of belt speed after a duty step
+  int gear_ratio = 75;          // nominal 50, 75 or 100 (:1, Pololu HP micro metal gearmotor)
+  double free_speed = 0.0;      // m/s, belt speed at full duty, no load; 0 = from gear ratio
+  double stall_force = 0.0;     // N per track at full duty, stalled; 0 = from gear ratio
+  double time_constant = 0.05;  // s, no-load first-order lag of belt speed after a duty step
 };
 
 struct DriveDef {
-  double track_friction = 1.0;      // Coulomb coefficient, silicone track on the screen film
-  double steering_efficiency = 0.77;// 0..1, share of the track speed difference that becomes yaw
-  double sprocket_radius = 0.01875; // m, effective, converts belt speed to encoder counts
+  double track_friction = 1.0;        // Coulomb coefficient, silicone track on the screen film
+  double steering_efficiency = 0.77;  // 0..1, share of the track speed difference that becomes yaw
+  double sprocket_radius = 0.01875;   // m, effective, converts belt speed to encoder counts
 };
 
 struct ArenaDef {
   std::string tv = "urdf/lg_75uk6190.urdf";
-  BodyDescription body;  // loaded
-  double width = 1.649;  // m, screen active area along x (from the URDF's "screen" link)
-  double height = 0.928; // m, along y
-  std::string field;     // PNG shown full-screen (core/arena_image.hpp); "" = uniformly white
-  double gamma = 2.2;    // display gamma: luminance ~ (grey / 255)^gamma
+  BodyDescription body;   // loaded
+  double width = 1.649;   // m, screen active area along x (from the URDF's "screen" link)
+  double height = 0.928;  // m, along y
+  std::string field;      // PNG shown full-screen (core/arena_image.hpp); "" = uniformly white
+  double gamma = 2.2;     // display gamma: luminance ~ (grey / 255)^gamma
   double peak_luminance = 300.0;  // cd/m^2, full white (hardware.md 11, EST)
   double black_luminance = 0.3;   // cd/m^2, full black (contrast ~1000:1, hardware.md 11, EST)
   ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
   // PNG goal mask for the metric (same pixel size as `field`, same stretch over the screen): a
   // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)
   std::string eval;
-  ImageRgba8 eval_image;          // loaded from `eval`; empty when `eval` is ""
+  ImageRgba8 eval_image;  // loaded from `eval`; empty when `eval` is ""
 };
 
 // The four modified front sensors (Rohm RPM-075PT phototransistors on the DN1/DN2/DN4/DN5 lines,
@@ -73,11 +73,11 @@ struct PhototransistorDef {
 struct RobotsDef {
   int count = 4;
   std::string urdf = "urdf/zumo32u4.urdf";
-  std::string skirt;                 // SKIRT.yaml replacing the URDF's skirt; "" = the URDF's own
-  std::vector<Pose2> poses;          // empty: random, non-overlapping, seeded
-  double min_wall_distance = 0.05;   // m, random placement keeps the footprint this far from walls
-  double control_rate = 50.0;        // Hz, controller ticks (the Pixy's frame rate); physics.rate
-                                     // must be a whole multiple of it
+  std::string skirt;                // SKIRT.yaml replacing the URDF's skirt; "" = the URDF's own
+  std::vector<Pose2> poses;         // empty: random, non-overlapping, seeded
+  double min_wall_distance = 0.05;  // m, random placement keeps the footprint this far from walls
+  double control_rate = 50.0;       // Hz, controller ticks (the Pixy's frame rate); physics.rate
+                                    // must be a whole multiple of it
   ControllerDef controller = ctl::WanderParams{};
   // One controller per robot, replacing `controller` when not empty (no world key: set by programs
   // such as the skirt bench, where one robot drives and another stands still).
@@ -92,17 +92,17 @@ struct RobotsDef {
 struct PucksDef {
   int count = 40;
   std::string urdf = "urdf/lego_4x4_brick.urdf";
-  std::vector<Pose2> poses;          // yaw 0 when given as [x, y]
-  double min_wall_distance = 0.05;   // m, paper §IV-B: items placed >= 5 cm from the boundary
-  BodyDescription body;  // loaded
+  std::vector<Pose2> poses;         // yaw 0 when given as [x, y]
+  double min_wall_distance = 0.05;  // m, paper §IV-B: items placed >= 5 cm from the boundary
+  BodyDescription body;             // loaded
 };
 
 struct TrialDef {
-  double duration = 240.0;           // s, paper §IV-B hardware trials last 4 minutes
+  double duration = 240.0;  // s, paper §IV-B hardware trials last 4 minutes
   std::uint64_t seed = 1;
-  std::uint64_t index = 0;           // trial number within an experiment (seed derivation)
-  double record_rate = 10.0;         // Hz, rows per body in trace.csv; 0 = no trace
-  double metric_rate = 1.0;          // Hz, rows of metrics.csv (goal metric, needs arena.eval)
+  std::uint64_t index = 0;    // trial number within an experiment (seed derivation)
+  double record_rate = 10.0;  // Hz, rows per body in trace.csv; 0 = no trace
+  double metric_rate = 1.0;   // Hz, rows of metrics.csv (goal metric, needs arena.eval)
   // s, two robots in contact for longer than this count as one stuck event: the OC2 recovery
   // window (2 s), and over 3x a brush-past (two 0.1 m skirts passing at v_max take ~0.6 s)
   double stuck_contact_time = 2.0;
@@ -111,17 +111,17 @@ struct TrialDef {
 };
 
 struct PhysicsDef {
-  double rate = 250.0;               // Hz, fixed step (5 per 50 Hz control tick); >= 240 for squeezes
+  double rate = 250.0;  // Hz, fixed step (5 per 50 Hz control tick); >= 240 for squeezes
   int solver_iterations = 10;
-  double puck_friction = 0.35;       // ABS puck on the screen film
+  double puck_friction = 0.35;  // ABS puck on the screen film
   double puck_puck_friction = 0.4;
-  double skirt_friction = 0.4;       // foam board against pucks, robots and walls
+  double skirt_friction = 0.4;  // foam board against pucks, robots and walls
   double wall_friction = 0.4;
   double restitution = 0.1;
   double contact_breaking_threshold = 0.002;  // m, Bullet gContactBreakingThreshold
   double broadphase_margin = 0.005;           // m, Bullet gDbvtMargin
   double collision_margin = 0.0005;           // m, convex hull / box margin
-  bool sleeping = true;              // resting pucks sleep
+  bool sleeping = true;                       // resting pucks sleep
 };
 
 // How a robot's Pixy frame is made (camera.mode).
@@ -141,25 +141,25 @@ struct CameraDef {
   // Taught signatures (JSON, description/signature_file.hpp), read in rendered mode only.
   std::string signatures = "worlds/pixy/signatures.json";
   std::vector<vision::Signature> signature_set;  // loaded from `signatures` (rendered mode)
-  int puck_signature = 1;   // signature id of the pucks (paper: "puck", red)
-  int robot_signature = 2;  // signature id of the robot marker
+  int puck_signature = 1;                        // signature id of the pucks (paper: "puck", red)
+  int robot_signature = 2;                       // signature id of the robot marker
   // m on the ground from the robot's centre to where the block's ray meets the ground (pucks:
   // bottom centre of the block on z = 0; robots: block centre on the marker's centre height).
   // Defaults: the 2D simulator's puckViewRadius 420 px and robotViewRadius 100 px at 1.729 mm/px
   // (peer-2d-simulator.md 7.3, 7.4); the paper's L-shape study varies the puck range over 420,
   // 100 and 80 px (0.726, 0.173, 0.138 m).
-  double puck_range = 0.72618;   // m, 420 px x 1.729 mm/px
-  double robot_range = 0.1729;   // m, 100 px x 1.729 mm/px
-  double frame_rate = 50.0;      // Hz, colour connected components run in mode 1 (hardware.md 8)
+  double puck_range = 0.72618;  // m, 420 px x 1.729 mm/px
+  double robot_range = 0.1729;  // m, 100 px x 1.729 mm/px
+  double frame_rate = 50.0;     // Hz, colour connected components run in mode 1 (hardware.md 8)
   // s from capture to the controller: frame time + processing + I2C transfer (hardware.md 10,
   // EST 25-45 ms). The controller uses the newest frame captured at least this long ago.
   double latency = 0.03;
-  vision::CccParams ccc;     // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
-  int max_blocks_sent = 8;   // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
+  vision::CccParams ccc;    // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
+  int max_blocks_sent = 8;  // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
 };
 
 struct WorldDescription {
-  std::string file;                  // the world file, for error messages
+  std::string file;  // the world file, for error messages
   ArenaDef arena;
   RobotsDef robots;
   PucksDef pucks;

@@ -1,5 +1,6 @@
-// worlds/*.yaml -> WorldDescription: read the YAML tree, apply --set overrides to it, walk it against
-// the key table (key_registry.cpp), check what spans several keys, then load the URDFs it names.
+// worlds/*.yaml -> WorldDescription: read the YAML tree, apply --set overrides to it, walk it
+// against the key table (key_registry.cpp), check what spans several keys, then load the URDFs it
+// names.
 #include "description/world_loader.hpp"
 
 #include <algorithm>
@@ -47,16 +48,19 @@ YAML::Node readWorldFile(const fs::path& file) {
   try {
     return YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), "file", "a readable YAML world file (yaml-cpp: cannot open the file)");
+    throw InputError(file.string(), "file",
+                     "a readable YAML world file (yaml-cpp: cannot open the file)");
   } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file", "a readable YAML world file (" + detail::oneLine(e.what()) + ")");
+    throw InputError(file.string(), "file",
+                     "a readable YAML world file (" + detail::oneLine(e.what()) + ")");
   }
 }
 
 // An override may name a key or a section (a map of keys); nothing below a plain value.
 void checkOverrideKey(const Override& o) {
   const std::vector<std::string> parts = split(o.key);
-  bool ok = std::none_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); });
+  bool ok =
+      std::none_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); });
   std::string prefix;
   for (std::size_t i = 0; ok && i + 1 < parts.size(); ++i) {
     prefix += (i ? "." : "") + parts[i];
@@ -75,7 +79,8 @@ YAML::Node parseValue(const Override& o) {
   }
 }
 
-// The map at `parts` (all but the last), created or replaced by an empty map where the tree has none.
+// The map at `parts` (all but the last), created or replaced by an empty map where the tree has
+// none.
 YAML::Node mapAt(YAML::Node& root, const std::vector<std::string>& parts, std::size_t count) {
   if (!root.IsMap()) root.reset(YAML::Node(YAML::NodeType::Map));
   YAML::Node cur;
@@ -89,7 +94,9 @@ YAML::Node mapAt(YAML::Node& root, const std::vector<std::string>& parts, std::s
 }
 
 // yaml-cpp: a missing key of a const node is an invalid node, and asking its type throws.
-bool isMap(const YAML::Node& n) { return n.IsDefined() && n.IsMap(); }
+bool isMap(const YAML::Node& n) {
+  return n.IsDefined() && n.IsMap();
+}
 
 std::string treeControllerType(const YAML::Node& root) {
   if (!isMap(root)) return detail::defaultControllerType();
@@ -119,7 +126,8 @@ void applyOverride(YAML::Node& root, const Override& o) {
   parent[parts.back()] = value;
 }
 
-void walk(const YAML::Node& map, const std::string& prefix, WorldDescription& w, const ParseContext& ctx) {
+void walk(const YAML::Node& map, const std::string& prefix, WorldDescription& w,
+          const ParseContext& ctx) {
   for (const auto& [name, value] : detail::entries(map, prefix, ctx)) {
     if (const KeySpec* spec = detail::findKeySpec(name)) {
       spec->apply(value, w, ctx);
@@ -135,19 +143,20 @@ void walk(const YAML::Node& map, const std::string& prefix, WorldDescription& w,
   }
 }
 
-void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::string& section, const char* what,
-                    const ParseContext& ctx) {
+void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::string& section,
+                    const char* what, const ParseContext& ctx) {
   if (poses.empty() || static_cast<int>(poses.size()) == count) return;
   const std::string count_key = section + ".count";
   const std::string from = ctx.sourceOf(count_key) == kSet ? " (from --set)" : "";
   ctx.fail(section + ".poses", std::string("one pose per ") + what + ": " + count_key + " is " +
-                                   std::to_string(count) + from + ", got " + std::to_string(poses.size()) +
-                                   " poses");
+                                   std::to_string(count) + from + ", got " +
+                                   std::to_string(poses.size()) + " poses");
 }
 
 void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
   const double ticks = w.physics.rate / w.robots.control_rate;
-  if (std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks) || std::round(ticks) < 1.0) {
+  if (std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks) ||
+      std::round(ticks) < 1.0) {
     ctx.fail("physics.rate", "a whole multiple of robots.control_rate (" +
                                  detail::formatNumber(w.robots.control_rate) + " Hz), got " +
                                  detail::formatNumber(w.physics.rate) + " Hz");
@@ -159,7 +168,8 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
                                           detail::formatNumber(w.arena.black_luminance));
   }
   if (const std::string lens = Lens::validate(w.camera.lens); !lens.empty()) {
-    ctx.fail(w.camera.lens.model == LensModel::Pinhole ? "camera.lens.v_fov" : "camera.lens.h_fov", lens);
+    ctx.fail(w.camera.lens.model == LensModel::Pinhole ? "camera.lens.v_fov" : "camera.lens.h_fov",
+             lens);
   }
   if (w.camera.puck_signature == w.camera.robot_signature) {
     ctx.fail("camera.robot_signature", "a signature id other than camera.puck_signature (" +
@@ -169,9 +179,9 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
   checkPoseCount(w.pucks.poses, w.pucks.count, "pucks", "puck", ctx);
   if (const auto* wander = std::get_if<ctl::WanderParams>(&w.robots.controller)) {
     if (wander->turn_max < wander->turn_min) {
-      ctx.fail("robots.controller.turn_max", "a number >= robots.controller.turn_min (" +
-                                                 detail::formatNumber(wander->turn_min) + " s), got " +
-                                                 detail::formatNumber(wander->turn_max));
+      ctx.fail("robots.controller.turn_max",
+               "a number >= robots.controller.turn_min (" + detail::formatNumber(wander->turn_min) +
+                   " s), got " + detail::formatNumber(wander->turn_max));
     }
   }
   if (const auto* oc2 = std::get_if<ctl::Oc2Params>(&w.robots.controller)) {
@@ -196,9 +206,9 @@ void checkInside(const std::vector<Pose2>& poses, const std::string& key, const 
     const Pose2& p = poses[i];
     if (p.x < 0.0 || p.x > arena.width || p.y < 0.0 || p.y > arena.height) {
       ctx.fail(key + "[" + std::to_string(i) + "]",
-               "a position inside the arena, x in [0, " + detail::formatNumber(arena.width) + "] m and y in [0, " +
-                   detail::formatNumber(arena.height) + "] m, got (" + detail::formatNumber(p.x) + ", " +
-                   detail::formatNumber(p.y) + ")");
+               "a position inside the arena, x in [0, " + detail::formatNumber(arena.width) +
+                   "] m and y in [0, " + detail::formatNumber(arena.height) + "] m, got (" +
+                   detail::formatNumber(p.x) + ", " + detail::formatNumber(p.y) + ")");
     }
   }
 }
@@ -244,18 +254,21 @@ void checkEvalSize(const WorldDescription& w, const ParseContext& ctx) {
 
 Override parseOverride(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || trim(text.substr(0, eq)).empty()) throw InputError(kSet, text, "KEY=VALUE");
+  if (eq == std::string::npos || trim(text.substr(0, eq)).empty())
+    throw InputError(kSet, text, "KEY=VALUE");
   return Override{trim(text.substr(0, eq)), text.substr(eq + 1)};
 }
 
-WorldDescription loadWorld(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+WorldDescription loadWorld(const std::filesystem::path& file,
+                           const std::vector<Override>& overrides) {
   const std::string name = file.string();
   YAML::Node root = readWorldFile(file);
   if (!root.IsNull() && !root.IsMap()) {
     throw InputError(name, "file", "a YAML map of sections (arena, robots, pucks, trial, physics)");
   }
 
-  // A controller type given with --set goes first, so the parameters set beside it survive its reset.
+  // A controller type given with --set goes first, so the parameters set beside it survive its
+  // reset.
   std::vector<const Override*> order;
   for (const Override& o : overrides) {
     if (o.key == detail::kControllerTypeKey) order.push_back(&o);

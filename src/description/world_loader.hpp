@@ -1,7 +1,7 @@
 #pragma once
-// worlds/*.yaml (yaml-cpp) -> WorldDescription, with --set overrides applied to the YAML tree before
-// it is validated. Unknown keys, wrong types and out-of-range values are InputErrors naming the file
-// and the dotted key. The URDFs the world names are loaded too (urdf_loader.hpp).
+// worlds/*.yaml (yaml-cpp) -> WorldDescription, with --set overrides applied to the YAML tree
+// before it is validated. Unknown keys, wrong types and out-of-range values are InputErrors naming
+// the file and the dotted key. The URDFs the world names are loaded too (urdf_loader.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,9 +18,9 @@ struct Override {
 // "KEY=VALUE" as given to --set; throws InputError("--set", text, "KEY=VALUE").
 Override parseOverride(const std::string& text);
 
-// Overrides apply in order, except that robots.controller.type goes first: a type other than the tree's
-// replaces robots.controller with that type's defaults, and the other robots.controller.* overrides
-// then apply on top. URDF paths resolve relative to the world file (zt::resolvePath).
+// Overrides apply in order, except that robots.controller.type goes first: a type other than the
+// tree's replaces robots.controller with that type's defaults, and the other robots.controller.*
+// overrides then apply on top. URDF paths resolve relative to the world file (zt::resolvePath).
 WorldDescription loadWorld(const std::filesystem::path& file,
                            const std::vector<Override>& overrides = {});
 

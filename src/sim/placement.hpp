@@ -27,7 +27,7 @@ Placement placeBodies(const desc::WorldDescription& world);
 
 // `count` fresh random puck poses that overlap neither each other nor the robots where they are now
 // (trial.reposition_pucks_at), from the world's "reposition" stream.
-std::vector<Pose2> placePucksAmongRobots(const desc::WorldDescription& world, const std::vector<Pose2>& robots,
-                                         int count);
+std::vector<Pose2> placePucksAmongRobots(const desc::WorldDescription& world,
+                                         const std::vector<Pose2>& robots, int count);
 
 }  // namespace zt::sim

@@ -17,8 +17,8 @@
 #include "physics/motor.hpp"
 #include "physics/physics_world.hpp"
 #include "sensors/phototransistor.hpp"
-#include "sim/goal_metric.hpp"
 #include "sensors/pixy.hpp"
+#include "sim/goal_metric.hpp"
 
 namespace zt::sim {
 

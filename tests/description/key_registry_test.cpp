@@ -33,35 +33,103 @@ TEST(KeyRegistry, EveryKeyHasATypeUnitDefaultAndMeaning) {
 TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
   std::set<std::string> keys;
   for (const KeyInfo& k : worldKeys()) keys.insert(k.key);
-  for (const char* k :
-       {"arena.tv", "arena.field", "arena.eval", "arena.gamma", "arena.peak_luminance", "arena.black_luminance", "robots.count", "robots.urdf", "robots.skirt", "robots.poses", "robots.min_wall_distance", "robots.control_rate",
-        "robots.controller",
-        "robots.controller.type", "robots.controller.left", "robots.controller.right", "robots.controller.steps",
-        "robots.controller.cruise", "robots.controller.turn", "robots.controller.obstacle_level",
-        "robots.controller.turn_min", "robots.controller.turn_max", "robots.controller.random_turn_rate",
-        "robots.controller.puck_mask", "robots.controller.align_mask", "robots.controller.v_max",
-        "robots.controller.omega_max", "robots.controller.slow_fraction", "robots.controller.black_threshold",
-        "robots.controller.recovery", "robots.controller.recovery_window", "robots.controller.recovery_change",
-        "robots.controller.recovery_duration", "robots.controller.recovery_speed_min",
-        "robots.controller.recovery_speed_max", "robots.controller.recovery_omega_min",
-        "robots.controller.recovery_omega_max", "robots.controller.gauge",
-        "robots.controller.steering_efficiency", "robots.controller.full_speed",
-        "robots.motor.gear_ratio", "robots.motor.free_speed", "robots.motor.stall_force",
-        "robots.motor.time_constant", "robots.drive.track_friction", "robots.drive.steering_efficiency",
-        "robots.drive.sprocket_radius", "robots.phototransistors.sensors", "robots.phototransistors.half_angle",
-        "robots.phototransistors.rays", "robots.phototransistors.responsivity",
-        "robots.phototransistors.capacitance", "robots.phototransistors.voltage_swing",
-        "robots.phototransistors.timeout", "robots.phototransistors.noise", "robots.phototransistors.queue_length",
-        "pucks.count", "pucks.urdf", "pucks.poses", "pucks.min_wall_distance",
-        "trial.duration", "trial.seed", "trial.index", "trial.reposition_pucks_at", "trial.record_rate", "trial.metric_rate", "trial.stuck_contact_time", "physics.rate",
-        "physics.solver_iterations", "physics.puck_friction", "physics.puck_puck_friction", "physics.skirt_friction",
-        "physics.wall_friction", "physics.restitution", "physics.contact_breaking_threshold",
-        "physics.broadphase_margin", "physics.collision_margin", "physics.sleeping", "camera.mode",
-        "camera.lens.model", "camera.lens.h_fov", "camera.lens.v_fov", "camera.signatures",
-        "camera.puck_signature", "camera.robot_signature", "camera.puck_range", "camera.robot_range",
-        "camera.frame_rate", "camera.latency", "camera.ccc.min_brightness", "camera.ccc.min_block_area",
-        "camera.ccc.merge_distance", "camera.ccc.run_merge_gap", "camera.ccc.max_blocks",
-        "camera.ccc.max_blocks_per_signature", "camera.ccc.drop_one_line_blobs", "camera.max_blocks_sent"}) {
+  for (const char* k : {"arena.tv",
+                        "arena.field",
+                        "arena.eval",
+                        "arena.gamma",
+                        "arena.peak_luminance",
+                        "arena.black_luminance",
+                        "robots.count",
+                        "robots.urdf",
+                        "robots.skirt",
+                        "robots.poses",
+                        "robots.min_wall_distance",
+                        "robots.control_rate",
+                        "robots.controller",
+                        "robots.controller.type",
+                        "robots.controller.left",
+                        "robots.controller.right",
+                        "robots.controller.steps",
+                        "robots.controller.cruise",
+                        "robots.controller.turn",
+                        "robots.controller.obstacle_level",
+                        "robots.controller.turn_min",
+                        "robots.controller.turn_max",
+                        "robots.controller.random_turn_rate",
+                        "robots.controller.puck_mask",
+                        "robots.controller.align_mask",
+                        "robots.controller.v_max",
+                        "robots.controller.omega_max",
+                        "robots.controller.slow_fraction",
+                        "robots.controller.black_threshold",
+                        "robots.controller.recovery",
+                        "robots.controller.recovery_window",
+                        "robots.controller.recovery_change",
+                        "robots.controller.recovery_duration",
+                        "robots.controller.recovery_speed_min",
+                        "robots.controller.recovery_speed_max",
+                        "robots.controller.recovery_omega_min",
+                        "robots.controller.recovery_omega_max",
+                        "robots.controller.gauge",
+                        "robots.controller.steering_efficiency",
+                        "robots.controller.full_speed",
+                        "robots.motor.gear_ratio",
+                        "robots.motor.free_speed",
+                        "robots.motor.stall_force",
+                        "robots.motor.time_constant",
+                        "robots.drive.track_friction",
+                        "robots.drive.steering_efficiency",
+                        "robots.drive.sprocket_radius",
+                        "robots.phototransistors.sensors",
+                        "robots.phototransistors.half_angle",
+                        "robots.phototransistors.rays",
+                        "robots.phototransistors.responsivity",
+                        "robots.phototransistors.capacitance",
+                        "robots.phototransistors.voltage_swing",
+                        "robots.phototransistors.timeout",
+                        "robots.phototransistors.noise",
+                        "robots.phototransistors.queue_length",
+                        "pucks.count",
+                        "pucks.urdf",
+                        "pucks.poses",
+                        "pucks.min_wall_distance",
+                        "trial.duration",
+                        "trial.seed",
+                        "trial.index",
+                        "trial.reposition_pucks_at",
+                        "trial.record_rate",
+                        "trial.metric_rate",
+                        "trial.stuck_contact_time",
+                        "physics.rate",
+                        "physics.solver_iterations",
+                        "physics.puck_friction",
+                        "physics.puck_puck_friction",
+                        "physics.skirt_friction",
+                        "physics.wall_friction",
+                        "physics.restitution",
+                        "physics.contact_breaking_threshold",
+                        "physics.broadphase_margin",
+                        "physics.collision_margin",
+                        "physics.sleeping",
+                        "camera.mode",
+                        "camera.lens.model",
+                        "camera.lens.h_fov",
+                        "camera.lens.v_fov",
+                        "camera.signatures",
+                        "camera.puck_signature",
+                        "camera.robot_signature",
+                        "camera.puck_range",
+                        "camera.robot_range",
+                        "camera.frame_rate",
+                        "camera.latency",
+                        "camera.ccc.min_brightness",
+                        "camera.ccc.min_block_area",
+                        "camera.ccc.merge_distance",
+                        "camera.ccc.run_merge_gap",
+                        "camera.ccc.max_blocks",
+                        "camera.ccc.max_blocks_per_signature",
+                        "camera.ccc.drop_one_line_blobs",
+                        "camera.max_blocks_sent"}) {
     EXPECT_TRUE(keys.erase(k)) << "missing " << k;
   }
   EXPECT_TRUE(keys.empty()) << "unexpected " << *keys.begin();
@@ -90,11 +158,12 @@ TEST(KeyRegistry, DefaultsAreTheFormattedStructDefaults) {
   }
   EXPECT_EQ(d["robots.controller.type"], "wander");
   EXPECT_EQ(d["robots.controller"],
-            "{type: wander, cruise: " + std::to_string(ctl::WanderParams{}.cruise) + ", turn: " +
-                std::to_string(ctl::WanderParams{}.turn) + ", obstacle_level: " +
-                std::to_string(ctl::WanderParams{}.obstacle_level) + ", turn_min: " + d["robots.controller.turn_min"] +
-                ", turn_max: " + d["robots.controller.turn_max"] + ", random_turn_rate: " +
-                d["robots.controller.random_turn_rate"] + "}");
+            "{type: wander, cruise: " + std::to_string(ctl::WanderParams{}.cruise) +
+                ", turn: " + std::to_string(ctl::WanderParams{}.turn) +
+                ", obstacle_level: " + std::to_string(ctl::WanderParams{}.obstacle_level) +
+                ", turn_min: " + d["robots.controller.turn_min"] +
+                ", turn_max: " + d["robots.controller.turn_max"] +
+                ", random_turn_rate: " + d["robots.controller.random_turn_rate"] + "}");
 }
 
 TEST(KeyRegistry, EveryDefaultReadsBackThroughSetUnchanged) {
@@ -103,10 +172,12 @@ TEST(KeyRegistry, EveryDefaultReadsBackThroughSetUnchanged) {
   for (const KeyInfo& k : worldKeys()) {
     if (kPathKeys.count(k.key)) continue;  // the fixtures' URDFs stand in for the shipped ones
     const std::string type_of = k.meaning.substr(0, k.meaning.find(' '));
-    if (k.key.starts_with("robots.controller.") && k.key != "robots.controller.type" && type_of != "wander") {
+    if (k.key.starts_with("robots.controller.") && k.key != "robots.controller.type" &&
+        type_of != "wander") {
       continue;  // a parameter of a controller the default world does not run
     }
-    EXPECT_EQ(worldValues(loadWorld(minimal, {Override{k.key, k.default_value}})), expected) << k.key;
+    EXPECT_EQ(worldValues(loadWorld(minimal, {Override{k.key, k.default_value}})), expected)
+        << k.key;
   }
 }
 
@@ -114,7 +185,8 @@ TEST(KeyRegistry, LoadedValuesReadBackThroughSetUnchanged) {
   const auto full = worldValues(loadWorld(data("worlds/full.yaml")));
   std::vector<Override> overrides;
   for (const auto& [key, value] : full) {
-    if (kPathKeys.count(key) || key.starts_with("robots.controller.")) continue;  // the map carries those
+    if (kPathKeys.count(key) || key.starts_with("robots.controller."))
+      continue;  // the map carries those
     overrides.push_back(Override{key, value});
   }
   EXPECT_EQ(worldValues(loadWorld(data("worlds/minimal.yaml"), overrides)), full);

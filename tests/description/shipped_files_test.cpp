@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "description/shape_loader.hpp"
 #include "description/experiment_description.hpp"
+#include "description/shape_loader.hpp"
 #include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"

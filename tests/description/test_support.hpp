@@ -18,10 +18,12 @@ inline bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-inline bool startsWith(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
+inline bool startsWith(const std::string& s, const std::string& head) {
+  return s.rfind(head, 0) == 0;
+}
 
-// Runs f, which must throw zt::InputError; returns it (an empty error and a test failure otherwise).
-// Every error message must stay on one line.
+// Runs f, which must throw zt::InputError; returns it (an empty error and a test failure
+// otherwise). Every error message must stay on one line.
 template <class F>
 InputError inputError(F&& f) {
   try {

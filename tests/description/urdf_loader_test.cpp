@@ -57,9 +57,11 @@ TEST(UrdfLoader, FixedJointsComposeLinkPosesInTheRootFrame) {
   const Frame* arm = b.findFrame("arm");
   ASSERT_NE(arm, nullptr);
   EXPECT_TRUE(arm->pose.translation().isApprox(Vec3(0.1, 0.0, 0.0)));
-  EXPECT_TRUE(arm->pose.linear().isApprox(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix()));
+  EXPECT_TRUE(arm->pose.linear().isApprox(
+      Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix()));
 
-  // tip sits at (0.02, 0, 0.01) in the arm frame, which is yawed 90 degrees: (0.1, 0.02, 0.01) in the root.
+  // tip sits at (0.02, 0, 0.01) in the arm frame, which is yawed 90 degrees: (0.1, 0.02, 0.01) in
+  // the root.
   const Frame* tip = b.findFrame("tip");
   ASSERT_NE(tip, nullptr);
   EXPECT_LT((tip->pose.translation() - Vec3(0.1, 0.02, 0.01)).norm(), kEps);
@@ -81,15 +83,18 @@ TEST(UrdfLoader, FixedJointsComposeLinkPosesInTheRootFrame) {
 TEST(UrdfLoader, InertialsCombineByTheParallelAxisTheoremNotFromShapes) {
   const BodyDescription b = loadBody(data("urdf/two_link.urdf"), BodyRole::Puck);
   // base: 2 kg at (0, 0, 0), I = diag(0.01, 0.01, 0.01).
-  // arm: 1 kg at (0.1, 0.05, 0) (its (0.05, 0, 0) yawed 90 degrees), diag(0.001, 0.002, 0.003) in its own
+  // arm: 1 kg at (0.1, 0.05, 0) (its (0.05, 0, 0) yawed 90 degrees), diag(0.001, 0.002, 0.003) in
+  // its own
   //      axes = diag(0.002, 0.001, 0.003) in root axes. tip: no <inertial>, contributes nothing.
-  // COM = (0.1, 0.05, 0) / 3. Offsets from the COM: base d = (-1/30, -1/60, 0), arm d = (1/15, 1/30, 0).
+  // COM = (0.1, 0.05, 0) / 3. Offsets from the COM: base d = (-1/30, -1/60, 0), arm d = (1/15,
+  // 1/30, 0).
   EXPECT_DOUBLE_EQ(b.mass, 3.0);
   EXPECT_LT((b.com - Vec3(1.0 / 30.0, 1.0 / 60.0, 0.0)).norm(), kEps);
-  // Ixx = 0.01 + 2 (1/60)^2 + 0.002 + (1/30)^2            = 0.012 + 1/1800 + 1/900     = 0.0136666...
-  // Iyy = 0.01 + 2 (1/30)^2 + 0.001 + (1/15)^2            = 0.011 + 2/900 + 4/900      = 0.0176666...
-  // Izz = 0.01 + 2 (1/900 + 1/3600) + 0.003 + 5/900       = 0.013 + 10/3600 + 5/900    = 0.0213333...
-  // Ixy = -(2 (-1/30)(-1/60) + 1 (1/15)(1/30))            = -(1/900 + 2/900)           = -0.0033333...
+  // Ixx = 0.01 + 2 (1/60)^2 + 0.002 + (1/30)^2            = 0.012 + 1/1800 + 1/900     =
+  // 0.0136666... Iyy = 0.01 + 2 (1/30)^2 + 0.001 + (1/15)^2            = 0.011 + 2/900 + 4/900 =
+  // 0.0176666... Izz = 0.01 + 2 (1/900 + 1/3600) + 0.003 + 5/900       = 0.013 + 10/3600 + 5/900 =
+  // 0.0213333... Ixy = -(2 (-1/30)(-1/60) + 1 (1/15)(1/30))            = -(1/900 + 2/900) =
+  // -0.0033333...
   Eigen::Matrix3d expected;
   expected << 0.012 + 1.0 / 1800 + 1.0 / 900, -3.0 / 900, 0.0,  //
       -3.0 / 900, 0.011 + 6.0 / 900, 0.0,                       //
@@ -116,7 +121,8 @@ TEST(UrdfLoader, PrimitiveVisualsAreTessellatedWithTheirMaterials) {
   }
   // Box extents are the URDF size.
   float max_x = 0.0f;
-  for (std::size_t i = 0; i < box->mesh.positions.size(); i += 3) max_x = std::max(max_x, box->mesh.positions[i]);
+  for (std::size_t i = 0; i < box->mesh.positions.size(); i += 3)
+    max_x = std::max(max_x, box->mesh.positions[i]);
   EXPECT_FLOAT_EQ(max_x, 0.05f);
 
   // A named material defined at robot level, an inline one, and none (the default grey).
@@ -134,8 +140,9 @@ TEST(UrdfLoader, RobotUrdfLoadsWithAPackageMeshAsAScaledConvexHull) {
   const BodyDescription b = loadBody(data("urdf/robot.urdf"), BodyRole::Robot);
   EXPECT_DOUBLE_EQ(b.mass, 0.25);
   EXPECT_LT((b.com - Vec3(0.0, 0.0, 0.015)).norm(), kEps);
-  for (const char* name : {"base_link", "left_track", "right_track", "skirt", "pixy", "pixy_optical", "marker",
-                           "proximity_front", "line_sensor_dn1", "line_sensor_dn5"}) {
+  for (const char* name :
+       {"base_link", "left_track", "right_track", "skirt", "pixy", "pixy_optical", "marker",
+        "proximity_front", "line_sensor_dn1", "line_sensor_dn5"}) {
     EXPECT_NE(b.findFrame(name), nullptr) << name;
   }
   const CollisionShape* skirt = shapeOf(b, "skirt");
@@ -151,8 +158,9 @@ TEST(UrdfLoader, RobotUrdfLoadsWithAPackageMeshAsAScaledConvexHull) {
 
   const Visual* v = visualOf(b, "skirt");
   ASSERT_NE(v, nullptr);
-  EXPECT_EQ(std::filesystem::path(v->mesh_file),
-            sourceRoot() / "tests/data/description/meshes/cube.obj");  // package://<pkg>/ = the repo root
+  EXPECT_EQ(
+      std::filesystem::path(v->mesh_file),
+      sourceRoot() / "tests/data/description/meshes/cube.obj");  // package://<pkg>/ = the repo root
   EXPECT_EQ(v->material, "skirt_white");
   EXPECT_FLOAT_EQ(v->rgba[2], 0.9f);
   EXPECT_EQ(v->mesh.indices.size() / 3, 12u);
@@ -165,7 +173,8 @@ TEST(UrdfLoader, RobotUrdfLoadsWithAPackageMeshAsAScaledConvexHull) {
 }
 
 TEST(UrdfLoader, NonFixedJointIsRejectedWithItsName) {
-  const InputError e = inputError([] { loadBody(data("urdf/continuous_joint.urdf"), BodyRole::Puck); });
+  const InputError e =
+      inputError([] { loadBody(data("urdf/continuous_joint.urdf"), BodyRole::Puck); });
   EXPECT_TRUE(endsWith(e.file(), "continuous_joint.urdf")) << e.file();
   EXPECT_EQ(e.field(), "joint wheel_joint");
   EXPECT_EQ(e.expected(), "type fixed (links are merged into one rigid body)");
@@ -178,31 +187,37 @@ TEST(UrdfLoader, MalformedUrdfIsRejectedWithUrdfdomsReason) {
   EXPECT_TRUE(startsWith(e.expected(), "a well-formed URDF (urdfdom: ")) << e.expected();
   EXPECT_GT(e.expected().size(), std::string("a well-formed URDF (urdfdom: )").size());
 
-  const InputError missing = inputError([] { loadBody(data("urdf/no_such_file.urdf"), BodyRole::Puck); });
+  const InputError missing =
+      inputError([] { loadBody(data("urdf/no_such_file.urdf"), BodyRole::Puck); });
   EXPECT_EQ(missing.field(), "urdf");
 }
 
 TEST(UrdfLoader, MissingRobotFrameIsRejectedWithTheLinkName) {
-  const InputError e = inputError([] { loadBody(data("urdf/robot_missing_dn3.urdf"), BodyRole::Robot); });
+  const InputError e =
+      inputError([] { loadBody(data("urdf/robot_missing_dn3.urdf"), BodyRole::Robot); });
   EXPECT_TRUE(endsWith(e.file(), "robot_missing_dn3.urdf"));
   EXPECT_EQ(e.field(), "link line_sensor_dn3");
   EXPECT_EQ(e.expected(), "a link named line_sensor_dn3 (front line sensor frame)");
 }
 
 TEST(UrdfLoader, TrackWithFewerThanTwoContactSpheresIsRejected) {
-  const InputError e = inputError([] { loadBody(data("urdf/robot_one_sphere_track.urdf"), BodyRole::Robot); });
+  const InputError e =
+      inputError([] { loadBody(data("urdf/robot_one_sphere_track.urdf"), BodyRole::Robot); });
   EXPECT_EQ(e.field(), "link left_track");
   EXPECT_TRUE(startsWith(e.expected(), "at least 2 sphere collisions")) << e.expected();
 }
 
 TEST(UrdfLoader, UnreadableMeshIsRejectedWithTheMeshPathAndLink) {
-  const InputError broken = inputError([] { loadBody(data("urdf/broken_mesh.urdf"), BodyRole::Puck); });
+  const InputError broken =
+      inputError([] { loadBody(data("urdf/broken_mesh.urdf"), BodyRole::Puck); });
   EXPECT_TRUE(endsWith(broken.file(), "broken.stl")) << broken.file();
   EXPECT_EQ(broken.field(), "link body visual mesh");
   EXPECT_TRUE(startsWith(broken.expected(), "a mesh assimp can read (")) << broken.expected();
 
-  const InputError missing = inputError([] { loadBody(data("urdf/missing_mesh.urdf"), BodyRole::Puck); });
-  EXPECT_EQ(std::filesystem::path(missing.file()), sourceRoot() / "tests/data/description/meshes/absent.stl");
+  const InputError missing =
+      inputError([] { loadBody(data("urdf/missing_mesh.urdf"), BodyRole::Puck); });
+  EXPECT_EQ(std::filesystem::path(missing.file()),
+            sourceRoot() / "tests/data/description/meshes/absent.stl");
   EXPECT_EQ(missing.field(), "link body collision mesh");
   EXPECT_TRUE(startsWith(missing.expected(), "a mesh assimp can read (")) << missing.expected();
 }
@@ -212,13 +227,17 @@ TEST(UrdfLoader, ArenaIsStaticWithItsScreenFootprintAtTheOrigin) {
   EXPECT_EQ(arena.mass, 0.0);
   EXPECT_EQ(arena.shapes.size(), 2u);
 
-  const InputError raised = inputError([] { loadBody(data("urdf/arena_raised_screen.urdf"), BodyRole::Arena); });
+  const InputError raised =
+      inputError([] { loadBody(data("urdf/arena_raised_screen.urdf"), BodyRole::Arena); });
   EXPECT_EQ(raised.field(), "link screen");
-  EXPECT_TRUE(startsWith(raised.expected(), "one box collision with its top face at z = 0")) << raised.expected();
+  EXPECT_TRUE(startsWith(raised.expected(), "one box collision with its top face at z = 0"))
+      << raised.expected();
 
-  const InputError massive = inputError([] { loadBody(data("urdf/two_link.urdf"), BodyRole::Arena); });
+  const InputError massive =
+      inputError([] { loadBody(data("urdf/two_link.urdf"), BodyRole::Arena); });
   EXPECT_EQ(massive.field(), "link base");
-  EXPECT_TRUE(startsWith(massive.expected(), "a total <inertial> mass of 0 kg")) << massive.expected();
+  EXPECT_TRUE(startsWith(massive.expected(), "a total <inertial> mass of 0 kg"))
+      << massive.expected();
 }
 
 TEST(UrdfLoader, PuckWithoutMassIsRejected) {

@@ -121,10 +121,12 @@ TEST(WorldLoader, WrongTypeIsRejectedWithTheExpectedType) {
 
   EXPECT_TRUE(startsWith(setError("physics.rate", "fast").expected(), "a number"));
   EXPECT_TRUE(startsWith(setError("robots.count", "2.5").expected(), "an integer"));
-  EXPECT_TRUE(startsWith(setError("robots.count", "\"4\"").expected(), "an integer"));  // quoted: a string
+  EXPECT_TRUE(
+      startsWith(setError("robots.count", "\"4\"").expected(), "an integer"));  // quoted: a string
   EXPECT_TRUE(startsWith(setError("physics.sleeping", "yes").expected(), "true or false"));
   EXPECT_EQ(setError("robots.poses", "{x: 1}").expected(), "a list of [x, y, yaw], got a map");
-  EXPECT_EQ(setError("robots.poses", "[[0.1, 0.1]]").field(), "robots.poses[0]");  // robots need a yaw
+  EXPECT_EQ(setError("robots.poses", "[[0.1, 0.1]]").field(),
+            "robots.poses[0]");  // robots need a yaw
   EXPECT_EQ(setError("robots", "5").field(), "robots");
 }
 
@@ -165,12 +167,15 @@ TEST(WorldLoader, UnknownControllerTypeIsRejected) {
 }
 
 TEST(WorldLoader, ControllerKeyOfAnotherTypeIsRejected) {
-  const InputError e = setError("robots.controller.left", "100");  // the default controller is wander
+  const InputError e =
+      setError("robots.controller.left", "100");  // the default controller is wander
   EXPECT_EQ(e.file(), "--set");
   EXPECT_EQ(e.field(), "robots.controller.left");
   EXPECT_EQ(e.expected(),
-            "a key of the wander controller (cruise, turn, obstacle_level, turn_min, turn_max, random_turn_rate)");
-  EXPECT_EQ(setError("robots.controller.seed", "3").field(), "robots.controller.seed");  // not a user key
+            "a key of the wander controller (cruise, turn, obstacle_level, turn_min, turn_max, "
+            "random_turn_rate)");
+  EXPECT_EQ(setError("robots.controller.seed", "3").field(),
+            "robots.controller.seed");  // not a user key
 }
 
 TEST(WorldLoader, SetOfAnUnknownKeyIsRejectedAsComingFromSet) {
@@ -193,7 +198,8 @@ TEST(WorldLoader, MalformedSetIsRejected) {
   const Override o = parseOverride("robots.poses=[[0.5, 0.4, 1.57]]");
   EXPECT_EQ(o.key, "robots.poses");
   EXPECT_EQ(o.value, "[[0.5, 0.4, 1.57]]");
-  EXPECT_EQ(parseOverride("robots.controller={type: constant, left: 200}").value, "{type: constant, left: 200}");
+  EXPECT_EQ(parseOverride("robots.controller={type: constant, left: 200}").value,
+            "{type: constant, left: 200}");
 
   const InputError yaml = setError("robots.poses", "[[0.1, 0.2");
   EXPECT_EQ(yaml.file(), "--set");
@@ -202,11 +208,12 @@ TEST(WorldLoader, MalformedSetIsRejected) {
 }
 
 TEST(WorldLoader, SetAppliesNestedValuesAndLists) {
-  const WorldDescription w =
-      loadWorld(kMinimal, {parseOverride("robots.motor.gear_ratio=50"), parseOverride("robots.count=2"),
-                           parseOverride("robots.poses=[[0.1, 0.1, 0], [0.5, 0.4, 1.57]]"),
-                           parseOverride("robots.controller={type: constant, left: 200, right: -100}"),
-                           parseOverride("trial.seed=18446744073709551615"), parseOverride("physics.sleeping=false")});
+  const WorldDescription w = loadWorld(
+      kMinimal,
+      {parseOverride("robots.motor.gear_ratio=50"), parseOverride("robots.count=2"),
+       parseOverride("robots.poses=[[0.1, 0.1, 0], [0.5, 0.4, 1.57]]"),
+       parseOverride("robots.controller={type: constant, left: 200, right: -100}"),
+       parseOverride("trial.seed=18446744073709551615"), parseOverride("physics.sleeping=false")});
   EXPECT_EQ(w.robots.motor.gear_ratio, 50);
   EXPECT_EQ(w.robots.count, 2);
   ASSERT_EQ(w.robots.poses.size(), 2u);
@@ -222,7 +229,8 @@ TEST(WorldLoader, SetAppliesNestedValuesAndLists) {
   EXPECT_EQ(w.robots.drive.steering_efficiency, DriveDef{}.steering_efficiency);
 
   // A whole section replaces the file's section.
-  const WorldDescription s = loadWorld(data("worlds/full.yaml"), {parseOverride("trial={duration: 5}")});
+  const WorldDescription s =
+      loadWorld(data("worlds/full.yaml"), {parseOverride("trial={duration: 5}")});
   EXPECT_DOUBLE_EQ(s.trial.duration, 5.0);
   EXPECT_EQ(s.trial.seed, TrialDef{}.seed);
   EXPECT_EQ(s.physics.solver_iterations, 20);
@@ -230,17 +238,20 @@ TEST(WorldLoader, SetAppliesNestedValuesAndLists) {
 
 TEST(WorldLoader, SetOfAnotherControllerTypeStartsFromThatTypesDefaults) {
   const auto constant = data("worlds/constant_controller.yaml");
-  const WorldDescription same = loadWorld(constant, {parseOverride("robots.controller.type=constant")});
+  const WorldDescription same =
+      loadWorld(constant, {parseOverride("robots.controller.type=constant")});
   EXPECT_EQ(std::get<ctl::ConstantParams>(same.robots.controller).left, 150);
 
-  const WorldDescription other = loadWorld(constant, {parseOverride("robots.controller.type=wander")});
+  const WorldDescription other =
+      loadWorld(constant, {parseOverride("robots.controller.type=wander")});
   const auto& wander = std::get<ctl::WanderParams>(other.robots.controller);
   EXPECT_EQ(wander.cruise, ctl::WanderParams{}.cruise);
   EXPECT_EQ(wander.turn_max, ctl::WanderParams{}.turn_max);
 
   // The type applies first, so parameters set beside it survive whatever order they are given in.
-  const WorldDescription mixed = loadWorld(
-      constant, {parseOverride("robots.controller.cruise=120"), parseOverride("robots.controller.type=wander")});
+  const WorldDescription mixed =
+      loadWorld(constant, {parseOverride("robots.controller.cruise=120"),
+                           parseOverride("robots.controller.type=wander")});
   EXPECT_EQ(std::get<ctl::WanderParams>(mixed.robots.controller).cruise, 120);
 }
 
@@ -318,22 +329,26 @@ TEST(WorldLoader, PhysicsRateMustBeAWholeMultipleOfTheControlRate) {
   EXPECT_EQ(e.file(), "--set");
   EXPECT_EQ(e.field(), "physics.rate");
   EXPECT_TRUE(startsWith(e.expected(), "a whole multiple of robots.control_rate")) << e.expected();
-  EXPECT_DOUBLE_EQ(loadWorld(kMinimal, {Override{"physics.rate", std::to_string(control * 7)}}).physics.rate,
-                   control * 7);
+  EXPECT_DOUBLE_EQ(
+      loadWorld(kMinimal, {Override{"physics.rate", std::to_string(control * 7)}}).physics.rate,
+      control * 7);
 }
 
 TEST(WorldLoader, BoundaryValuesAreAccepted) {
   const WorldDescription w = loadWorld(
-      kMinimal, {parseOverride("robots.count=0"), parseOverride("pucks.count=0"), parseOverride("trial.record_rate=0"),
-                 parseOverride("robots.drive.steering_efficiency=1"), parseOverride("physics.restitution=0"),
-                 parseOverride("robots.controller={type: wander, cruise: -400, turn: 400, turn_min: 0.5, "
-                               "turn_max: 0.5, random_turn_rate: 0}")});
+      kMinimal,
+      {parseOverride("robots.count=0"), parseOverride("pucks.count=0"),
+       parseOverride("trial.record_rate=0"), parseOverride("robots.drive.steering_efficiency=1"),
+       parseOverride("physics.restitution=0"),
+       parseOverride("robots.controller={type: wander, cruise: -400, turn: 400, turn_min: 0.5, "
+                     "turn_max: 0.5, random_turn_rate: 0}")});
   EXPECT_EQ(w.robots.count, 0);
   EXPECT_EQ(std::get<ctl::WanderParams>(w.robots.controller).cruise, -400);
 }
 
 TEST(WorldLoader, ScriptedStepsMustHaveStrictlyIncreasingTimes) {
-  const InputError e = setError("robots.controller", "{type: scripted, steps: [[1, 0, 0], [1, 100, 100]]}");
+  const InputError e =
+      setError("robots.controller", "{type: scripted, steps: [[1, 0, 0], [1, 100, 100]]}");
   EXPECT_EQ(e.field(), "robots.controller.steps[1]");
   EXPECT_TRUE(startsWith(e.expected(), "a t greater than the previous step's")) << e.expected();
   EXPECT_EQ(setError("robots.controller", "{type: scripted, steps: [[0, 500, 0]]}").field(),
@@ -343,7 +358,8 @@ TEST(WorldLoader, ScriptedStepsMustHaveStrictlyIncreasingTimes) {
 }
 
 TEST(WorldLoader, WanderTurnMinMustNotExceedTurnMax) {
-  const InputError e = setError("robots.controller", "{type: wander, turn_min: 2.0, turn_max: 1.0}");
+  const InputError e =
+      setError("robots.controller", "{type: wander, turn_min: 2.0, turn_max: 1.0}");
   EXPECT_EQ(e.field(), "robots.controller.turn_max");
   EXPECT_TRUE(startsWith(e.expected(), "a number >= robots.controller.turn_min")) << e.expected();
 }
@@ -370,7 +386,8 @@ TEST(WorldLoader, MissingOrMalformedWorldFileIsRejected) {
 
   const InputError malformed = worldError("malformed.yaml");
   EXPECT_EQ(malformed.field(), "file");
-  EXPECT_TRUE(startsWith(malformed.expected(), "a readable YAML world file (yaml-cpp: ")) << malformed.expected();
+  EXPECT_TRUE(startsWith(malformed.expected(), "a readable YAML world file (yaml-cpp: "))
+      << malformed.expected();
   EXPECT_NE(malformed.expected().find("line"), std::string::npos) << malformed.expected();
 }
 
@@ -392,8 +409,10 @@ TEST(WorldLoaderCamera, ImpossibleLensIsRejected) {
   EXPECT_EQ(wide.field(), "camera.lens.h_fov");
   EXPECT_EQ(setError("camera.lens.h_fov", "0").field(), "camera.lens.h_fov");
   EXPECT_EQ(setError("camera.lens.model", "fisheye").field(), "camera.lens.model");
-  EXPECT_TRUE(startsWith(setError("camera.lens.model", "fisheye").expected(), "equidistant or pinhole"));
-  EXPECT_NO_THROW(loadWorld(kMinimal, {{"camera.lens.model", "pinhole"}, {"camera.lens.h_fov", "1.309"}}));
+  EXPECT_TRUE(
+      startsWith(setError("camera.lens.model", "fisheye").expected(), "equidistant or pinhole"));
+  EXPECT_NO_THROW(
+      loadWorld(kMinimal, {{"camera.lens.model", "pinhole"}, {"camera.lens.h_fov", "1.309"}}));
 }
 
 TEST(WorldLoaderCamera, UnreadableSignatureFileIsRejectedInRenderedMode) {

@@ -1,13 +1,14 @@
 #pragma once
-// Private to description/ (included by its .cpp files only, never by a public header): the world-key
-// table with the YAML setter and formatter of every key, and the context a setter reports errors in.
+// Private to description/ (included by its .cpp files only, never by a public header): the
+// world-key table with the YAML setter and formatter of every key, and the context a setter reports
+// errors in.
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "description/key_registry.hpp"
 #include "description/world_description.hpp"
@@ -32,7 +33,8 @@ class ParseContext {
 
 struct KeySpec {
   KeyInfo info;
-  std::string controller;  // the controller type a robots.controller.* parameter belongs to, else ""
+  std::string
+      controller;  // the controller type a robots.controller.* parameter belongs to, else ""
   std::function<void(const YAML::Node&, WorldDescription&, const ParseContext&)> apply;
   std::function<std::string(const WorldDescription&)> format;  // current value as YAML text
 };
@@ -43,9 +45,10 @@ const KeySpec* findKeySpec(std::string_view key);
 bool isSection(std::string_view key);
 // The `expected` text of an unknown-key error, with a hint for keys people try by mistake.
 std::string unknownKeyExpected(const std::string& key);
-// The entries of a YAML map as (dotted key, value), in file order; a null node has none. Keys must be
-// plain names given once.
-std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, const std::string& prefix,
+// The entries of a YAML map as (dotted key, value), in file order; a null node has none. Keys must
+// be plain names given once.
+std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
+                                                        const std::string& prefix,
                                                         const ParseContext& ctx);
 
 inline constexpr std::string_view kControllerKey = "robots.controller";
