@@ -9,6 +9,8 @@
 #include <deque>
 #include <numbers>
 
+#include "physics/row_solvers.hpp"
+
 namespace zt::phys {
 namespace {
 
@@ -201,7 +203,7 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  Sse2ImpulseSolver solver;  // physics/row_solvers.hpp
   std::unique_ptr<TrackedWorld> world;
 
   std::deque<BodyInfo> infos;  // stable addresses: user pointers
@@ -544,8 +546,8 @@ void PhysicsWorld::movePuck(int puck, const Pose2& pose, double z) {
   p.body->clearForces();
   p.body->activate(true);
   // Contact points from the old place would be warm-started against the new one.
-  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(p.body->getBroadphaseHandle(),
-                                                                           &m.dispatcher);
+  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+      p.body->getBroadphaseHandle(), &m.dispatcher);
   m.world->updateSingleAabb(p.body);
 }
 

@@ -1,0 +1,114 @@
+#include "physics/row_solvers.hpp"
+
+#include <emmintrin.h>
+
+#include <limits>
+
+namespace zt::phys {
+namespace {
+
+__m128 load(const btVector3& v) {
+  return _mm_loadu_ps(v.m_floats);
+}
+void store(btVector3& v, __m128 x) {
+  _mm_storeu_ps(v.m_floats, x);
+}
+
+// All bits set in x, y, z; w is Bullet's padding lane, never read by scalar Bullet and kept
+// unchanged here (a product lane there could hold any value).
+__m128 xyzMask() {
+  return _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+}
+
+// x + y + z of a vector whose w lane is zero.
+float horizontalSum(__m128 v) {
+  const __m128 high = _mm_movehl_ps(v, v);  // z, w, z, w
+  const __m128 pair = _mm_add_ps(v, high);  // x+z, y+w
+  const __m128 swapped = _mm_shuffle_ps(pair, pair, _MM_SHUFFLE(1, 1, 1, 1));
+  return _mm_cvtss_f32(_mm_add_ss(pair, swapped));  // (x+z) + y
+}
+
+// The relative velocity of the row, J . (v_a, w_a, v_b, w_b), from the given velocity pairs.
+float rowVelocity(const btSolverConstraint& c, const btVector3& lin_a, const btVector3& ang_a,
+                  const btVector3& lin_b, const btVector3& ang_b) {
+  __m128 sum = _mm_mul_ps(load(c.m_contactNormal1), load(lin_a));
+  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_relpos1CrossNormal), load(ang_a)));
+  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_contactNormal2), load(lin_b)));
+  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_relpos2CrossNormal), load(ang_b)));
+  return horizontalSum(_mm_and_ps(sum, xyzMask()));
+}
+
+// lin += normal * inv_mass * impulse * linear_factor; ang += angular * (impulse * angular_factor):
+// Bullet's btSolverBody::internalApplyImpulse, on the given velocity pair. Static bodies (no
+// original body) are left alone, as in Bullet.
+void applyImpulse(const btSolverBody& body, btVector3& lin, btVector3& ang, const btVector3& normal,
+                  const btVector3& angular, float impulse) {
+  if (body.m_originalBody == nullptr) return;
+  const __m128 mask = xyzMask();
+  const __m128 j = _mm_set1_ps(impulse);
+  const __m128 dv = _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(load(normal), load(body.m_invMass)), j),
+                               load(body.m_linearFactor));
+  const __m128 dw = _mm_mul_ps(load(angular), _mm_mul_ps(j, load(body.m_angularFactor)));
+  store(lin, _mm_add_ps(load(lin), _mm_and_ps(dv, mask)));
+  store(ang, _mm_add_ps(load(ang), _mm_and_ps(dw, mask)));
+}
+
+// One projected Gauss-Seidel step of a row on the velocity pairs: the impulse change that drives
+// the row's velocity to its target, clamped so the accumulated impulse stays in [lower, upper].
+// Returns the row's residual, as Bullet's rows do (its early exit needs exactly zero for none).
+float solveRow(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c, float target,
+               btSimdScalar& accumulated, float lower, float upper, btVector3& lin_a,
+               btVector3& ang_a, btVector3& lin_b, btVector3& ang_b) {
+  float delta = target - accumulated * c.m_cfm;
+  delta -= rowVelocity(c, lin_a, ang_a, lin_b, ang_b) * c.m_jacDiagABInv;
+  const float sum = accumulated + delta;
+  if (sum < lower) {
+    delta = lower - accumulated;
+    accumulated = lower;
+  } else if (sum > upper) {
+    delta = upper - accumulated;
+    accumulated = upper;
+  } else {
+    accumulated = sum;
+  }
+  applyImpulse(a, lin_a, ang_a, c.m_contactNormal1, c.m_angularComponentA, delta);
+  applyImpulse(b, lin_b, ang_b, c.m_contactNormal2, c.m_angularComponentB, delta);
+  return delta * (1.0f / c.m_jacDiagABInv);
+}
+
+}  // namespace
+
+btScalar sse2RowGeneric(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  return solveRow(a, b, c, c.m_rhs, c.m_appliedImpulse, c.m_lowerLimit, c.m_upperLimit,
+                  a.m_deltaLinearVelocity, a.m_deltaAngularVelocity, b.m_deltaLinearVelocity,
+                  b.m_deltaAngularVelocity);
+}
+
+btScalar sse2RowLowerLimit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  return solveRow(a, b, c, c.m_rhs, c.m_appliedImpulse, c.m_lowerLimit,
+                  std::numeric_limits<float>::infinity(), a.m_deltaLinearVelocity,
+                  a.m_deltaAngularVelocity, b.m_deltaLinearVelocity, b.m_deltaAngularVelocity);
+}
+
+// Split impulse: the same row on the pseudo velocities that only correct penetration.
+btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  if (c.m_rhsPenetration == 0) return 0;
+  return solveRow(a, b, c, c.m_rhsPenetration, c.m_appliedPushImpulse, c.m_lowerLimit,
+                  std::numeric_limits<float>::infinity(), a.m_pushVelocity, a.m_turnVelocity,
+                  b.m_pushVelocity, b.m_turnVelocity);
+}
+
+btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug_drawer) {
+  const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
+      debug_drawer);
+  m_resolveSingleConstraintRowGeneric = sse2RowGeneric;
+  m_resolveSingleConstraintRowLowerLimit = sse2RowLowerLimit;
+  m_resolveSplitPenetrationImpulse = sse2RowSplitPenetration;
+  return r;
+}
+
+}  // namespace zt::phys

@@ -1,0 +1,29 @@
+// SSE2 constraint-row solvers for Bullet's sequential-impulse solver (physics/ internal).
+#pragma once
+
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
+
+namespace zt::phys {
+
+// Debian's Bullet defines BT_USE_SSE only on Apple and Windows, so on Linux its solver runs the
+// scalar reference rows. These rows do the same projected Gauss-Seidel step with SSE2 vectors
+// (the x86-64 baseline: the same results on every x86-64 machine). Only the order of the float
+// additions in the row's relative velocity differs from the scalar rows, so trajectories differ
+// from stock Bullet by rounding, and are deterministic run to run.
+btScalar sse2RowGeneric(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);
+btScalar sse2RowLowerLimit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);
+btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);
+
+// Bullet's solver with the three row functions above. Bullet's setup resets the row functions
+// whenever the solver mode differs from the last solve's (always on the first), so they are set
+// again after every setup.
+class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
+                                        btPersistentManifold** manifolds, int num_manifolds,
+                                        btTypedConstraint** constraints, int num_constraints,
+                                        const btContactSolverInfo& info,
+                                        btIDebugDraw* debug_drawer) override;
+};
+
+}  // namespace zt::phys
