@@ -20,22 +20,24 @@ __m128 xyzMask() {
   return _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
 }
 
-// x + y + z of a vector whose w lane is zero.
-float horizontalSum(__m128 v) {
-  const __m128 high = _mm_movehl_ps(v, v);  // z, w, z, w
-  const __m128 pair = _mm_add_ps(v, high);  // x+z, y+w
-  const __m128 swapped = _mm_shuffle_ps(pair, pair, _MM_SHUFFLE(1, 1, 1, 1));
-  return _mm_cvtss_f32(_mm_add_ss(pair, swapped));  // (x+z) + y
-}
-
-// The relative velocity of the row, J . (v_a, w_a, v_b, w_b), from the given velocity pairs.
-float rowVelocity(const btSolverConstraint& c, const btVector3& lin_a, const btVector3& ang_a,
-                  const btVector3& lin_b, const btVector3& ang_b) {
-  __m128 sum = _mm_mul_ps(load(c.m_contactNormal1), load(lin_a));
-  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_relpos1CrossNormal), load(ang_a)));
-  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_contactNormal2), load(lin_b)));
-  sum = _mm_add_ps(sum, _mm_mul_ps(load(c.m_relpos2CrossNormal), load(ang_b)));
-  return horizontalSum(_mm_and_ps(sum, xyzMask()));
+// The two halves of the row's relative velocity, J_a . (v_a, w_a) and J_b . (v_b, w_b). The four
+// dot products are summed in scalar Bullet's order, (x + y) + z, each lane one dot product after a
+// transpose, so every float operation is the scalar row's and results stay bit-identical.
+struct RowVelocity {
+  float a;
+  float b;
+};
+RowVelocity rowVelocity(const btSolverConstraint& c, const btVector3& lin_a, const btVector3& ang_a,
+                        const btVector3& lin_b, const btVector3& ang_b) {
+  __m128 p0 = _mm_mul_ps(load(c.m_contactNormal1), load(lin_a));
+  __m128 p1 = _mm_mul_ps(load(c.m_relpos1CrossNormal), load(ang_a));
+  __m128 p2 = _mm_mul_ps(load(c.m_contactNormal2), load(lin_b));
+  __m128 p3 = _mm_mul_ps(load(c.m_relpos2CrossNormal), load(ang_b));
+  _MM_TRANSPOSE4_PS(p0, p1, p2, p3);  // p0 = the four x products, p1 the y, p2 the z
+  const __m128 dots = _mm_add_ps(_mm_add_ps(p0, p1), p2);
+  // Lane 0 = dot 0 + dot 1, lane 2 = dot 2 + dot 3 (float addition is commutative, bit for bit).
+  const __m128 halves = _mm_add_ps(dots, _mm_shuffle_ps(dots, dots, _MM_SHUFFLE(2, 3, 0, 1)));
+  return {_mm_cvtss_f32(halves), _mm_cvtss_f32(_mm_movehl_ps(halves, halves))};
 }
 
 // lin += normal * inv_mass * impulse * linear_factor; ang += angular * (impulse * angular_factor):
@@ -59,8 +61,10 @@ void applyImpulse(const btSolverBody& body, btVector3& lin, btVector3& ang, cons
 float solveRow(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c, float target,
                btSimdScalar& accumulated, float lower, float upper, btVector3& lin_a,
                btVector3& ang_a, btVector3& lin_b, btVector3& ang_b) {
+  const RowVelocity v = rowVelocity(c, lin_a, ang_a, lin_b, ang_b);
   float delta = target - accumulated * c.m_cfm;
-  delta -= rowVelocity(c, lin_a, ang_a, lin_b, ang_b) * c.m_jacDiagABInv;
+  delta -= v.a * c.m_jacDiagABInv;
+  delta -= v.b * c.m_jacDiagABInv;
   const float sum = accumulated + delta;
   if (sum < lower) {
     delta = lower - accumulated;
@@ -73,7 +77,7 @@ float solveRow(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c, fl
   }
   applyImpulse(a, lin_a, ang_a, c.m_contactNormal1, c.m_angularComponentA, delta);
   applyImpulse(b, lin_b, ang_b, c.m_contactNormal2, c.m_angularComponentB, delta);
-  return delta * (1.0f / c.m_jacDiagABInv);
+  return static_cast<float>(delta * (1.0 / c.m_jacDiagABInv));  // in double, as Bullet's rows
 }
 
 }  // namespace

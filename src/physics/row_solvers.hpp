@@ -7,9 +7,10 @@ namespace zt::phys {
 
 // Debian's Bullet defines BT_USE_SSE only on Apple and Windows, so on Linux its solver runs the
 // scalar reference rows. These rows do the same projected Gauss-Seidel step with SSE2 vectors
-// (the x86-64 baseline: the same results on every x86-64 machine). Only the order of the float
-// additions in the row's relative velocity differs from the scalar rows, so trajectories differ
-// from stock Bullet by rounding, and are deterministic run to run.
+// (the x86-64 baseline) and the same float operations in the same order, so results are
+// bit-identical to stock Bullet's (same state hashes), on every x86-64 machine. Summing the dot
+// products in another order saved twice the instructions but changed trajectories: contact
+// dynamics amplify the last-bit differences (a spinning robot's yaw rate moved by 5 %).
 btScalar sse2RowGeneric(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);
 btScalar sse2RowLowerLimit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);
 btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c);

@@ -64,24 +64,25 @@ Outcome solve(btSingleConstraintRowSolver f, bool b_static, float lower, float u
   return o;
 }
 
-void expectNear(const btVector3& x, const btVector3& y) {
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(x[i], y[i], 1e-6f * (1.0f + std::abs(y[i]))) << i;
+// Bit for bit: the SSE2 rows do scalar Bullet's float operations in its order.
+void expectSame(const btVector3& x, const btVector3& y) {
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(x[i], y[i]) << i;
 }
 
 void expectSameStep(const Outcome& sse, const Outcome& ref) {
-  EXPECT_NEAR(sse.residual, ref.residual, 1e-5f * (1.0f + std::abs(ref.residual)));
-  EXPECT_NEAR(sse.c.m_appliedImpulse, ref.c.m_appliedImpulse, 1e-9f);
-  EXPECT_NEAR(sse.c.m_appliedPushImpulse, ref.c.m_appliedPushImpulse, 1e-9f);
+  EXPECT_EQ(sse.residual, ref.residual);
+  EXPECT_EQ(sse.c.m_appliedImpulse, ref.c.m_appliedImpulse);
+  EXPECT_EQ(sse.c.m_appliedPushImpulse, ref.c.m_appliedPushImpulse);
   for (const auto* pair : {&sse.a, &sse.b}) {
     const btSolverBody& r = pair == &sse.a ? ref.a : ref.b;
-    expectNear(pair->m_deltaLinearVelocity, r.m_deltaLinearVelocity);
-    expectNear(pair->m_deltaAngularVelocity, r.m_deltaAngularVelocity);
-    expectNear(pair->m_pushVelocity, r.m_pushVelocity);
-    expectNear(pair->m_turnVelocity, r.m_turnVelocity);
+    expectSame(pair->m_deltaLinearVelocity, r.m_deltaLinearVelocity);
+    expectSame(pair->m_deltaAngularVelocity, r.m_deltaAngularVelocity);
+    expectSame(pair->m_pushVelocity, r.m_pushVelocity);
+    expectSame(pair->m_turnVelocity, r.m_turnVelocity);
   }
 }
 
-TEST(Sse2Rows, UnclampedFrictionRowMatchesBulletsScalarRow) {
+TEST(Sse2Rows, UnclampedFrictionRowIsBulletsScalarRowBitForBit) {
   const StockRows stock;
   expectSameStep(solve(sse2RowGeneric, false, -1, 1), solve(stock.generic(), false, -1, 1));
 }
@@ -97,7 +98,7 @@ TEST(Sse2Rows, ContactRowAgainstAStaticBodyLeavesTheStaticBodyAlone) {
   const StockRows stock;
   const Outcome sse = solve(sse2RowLowerLimit, true, 0, 0);
   expectSameStep(sse, solve(stock.lowerLimit(), true, 0, 0));
-  expectNear(sse.b.m_deltaLinearVelocity, solverBody(nullptr, -0.5f).m_deltaLinearVelocity);
+  expectSame(sse.b.m_deltaLinearVelocity, solverBody(nullptr, -0.5f).m_deltaLinearVelocity);
 }
 
 TEST(Sse2Rows, ContactRowClampedAtZeroMatchesBulletsScalarRow) {
