@@ -9,6 +9,8 @@
 #include <deque>
 #include <numbers>
 
+#include "physics/row_solvers.hpp"
+
 namespace zt::phys {
 namespace {
 
@@ -201,7 +203,7 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  Sse2ImpulseSolver solver;  // physics/row_solvers.hpp
   std::unique_ptr<TrackedWorld> world;
 
   std::deque<BodyInfo> infos;  // stable addresses: user pointers
@@ -218,6 +220,11 @@ struct PhysicsWorld::Impl {
     // Process-wide Bullet globals, set before any shape or proxy exists (engineering-notes §4).
     gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
     gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
+    // s a body must stay below its sleeping thresholds before it sleeps; Bullet's 2 s kept about
+    // 15 of 40 pucks awake in an OC2 trial. At 0.5 s a released puck (< 5 mm/s) moves < 2.5 mm
+    // more before it sleeps; -24 % instructions in a 4-robot trial's first 6 s, ~5-15 % over
+    // 240 s, tests and health figures unchanged or better (README Benchmark).
+    gDeactivationTime = btScalar(0.5);
     // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm,
     // about 40 um for a puck) drops a contact point as soon as the bodies part by a hair, so
     // resting and pushing contacts would be rebuilt every step instead of persisting.
@@ -544,8 +551,8 @@ void PhysicsWorld::movePuck(int puck, const Pose2& pose, double z) {
   p.body->clearForces();
   p.body->activate(true);
   // Contact points from the old place would be warm-started against the new one.
-  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(p.body->getBroadphaseHandle(),
-                                                                           &m.dispatcher);
+  m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+      p.body->getBroadphaseHandle(), &m.dispatcher);
   m.world->updateSingleAabb(p.body);
 }
 
