@@ -10,6 +10,7 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   dir=build-asan
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DZUMOTWIN_SANITIZE=ON)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 fi
 cmake -S . -B "$dir" -G Ninja -DZUMOTWIN_WERROR=ON "${flags[@]}" >/dev/null
 cmake --build "$dir"
