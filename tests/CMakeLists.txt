@@ -6,6 +6,7 @@ function(zt_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})  # support/
   target_compile_definitions(${name} PRIVATE ZT_TEST_DATA="${ZUMOTWIN_SOURCE_ROOT}/tests/data"
                                              ZT_SOURCE_ROOT="${ZUMOTWIN_SOURCE_ROOT}")
   if(NOT ARG_LABELS)

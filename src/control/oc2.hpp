@@ -26,7 +26,8 @@
 // Differences from the authors' 2D simulator (cwaggle orbital_av @ c37c73a, peer-2d-simulator.md
 // §8), which this controller deliberately does NOT follow:
 // - goal rule: the simulator turns left when C == 0 exactly; the paper (and this code) when R
-//   indicates black (R < black_threshold) and C >= L.
+//   indicates black (R < black_threshold) and C >= L. params.simulator_goal_rule switches to the
+//   simulator's rule (C < black_threshold) for comparison (docs/oc2-diagnosis.md §2).
 // - blocked side: the simulator picks a side first (puck or align rule -> left, else right) and
 //   goes slowly straight if a robot is on that side; the paper checks robot_left inside both left
 //   rules and falls through to "veer right if no robot_right", so e.g. an align ordering with a

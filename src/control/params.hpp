@@ -69,6 +69,9 @@ struct Oc2Params {
   // 0.05 x d_max = 3.6 cm before the corners farthest from the goal (f = 1 - d/d_max, §9.4),
   // where veering left away from the corner is harmless.
   double black_threshold = 0.05;  // calibrated 0..1
+  // false: line 17 as the paper writes it (R black and C >= L). true: the authors' 2D simulator's
+  // goal rule (C black -> veer left, peer-2d-simulator.md §8), for comparison.
+  bool simulator_goal_rule = false;
   // Recovery (lines 1-4): if none of L, C, R has moved by more than recovery_change (max - min)
   // over the last recovery_window, start (or restart) the recovery timer of recovery_duration;
   // while it runs, reverse with a (v, omega) drawn once per recovery. Unpublished; defaults EST:

@@ -728,6 +728,10 @@ std::vector<KeySpec> buildTable() {
                     "calibrated field value (0..1) below which R 'indicates black' (the goal band)",
                     &Oc2Params::black_threshold, closed(0, 1)));
   t.push_back(controllerKeyAt<Oc2Params>(
+      "simulator_goal_rule", "-",
+      "replace line 17 (R black and C >= L) by the 2D simulator's rule (C black -> veer left)",
+      [](Oc2Params& p) -> bool& { return p.simulator_goal_rule; }, Range{}));
+  t.push_back(controllerKeyAt<Oc2Params>(
       "recovery", "-", "run Algorithm 1's recovery (lines 1-4)",
       [](Oc2Params& p) -> bool& { return p.recovery; }, Range{}));
   t.push_back(controllerKey(
@@ -864,6 +868,10 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("trial.record_rate", "Hz",
                         "Rows per body per second written to trace.csv; 0 = no trace",
                         ZT_FIELD(trial.record_rate), atLeast(0)));
+  t.push_back(boolKey("trial.control_log",
+                      "Write control.csv: per robot and control tick, the readings its controller "
+                      "got (L, C, R, Pixy flags), the OC2 branch taken and the setSpeeds sent",
+                      ZT_FIELD(trial.control_log)));
   t.push_back(numberKey("trial.metric_rate", "Hz",
                         "Rows per second of metrics.csv (pucks on the goal of arena.eval)",
                         ZT_FIELD(trial.metric_rate), above(0)));

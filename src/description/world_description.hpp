@@ -102,6 +102,7 @@ struct TrialDef {
   std::uint64_t seed = 1;
   std::uint64_t index = 0;    // trial number within an experiment (seed derivation)
   double record_rate = 10.0;  // Hz, rows per body in trace.csv; 0 = no trace
+  bool control_log = false;   // control.csv: every control tick's readings and decision per robot
   double metric_rate = 1.0;   // Hz, rows of metrics.csv (goal metric, needs arena.eval)
   // s, two robots in contact for longer than this count as one stuck event: the OC2 recovery
   // window (2 s), and over 3x a brush-past (two 0.1 m skirts passing at v_max take ~0.6 s)

@@ -5,10 +5,22 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace zt::exp {
 
 namespace fs = std::filesystem;
+
+PartFile::PartFile(fs::path path)
+    : final_(std::move(path)), part_(final_.string() + ".part"), out_(part_, std::ios::binary) {
+  if (!out_) throw std::runtime_error("cannot write " + part_.string());
+}
+
+void PartFile::commit() {
+  out_.close();
+  if (!out_) throw std::runtime_error("write failed: " + part_.string());
+  fs::rename(part_, final_);
+}
 
 void writeFileAtomically(const fs::path& path, const std::string& text) {
   // The pid keeps two processes (shards) writing the same file from sharing one .part name.

@@ -19,6 +19,7 @@
 #include "core/rng.hpp"
 #include "description/image_file.hpp"
 #include "description/world_loader.hpp"
+#include "experiment/files.hpp"
 #include "render/renderer.hpp"
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
@@ -230,25 +231,6 @@ std::string fmt(const char* f, double v) {
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
-
-class PartFile {
- public:
-  explicit PartFile(fs::path path)
-      : final_(std::move(path)), part_(final_.string() + ".part"), out_(part_) {
-    if (!out_) throw std::runtime_error("cannot write " + part_.string());
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw std::runtime_error("write failed: " + part_.string());
-    fs::rename(part_, final_);
-  }
-
- private:
-  fs::path final_;
-  fs::path part_;
-  std::ofstream out_;
-};
 
 }  // namespace
 

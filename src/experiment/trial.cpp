@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiment/files.hpp"
 #include "sim/world.hpp"
 
 namespace zt::exp {
@@ -18,25 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // Writes to NAME.part, renames to NAME on commit(); an abandoned file keeps its .part name.
-class PartFile {
- public:
-  explicit PartFile(fs::path final_path)
-      : final_(std::move(final_path)), part_(final_.string() + ".part"), out_(part_) {
-    if (!out_) throw std::runtime_error("cannot write " + part_.string());
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw std::runtime_error("write failed: " + part_.string());
-    fs::rename(part_, final_);
-  }
-
- private:
-  fs::path final_;
-  fs::path part_;
-  std::ofstream out_;
-};
-
 void writeTraceRows(std::ostream& out, const sim::World& w) {
   char line[160];
   const double t = w.time();
@@ -51,6 +33,22 @@ void writeTraceRows(std::ostream& out, const sim::World& w) {
     const Pose2 p = w.puckPose(i);
     std::snprintf(line, sizeof line, "%.6f,puck,%d,%.9g,%.9g,%.9g,%.9g,,\n", t, i, p.x, p.y,
                   w.puckPosition(i).z(), p.yaw);
+    out << line;
+  }
+}
+
+void writeControlRows(std::ostream& out, const sim::World& w) {
+  char line[200];
+  for (int i = 0; i < w.robotCount(); ++i) {
+    const ctl::Readings& in = w.readings(i);
+    const double t = in.time;
+    const std::optional<ctl::Oc2Branch> branch = w.oc2Branch(i);
+    const ctl::MotorCommand cmd = w.robot(i).command;
+    std::snprintf(line, sizeof line, "%.6f,%d,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n", t, i,
+                  static_cast<double>(in.left), static_cast<double>(in.centre),
+                  static_cast<double>(in.right), in.puck_left ? 1 : 0, in.robot_left ? 1 : 0,
+                  in.robot_right ? 1 : 0, branch ? ctl::oc2BranchName(*branch) : "",
+                  static_cast<int>(cmd.left), static_cast<int>(cmd.right));
     out << line;
   }
 }
@@ -129,6 +127,7 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   fs::create_directories(out_dir);
   fs::remove(out_dir / "summary.json");  // an old summary must not outlive a new, unfinished run
   fs::remove(out_dir / "metrics.csv");   // nor old scores a run without arena.eval would not write
+  fs::remove(out_dir / "control.csv");
   const auto start = std::chrono::steady_clock::now();
   sim::World w(world);
   const bool tracing = world.trial.record_rate > 0;
@@ -139,6 +138,12 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
     trace->stream() << "t,kind,index,x,y,z,yaw,encoder_left,encoder_right\n";
     steps_per_record =
         std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.record_rate));
+  }
+  std::optional<PartFile> control;
+  if (world.trial.control_log) {
+    control.emplace(out_dir / "control.csv");
+    control->stream() << "t,robot,left,centre,right,puck_left,robot_left,robot_right,branch,"
+                         "set_left,set_right\n";
   }
   const bool scoring = w.goalCount().has_value();
   std::optional<PartFile> metrics;
@@ -155,7 +160,9 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
     if (tracing && s % steps_per_record == 0) writeTraceRows(trace->stream(), w);
     if (scoring && s % steps_per_metric == 0)
       writeMetricsRow(metrics->stream(), w.time(), *w.goalCount());
+    const bool ticking = w.controlTickNext();
     w.step();
+    if (control && ticking) writeControlRows(control->stream(), w);
   }
   if (tracing && !w.failed()) writeTraceRows(trace->stream(), w);
   if (scoring && !w.failed()) writeMetricsRow(metrics->stream(), w.time(), *w.goalCount());
@@ -168,6 +175,7 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tracing) trace->commit();
+  if (control) control->commit();
   if (scoring) metrics->commit();
   PartFile summary(out_dir / "summary.json");
   summary.stream() << summaryJson(world, w, result).dump(2) << "\n";

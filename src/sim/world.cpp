@@ -59,6 +59,7 @@ struct World::Robot {
   sensors::PixyFeed pixy;
   std::vector<vision::Block> pixy_blocks;  // last captured frame, every block
   sensors::PixyFrame pixy_frame;           // what the controller got at the last tick
+  ctl::Readings readings;                  // what the controller got at the last tick
   ctl::MotorCommand command;
   std::pair<double, double> belts_used{0.0, 0.0};
   bool recovering_before = false;  // the last control tick was a recovery tick
@@ -155,7 +156,8 @@ void World::controlTick() {
   const double control_dt = steps_per_control_ * physics_->timeStep();
   for (int i = 0; i < robotCount(); ++i) {
     Robot& r = *robots_[static_cast<std::size_t>(i)];
-    r.command = r.controller->update(sense(i, control_dt));
+    r.readings = sense(i, control_dt);
+    r.command = r.controller->update(r.readings);
     r.left.command(r.command.left);
     r.right.command(r.command.right);
   }
@@ -188,6 +190,20 @@ void World::recordStuck(double control_dt) {
     ++stuck_.robots[static_cast<std::size_t>(pair.first)].stuck_events;
     ++stuck_.robots[static_cast<std::size_t>(pair.second)].stuck_events;
   }
+}
+
+bool World::controlTickNext() const {
+  return physics_->stepCount() % steps_per_control_ == 0;
+}
+
+const ctl::Readings& World::readings(int i) const {
+  return robots_.at(static_cast<std::size_t>(i))->readings;
+}
+
+std::optional<ctl::Oc2Branch> World::oc2Branch(int i) const {
+  const Robot& r = *robots_.at(static_cast<std::size_t>(i));
+  if (r.oc2 == nullptr) return std::nullopt;
+  return r.oc2->lastBranch();
 }
 
 std::optional<GoalCount> World::goalCount() const {

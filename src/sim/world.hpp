@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "control/controller.hpp"
+#include "control/oc2.hpp"
 #include "description/world_description.hpp"
 #include "physics/motor.hpp"
 #include "physics/physics_world.hpp"
@@ -85,6 +86,12 @@ class World {
   // The phototransistor reading robot i's controller got at the last control tick.
   const sensors::FieldReading& fieldReading(int i) const;
   const StuckStats& stuck() const { return stuck_; }
+  // What robot i's controller was given at the last control tick, and (OC2 only) the line of
+  // Algorithm 1 that answered it.
+  const ctl::Readings& readings(int i) const;
+  std::optional<ctl::Oc2Branch> oc2Branch(int i) const;
+  // True when the next step() starts with a control tick.
+  bool controlTickNext() const;
   // Pucks on the arena.eval goal mask now; nullopt without arena.eval.
   std::optional<GoalCount> goalCount() const;
   // Every block of the last frame robot i's Pixy captured (before the transfer limit and range).

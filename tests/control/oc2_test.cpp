@@ -244,6 +244,24 @@ TEST(Oc2Controller, BlackMeansStrictlyBelowTheThreshold) {
             Oc2Branch::kGoalVeerLeft);
 }
 
+TEST(Oc2Controller, CentreOnBlackWithABrightLeftIsNotTheGoalRuleAsThePaperWritesIt) {
+  // Entering the band head-on: C and R black, L (an older reading) still bright. C >= L fails, so
+  // line 17 does not fire: L >= R >= C is order 8, veer right without a puck.
+  const Decision d = decideOnce({0.9f, 0.0f, 0.0f});
+  EXPECT_EQ(d.order, kOrderLRC);
+  EXPECT_EQ(d.branch, Oc2Branch::kVeerRight) << describe(d);
+}
+
+TEST(Oc2Controller, SimulatorGoalRuleVeersLeftWheneverTheCentreIsBlack) {
+  Oc2Params params;
+  params.simulator_goal_rule = true;
+  EXPECT_EQ(decideOnce({0.9f, 0.0f, 0.0f}, {}, params).branch, Oc2Branch::kGoalVeerLeft);
+  EXPECT_EQ(decideOnce({0.9f, 0.01f, 0.8f}, {}, params).branch, Oc2Branch::kGoalVeerLeft);
+  // R black with C bright is no longer the goal rule: C > L > R is the align ordering.
+  const Decision d = decideOnce({0.5f, 0.8f, 0.0f}, {}, params);
+  EXPECT_EQ(d.branch, Oc2Branch::kAlignVeerLeft) << describe(d);
+}
+
 TEST(Oc2Controller, RobotOnTheLeftBlocksBothLeftRules) {
   for (const OrderCase& o : kOrders) {
     // Puck and align orderings alike: with a robot on the left no left turn, the right turn

@@ -8,26 +8,16 @@
 #include <string>
 
 #include "description/signature_file.hpp"
+#include "support/cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string err;
-};
+using Result = zt::test::CliResult;
 
 Result zumotwin(const std::string& args) {
-  const fs::path err_file =
-      fs::temp_directory_path() / ("zt_render_err_" + std::to_string(::getpid()));
-  const std::string cmd =
-      std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>" + err_file.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+  return zt::test::runZumotwin(args);
 }
 
 fs::path scratch(const std::string& name) {
@@ -38,10 +28,7 @@ fs::path scratch(const std::string& name) {
 }
 
 void expectInputError(const std::string& args, const std::string& field) {
-  const Result r = zumotwin(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(": " + field + ": "), std::string::npos) << r.err;
+  zt::test::expectOneLineInputError(args, ": " + field + ": ");
 }
 
 TEST(RenderCli, WritesTheOverheadAndOneRobotsRawAndBlockViews) {

@@ -9,25 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string err;
-};
+using Result = zt::test::CliResult;
 
 Result zumotwin(const std::string& args) {
-  const fs::path err_file =
-      fs::temp_directory_path() / ("zt_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd =
-      std::string(ZUMOTWIN_EXE) + " " + args + " >/dev/null 2>" + err_file.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+  return zt::test::runZumotwin(args);
 }
 
 fs::path scratch(const std::string& name) {
@@ -44,10 +35,7 @@ fs::path writeFile(const std::string& name, const std::string& text) {
 
 // A bad-input case: exit 2 and exactly one line "zumotwin: <file>: <field>: <expected>".
 void expectInputError(const std::string& args, const std::string& file, const std::string& field) {
-  const Result r = zumotwin(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("zumotwin: " + file + ": " + field + ": ", 0), 0u) << r.err;
+  zt::test::expectOneLineInputError(args, "zumotwin: " + file + ": " + field + ": ", true);
 }
 
 TEST(Cli, MissingWorldFileIsBadInput) {

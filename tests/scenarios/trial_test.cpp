@@ -60,6 +60,33 @@ TEST(Trial, MetricsCsvIsIdenticalForTheSameSeedAndSampledAtTheMetricRate) {
   EXPECT_DOUBLE_EQ(j["proportion_in_goal"].get<double>(), j["pucks_in_goal"].get<int>() / 40.0);
 }
 
+TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
+  const auto world = desc::loadWorld(
+      "worlds/line.yaml",
+      {{"trial.duration", "1"}, {"trial.record_rate", "0"}, {"trial.control_log", "true"}});
+  runTrial(world, outDir("control"));
+  std::istringstream lines(slurp(outDir("control") / "control.csv"));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line,
+            "t,robot,left,centre,right,puck_left,robot_left,robot_right,branch,set_left,"
+            "set_right");
+  int rows = 0;
+  int with_branch = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    if (line.find("veer") != std::string::npos || line.find("slow_forward") != std::string::npos)
+      ++with_branch;
+  }
+  EXPECT_EQ(rows, 4 * 50);  // 4 robots x 50 ticks of 1 s at 50 Hz
+  EXPECT_EQ(with_branch, rows) << "no recovery in the first second: every row is a veer";
+  const auto off =
+      desc::loadWorld("worlds/line.yaml", {{"trial.duration", "0.1"}, {"trial.record_rate", "0"}});
+  runTrial(off, outDir("control"));
+  EXPECT_FALSE(fs::exists(outDir("control") / "control.csv"))
+      << "off by default; a rerun clears it";
+}
+
 TEST(Trial, WithoutAnEvalMaskThereIsNoMetricsCsv) {
   auto world = desc::loadWorld(
       "worlds/line.yaml",
