@@ -64,9 +64,9 @@ SKIRT_MASS = 0.05             # kg, plate + band; hardware.md §1 plate + skirt 
 # ---- Pixy mount post and robot marker ----
 MOUNT_SIDE = 0.012            # m, square post cross-section (EST)
 MOUNT_BOTTOM_Z = PLATE_BOTTOM_Z + PLATE_THICKNESS  # m, stands on the plate (0.043)
-MOUNT_TOP_Z = 0.085           # m, top of the post, under the Pixy (EST, gives the §15 0.10 m camera height)
+MOUNT_TOP_Z = 0.105           # m, top of the post, inside the Pixy body (EST, carries the camera 0.12 m high)
 MOUNT_MASS = 0.005            # kg (EST)
-MARKER_RADIUS = 0.025         # m, colour collar around the post (EST; big enough to be ≥ 20 px blocks)
+MARKER_RADIUS = 0.025         # m, colour collar round the camera post (EST; big enough to be ≥ 20 px blocks)
 MARKER_HEIGHT = 0.035         # m (EST)
 MARKER_CENTRE_Z = 0.065       # m, collar spans 0.0475–0.0825, above the plate, below the Pixy (EST)
 MARKER_MASS = 0.005           # kg (EST)
@@ -78,7 +78,11 @@ PIXY_DEPTH = 0.036            # m, x, board stack + lens; same
 LENS_DIAMETER = 0.014         # m, M12 lens barrel (EST)
 LENS_LENGTH = 0.012           # m, lens protrusion in front of the board stack (EST)
 PIXY_BODY_DEPTH = PIXY_DEPTH - LENS_LENGTH  # m, 0.024: board stack, centred on the pixy link origin
-PIXY_POSITION = (0.010, 0.0, 0.100)  # m, body centre; hardware.md §15 centre line, 0.10 m high (EST)
+# m, body centre on the centre line (hardware.md §8, §15: EST 80-120 mm high, 20-40 deg down). 0.12 m
+# high and 0.05 m ahead so that the lens sees the top of a puck touching the wedge apex over the
+# 27 mm skirt wall: OC2's puck rule steers by the puck it is pushing. From (0.01, 0, 0.10) the wall
+# hid that puck and the robots swept pucks outwards (docs/oc2-diagnosis.md §3).
+PIXY_POSITION = (0.050, 0.0, 0.120)
 PIXY_PITCH = math.radians(30.0)      # rad, tilt down; hardware.md §15 30° down (EST)
 PIXY_MASS = 0.027             # kg; hardware.md §8 27 g (M)
 PIXY_LENS_MASS = 0.003        # kg, share of the 27 g in the lens (EST)
@@ -952,7 +956,7 @@ def zumo_robot():
                  solid_box_inertial(MOUNT_MASS, mount_size, (0, 0, 0)))
 
     marker = Link("marker", [
-        "Robot colour marker (collar round the post) that the other robots' Pixys recognise.",
+        "Robot colour marker (collar round the camera post) that the other robots' Pixys recognise.",
         "Saturated green rgba (0.10, 0.80, 0.10): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B)",
         "(hardware.md 9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and",
         "from the grey screen and white foam (0, 0). See models/README.md."],
@@ -963,7 +967,7 @@ def zumo_robot():
     pixy_box_centre_x = (LENS_LENGTH) / 2   # the 0.036 deep box spans the board stack and the lens
     pixy = Link("pixy", [
         "Pixy CMUcam5 (hardware.md 8): x = viewing direction. Board stack centred on the origin, lens",
-        "in front; mounted 0.10 m high, pitched 30 deg down (hardware.md 15, EST)."],
+        "in front; mounted 0.12 m high, 0.05 m ahead, pitched 30 deg down (hardware.md 8, 15, EST)."],
         [Visual(("mesh", "pixy_cmucam5.obj"), "pixy_dark")],
         [Collision("camera", ("box", (PIXY_DEPTH, PIXY_WIDTH, PIXY_HEIGHT)), (pixy_box_centre_x, 0, 0))],
         pixy_mass_props())
@@ -980,8 +984,8 @@ def zumo_robot():
         Joint("base_link", "left_track", (0, TRACK_GAUGE / 2, 0)),
         Joint("base_link", "right_track", (0, -TRACK_GAUGE / 2, 0)),
         Joint("base_link", "skirt"),
-        Joint("base_link", "pixy_mount", (0, 0, (MOUNT_BOTTOM_Z + MOUNT_TOP_Z) / 2)),
-        Joint("base_link", "marker", (0, 0, MARKER_CENTRE_Z)),
+        Joint("base_link", "pixy_mount", (PIXY_POSITION[0], 0, (MOUNT_BOTTOM_Z + MOUNT_TOP_Z) / 2)),
+        Joint("base_link", "marker", (PIXY_POSITION[0], 0, MARKER_CENTRE_Z)),
         Joint("base_link", "pixy", PIXY_POSITION, (0, deg30, 0)),
         Joint("pixy", "pixy_optical", (PIXY_BODY_DEPTH / 2 + LENS_LENGTH, 0, 0),
               (-math.pi / 2, 0, -math.pi / 2)),
@@ -1171,8 +1175,8 @@ def skirt_budget_note():
         "inertia of the 86 × 72 × 30 mm box about that COM), tracks 2 × 0.005, skirt 0.05 = foam band "
         "%.4f (0.3 kg/m² foam board, §14) + acrylic plate %.4f (a full 3 mm plate at %.0f kg/m³ would be "
         "%.4f, so the budget implies ≈ %.0f %% cut-outs; shape kept, density scaled), pixy_mount 0.005, "
-        "pixy 0.027 (§8; lens 0.003 of it, EST), marker 0.005. The whole robot's COM (z ≈ 0.027 m) is "
-        "above hardware.md §15's 0.018 m EST because the brief puts the 27 g Pixy at 0.10 m and the "
+        "pixy 0.027 (§8; lens 0.003 of it, EST), marker 0.005. The whole robot's COM (z ≈ 0.028 m) is "
+        "above hardware.md §15's 0.018 m EST because the 27 g Pixy sits at 0.12 m and the "
         "plate at 0.04 m on top of the 0.015 m chassis COM. Lego masses: ABS 1050 kg/m³ over the moulded "
         "shell (walls 1.2 mm, top 1.0 mm, solid studs, underside tubes OD 6.51 / ID 4.8 mm), not a solid "
         "box, so the COM is above mid-height."
@@ -1204,7 +1208,7 @@ def readme_text(mesh_rows, mass_rows):
         out.append("| `%s` | %s | %s | %s | `python3 models/generate.py` |" % (name, what, dims, source))
     out += [
         "",
-        "Primitives instead of meshes: `pixy_mount` (box 12 × 12 × 42 mm), `marker` (cylinder r 25 × 35 mm),",
+        "Primitives instead of meshes: `pixy_mount` (box 12 × 12 × %.0f mm), `marker` (cylinder r 25 × 35 mm)," % ((MOUNT_TOP_Z - MOUNT_BOTTOM_Z) * 1000),
         "the four arena walls (boxes 20 mm thick, 30 mm high) and all collision shapes except the skirt.",
         "",
         "## URDFs",
@@ -1241,7 +1245,7 @@ def readme_text(mesh_rows, mass_rows):
         "",
         "- Robot frame: x forward, y left, z up, origin on the floor under the chassis centre. Tracks at",
         "  y = ±0.0425 m; three contact spheres r 0.004 m per track at x = −0.024, 0, +0.024 m, touching z = 0.",
-        "- `pixy`: body centre (0.010, 0, 0.100) m, rpy (0, +30°, 0): +30° about +y maps +x to",
+        "- `pixy`: body centre (%.3f, 0, %.3f) m, rpy (0, +30°, 0): +30° about +y maps +x to" % (PIXY_POSITION[0], PIXY_POSITION[2]),
         "  (cos 30°, 0, −sin 30°), i.e. the camera looks forward-down. `pixy_optical` at the lens front",
         "  (0.024, 0, 0) in the pixy frame, rpy (−90°, 0, −90°): z = viewing direction, x = image right,",
         "  y = image down. The generator asserts these.",
@@ -1266,9 +1270,10 @@ def readme_text(mesh_rows, mass_rows):
         "- `pixy` link origin = centre of the 24 mm deep board stack; the lens adds 12 mm in front, so the",
         "  0.036 m collision box is centred at x = +0.006 m in the pixy frame (spanning −0.012 … +0.024 m),",
         "  and `pixy_optical` sits at the lens front (0.024, 0, 0).",
-        "- With the brief's Pixy pose the Pixy body's lower front edge dips ≈ 10 mm into the top front of",
-        "  the marker collar (z 0.0475–0.0825) and the post's top ends inside the Pixy body: the camera",
-        "  reads as mounted on the post; the collar stays visible all round below that.",
+        "- The camera post and the marker collar round it (z 0.0475–0.0825) stand 0.05 m ahead of the",
+        "  centre, under the Pixy; the post's top ends inside the Pixy body. The collar stays below the",
+        "  robot's own view and visible all round to the others. The Pixy pose was 0.10 m high at 0.01 m",
+        "  until the OC2 diagnosis showed its view of the wedge apex blocked (docs/oc2-diagnosis.md §3).",
         "- The chassis visual adds the main-board PCB (1.6 mm) and a 60 × 50 mm component block up to",
         "  z = 0.040 m, which is where the acrylic plate rests (hardware.md §1 height 38–40 mm, L).",
         "- Track visual: belt 2.5 mm thick, sprockets 10 mm wide just inside it (EST, visual only); the",

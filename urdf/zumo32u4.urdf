@@ -106,20 +106,20 @@
   <link name="pixy_mount">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.012 0.042"/></geometry>
+      <geometry><box size="0.012 0.012 0.062"/></geometry>
       <material name="mount_grey"><color rgba="0.55 0.55 0.57 1"/></material>
     </visual>
     <collision name="post">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.012 0.042"/></geometry>
+      <geometry><box size="0.012 0.012 0.062"/></geometry>
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.005"/>
-      <inertia ixx="7.95e-07" ixy="0" ixz="0" iyy="7.95e-07" iyz="0" izz="1.2e-07"/>
+      <inertia ixx="1.66166667e-06" ixy="0" ixz="0" iyy="1.66166667e-06" iyz="0" izz="1.2e-07"/>
     </inertial>
   </link>
-  <!-- Robot colour marker (collar round the post) that the other robots' Pixys recognise. -->
+  <!-- Robot colour marker (collar round the camera post) that the other robots' Pixys recognise. -->
   <!-- Saturated green rgba (0.10, 0.80, 0.10): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B) -->
   <!-- (hardware.md 9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and -->
   <!-- from the grey screen and white foam (0, 0). See models/README.md. -->
@@ -140,7 +140,7 @@
     </inertial>
   </link>
   <!-- Pixy CMUcam5 (hardware.md 8): x = viewing direction. Board stack centred on the origin, lens -->
-  <!-- in front; mounted 0.10 m high, pitched 30 deg down (hardware.md 15, EST). -->
+  <!-- in front; mounted 0.12 m high, 0.05 m ahead, pitched 30 deg down (hardware.md 8, 15, EST). -->
   <link name="pixy">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -190,17 +190,17 @@
   <joint name="base_link_to_pixy_mount" type="fixed">
     <parent link="base_link"/>
     <child link="pixy_mount"/>
-    <origin xyz="0 0 0.064" rpy="0 0 0"/>
+    <origin xyz="0.05 0 0.074" rpy="0 0 0"/>
   </joint>
   <joint name="base_link_to_marker" type="fixed">
     <parent link="base_link"/>
     <child link="marker"/>
-    <origin xyz="0 0 0.065" rpy="0 0 0"/>
+    <origin xyz="0.05 0 0.065" rpy="0 0 0"/>
   </joint>
   <joint name="base_link_to_pixy" type="fixed">
     <parent link="base_link"/>
     <child link="pixy"/>
-    <origin xyz="0.01 0 0.1" rpy="0 0.523598776 0"/>
+    <origin xyz="0.05 0 0.12" rpy="0 0.523598776 0"/>
   </joint>
   <joint name="pixy_to_pixy_optical" type="fixed">
     <parent link="pixy"/>

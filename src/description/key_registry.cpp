@@ -879,6 +879,10 @@ std::vector<KeySpec> buildTable() {
       numberKey("trial.stuck_contact_time", "s",
                 "Two robots touching each other for longer than this count as one stuck event",
                 ZT_FIELD(trial.stuck_contact_time), above(0)));
+  t.push_back(numberKey("trial.stuck_contact_gap", "s",
+                        "A break in a robot pair's contact up to this long does not end its run of "
+                        "contact (robots shoving each other bounce apart for a tick or two)",
+                        ZT_FIELD(trial.stuck_contact_gap), atLeast(0)));
 
   t.push_back(numberKey("physics.rate", "Hz",
                         "Fixed physics step rate; a trial takes a whole number of steps",

@@ -107,6 +107,10 @@ struct TrialDef {
   // s, two robots in contact for longer than this count as one stuck event: the OC2 recovery
   // window (2 s), and over 3x a brush-past (two 0.1 m skirts passing at v_max take ~0.6 s)
   double stuck_contact_time = 2.0;
+  // s, a break in contact up to this long does not end the run: robots shoving each other bounce
+  // apart for one or two 20 ms ticks at a time (StuckEvents tests), which nobody watching would
+  // call coming unstuck
+  double stuck_contact_gap = 0.25;
   double reposition_pucks_at = 0.0;  // s, every puck moved to a fresh random place then (paper
                                      // §IV-A perturbation, its step 2500 = 50 s); 0 = never
 };

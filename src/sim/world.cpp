@@ -178,14 +178,17 @@ void World::recordStuck(double control_dt) {
   }
   const double now = time();
   const std::vector<std::pair<int, int>> touching = physics_->touchingRobotPairs();
+  // Two robots shoving each other lose contact for a tick or two at a time; a run of contact
+  // survives breaks up to trial.stuck_contact_gap.
   std::erase_if(contacts_, [&](const auto& c) {
-    return !std::binary_search(touching.begin(), touching.end(), c.first);
+    return now - c.second.last_seen > desc_.trial.stuck_contact_gap;
   });
   for (const auto& pair : touching) {
-    auto [it, fresh] = contacts_.try_emplace(pair, now, false);
-    auto& [since, counted] = it->second;
-    if (fresh || counted || now - since <= desc_.trial.stuck_contact_time) continue;
-    counted = true;
+    auto [it, fresh] = contacts_.try_emplace(pair, ContactRun{now, now, false});
+    ContactRun& run = it->second;
+    run.last_seen = now;
+    if (fresh || run.counted || now - run.since <= desc_.trial.stuck_contact_time) continue;
+    run.counted = true;
     ++stuck_.stuck_events;
     ++stuck_.robots[static_cast<std::size_t>(pair.first)].stuck_events;
     ++stuck_.robots[static_cast<std::size_t>(pair.second)].stuck_events;

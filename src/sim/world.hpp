@@ -117,8 +117,12 @@ class World {
   std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never
   Health health_;
   StuckStats stuck_;
-  // Robot pairs touching at the last control tick -> (time contact began, s; already counted).
-  std::map<std::pair<int, int>, std::pair<double, bool>> contacts_;
+  struct ContactRun {
+    double since = 0.0;      // s, when the run of contact began
+    double last_seen = 0.0;  // s, the last control tick the pair touched
+    bool counted = false;    // already a stuck event
+  };
+  std::map<std::pair<int, int>, ContactRun> contacts_;  // robot pairs in a run of contact
   Polygon puck_footprint_;  // body frame, m
 };
 

@@ -102,6 +102,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "trial.control_log",
                         "trial.metric_rate",
                         "trial.stuck_contact_time",
+                        "trial.stuck_contact_gap",
                         "physics.rate",
                         "physics.solver_iterations",
                         "physics.puck_friction",

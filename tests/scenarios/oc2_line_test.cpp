@@ -69,8 +69,9 @@ TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
 }
 
 // The scenario: 1 robot and 8 pucks 10-20 cm from the line put >= 6 on the goal within
-// 180 s simulated. It needs puck_left from the Pixy camera, which is not on this branch: without
-// it the robot never turns to gather and the test cannot pass. Enable when the camera lands.
+// 180 s simulated. Not met yet (docs/oc2-diagnosis.md): with the camera mount that sees the puck
+// at the wedge, seeds 1-4 end with 3, 7, 0 and 6 pucks on the goal (seed 1, the one here: 3);
+// before it, 0 for every seed.
 TEST(Oc2OnTheLine, DISABLED_OneRobotPutsSixOfEightNearbyPucksOnTheLine) {
   const auto d = desc::loadWorld("worlds/line.yaml",
                                  {{"robots.count", "1"},

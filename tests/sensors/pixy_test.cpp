@@ -93,7 +93,7 @@ TEST(GeometricPixy, PuckBehindGivesNothing) {
 
 TEST(GeometricPixy, TheOwnSkirtAndPlateFillTheBottomOfTheImageOnly) {
   // Pitched 30 deg down with a 34 deg half-height, the bottom row looks 64 deg down: at the
-  // plate just ahead of the lens. The top row looks 4 deg below the horizon, far over the skirt.
+  // plate just ahead of the lens (0.07 m ahead of the centre, 0.11 m high). The top row looks 4 deg below the horizon, far over the skirt.
   const desc::WorldDescription w = shippedWorld();
   GeometricPixy camera(w);
   const auto& own = camera.ownBodyMask();
@@ -103,15 +103,15 @@ TEST(GeometricPixy, TheOwnSkirtAndPlateFillTheBottomOfTheImageOnly) {
   EXPECT_EQ(at(160, 199), 1);
   EXPECT_EQ(at(160, 0), 0);
   EXPECT_EQ(at(160, 80), 0);  // the plate's tip ends about row 92
-  // The bottom corners look past the skirt's sides but through the clear plate above it, which
-  // the renderer blends over what is behind (a puck there loses its colour): masked too.
-  EXPECT_EQ(at(0, 199), 1);
+  // From 0.07 m ahead of the centre the bottom corners look down past the skirt's and the plate's
+  // sides at the screen beside the wedge: not masked.
+  EXPECT_EQ(at(0, 199), 0);
   EXPECT_EQ(at(0, 120), 0);
 }
 
 TEST(GeometricPixy, AnotherRobotsMarkerAheadGivesARobotBlock) {
   Scene s(shippedWorld());
-  s.robotAt(0.30, 0.0, 0.0);
+  s.robotAt(0.25, 0.0, 0.0);  // its marker collar 0.30 m ahead
   const auto robots = s.blocksOf(s.world.camera.robot_signature);
   ASSERT_EQ(robots.size(), 1u);
   EXPECT_TRUE(vision::isLeft(robots[0]));
@@ -129,7 +129,7 @@ TEST(GeometricPixy, MarkerAheadLeftWithinRangeSetsRobotLeftOnly) {
 
 TEST(GeometricPixy, RobotBeyondRobotRangeSetsNoFlag) {
   Scene s(shippedWorld());  // robot_range 0.173 m
-  s.robotAt(0.30, 0.0, 0.0);
+  s.robotAt(0.25, 0.0, 0.0);  // marker 0.30 m away: drawn, beyond range
   ASSERT_FALSE(s.blocksOf(s.world.camera.robot_signature).empty());
   const PixyFrame f = s.received();
   EXPECT_FALSE(f.flags.robot_left);

@@ -32,6 +32,16 @@ TEST(StuckEvents, TwoRobotsDrivenIntoEachOtherMakeOneStuckEvent) {
   EXPECT_EQ(w.stuck().recoveryEpisodes(), 0);  // the constant controller has no recovery
 }
 
+TEST(StuckEvents, ShovingRobotsThatLoseContactForATickStayOneRun) {
+  // Head-on, the two wedges shove and slide: contact drops out for single ticks. With no gap
+  // allowed every break restarts the 2 s clock and the pair is never counted.
+  desc::WorldDescription d = twoRobots("[[0.67, 0.464, 0.0], [0.97, 0.464, 3.14159265]]", 5.0);
+  d.trial.stuck_contact_gap = 0.0;
+  World w(d);
+  runAll(w);
+  EXPECT_EQ(w.stuck().stuck_events, 0);
+}
+
 TEST(StuckEvents, TwoRobotsDrivingApartMakeNone) {
   World w(twoRobots("[[0.67, 0.464, 3.14159265], [0.97, 0.464, 0.0]]", 5.0));
   runAll(w);
