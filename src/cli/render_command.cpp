@@ -14,6 +14,7 @@
 #include "cli/command.hpp"
 #include "cli/scene_from_world.hpp"
 #include "core/error.hpp"
+#include "core/lens.hpp"
 #include "core/paths.hpp"
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
@@ -97,6 +98,8 @@ void checkArgs(const RenderArgs& a, const desc::WorldDescription& w) {
                        "a time in 0.." + timeTag(w.trial.duration) + " s (got " + timeTag(t) + ")");
   if (a.width < 2 || a.width > 8192)
     throw InputError("command line", "--width", "an overhead width of 2..8192 px");
+  const std::string lens = Lens::renderable(w.camera.lens);
+  if (!lens.empty()) throw InputError(w.file, "camera.lens.h_fov", lens);
 }
 
 void writeFrames(const RenderArgs& a, const desc::WorldDescription& w, sim::World& world,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace zt {
@@ -77,6 +78,19 @@ Vec3 Lens::unproject(double px, double py) const {
 double Lens::maxFieldAngle() const {
   const Vec3 corner = unproject(0.0, 0.0);
   return std::acos(std::clamp(corner.z(), -1.0, 1.0));
+}
+
+std::string Lens::renderable(const LensDef& def) {
+  if (def.model != LensModel::Equidistant) return "";
+  const double angle = Lens(def).maxFieldAngle();
+  if (angle <= kMaxRenderedFieldAngle) return "";
+  char text[160];
+  std::snprintf(
+      text, sizeof text,
+      "a lens the renderer covers: at most 75 deg off axis in the image corners (this one "
+      "sees %.1f deg; narrow h_fov)",
+      angle * 180.0 / 3.14159265358979323846);
+  return text;
 }
 
 }  // namespace zt

@@ -37,12 +37,20 @@ struct LensPixel {
   double y = 0.0;  // px, continuous, 0 = top edge
 };
 
+// Largest angle off the optical axis (rad, 75 deg) that the OSMesa renderer covers with its single
+// pinhole render and warp (render/lens_warp.hpp): the 110 deg default fisheye sees 64.9 deg in its
+// corners.
+inline constexpr double kMaxRenderedFieldAngle = 1.3089969389957472;
+
 class Lens {
  public:
   explicit Lens(const LensDef& def);  // def must be valid (see validate)
 
   // "" when the definition is usable, else what is wrong with it (for InputError's expected text).
   static std::string validate(const LensDef& def);
+  // "" when the renderer can draw this (valid) lens, else the one-line reason: an equidistant lens
+  // seeing more than kMaxRenderedFieldAngle off axis.
+  static std::string renderable(const LensDef& def);
 
   // Where a camera-frame direction lands (any length > 0). nullopt when it is behind the lens
   // (pinhole: z <= 0; equidistant: more than 90 deg off the optical axis) or

@@ -306,8 +306,11 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     checkEvalSize(w, ctx);
   }
   w.pucks.body = loadBody(resolvePath(w.pucks.urdf, file), BodyRole::Puck);
-  if (w.camera.mode == CameraMode::Rendered)
+  if (w.camera.mode == CameraMode::Rendered) {
+    const std::string lens = Lens::renderable(w.camera.lens);
+    if (!lens.empty()) throw InputError(file.string(), "camera.lens.h_fov", lens);
     w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
+  }
   warnIfPucksFitUnder(w);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);

@@ -664,7 +664,7 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
     m << "\n";
   }
   m << "\n## Per scenario\n\n| scenario | skirt | success | time to extract (s, mean of successes) "
-       "| "
+       "| puck to the wall at the end (mm, mean over trials) | "
        "trials with a puck under a skirt at the end / at some time | trials with a puck off the "
        "screen | robot stuck | physics failures | typical success / failure "
        "(trial) |\n|---|---|---|---|---|---|---|---|---|---|\n";

@@ -25,7 +25,7 @@ struct PinholeIntrinsics {
 // Largest angle off the optical axis an equidistant lens may see for the single-pinhole warp
 // (rad, 75 deg): beyond that the pinhole image grows as 1 / cos^2 and most of it is wasted (the
 // 110 deg default lens sees 64.9 deg in its corners).
-inline constexpr double kMaxWarpFieldAngle = 1.3089969389957472;
+inline constexpr double kMaxWarpFieldAngle = kMaxRenderedFieldAngle;
 
 // The pinhole image the GPU renders for `lens`, `density` pinhole pixels per lens pixel at the
 // image centre. Pinhole lenses: the lens itself, scaled by density. Equidistant lenses: the

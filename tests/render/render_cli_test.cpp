@@ -68,6 +68,11 @@ TEST(RenderCli, BadFlagsAndAnUnreadableFieldAreBadInput) {
   expectInputError("render worlds/line.yaml --set arena.field=no_such_field.png" + out,
                    "arena.field");
   expectInputError("render worlds/line.yaml --signatures no_such_file.json" + out, "file");
+  // A fisheye wider than the renderer covers (138 deg across: its corners are 81 deg off axis).
+  expectInputError("render worlds/line.yaml --set camera.lens.h_fov=2.4" + out,
+                   "camera.lens.h_fov");
+  expectInputError("run worlds/line.yaml --set camera.mode=rendered camera.lens.h_fov=2.4" + out,
+                   "camera.lens.h_fov");
 }
 
 TEST(RenderCli, TeachReproducesTheShippedSignatureFile) {
