@@ -38,8 +38,8 @@ struct RenderArgs {
   std::string out;
   std::vector<std::string> sets;
   bool video = false;
-  std::string signatures = "worlds/pixy/signatures.json";
-  int width = 800;  // px, overhead view
+  std::string signatures;  // "" = the world's camera.signatures
+  int width = 800;         // px, overhead view
 };
 
 std::string timeTag(double t) {
@@ -130,7 +130,9 @@ int runRenderCommand(RenderArgs a) {
   std::sort(a.times.begin(), a.times.end());
   a.times.erase(std::unique(a.times.begin(), a.times.end()), a.times.end());
   const std::vector<vision::Signature> sigs =
-      desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
+      a.signatures.empty()
+          ? desc::loadSignatures(resolvePath(w.camera.signatures, fs::path(a.world)))
+          : desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
   const fs::path out =
       a.out.empty() ? fs::path("renders") / fs::path(a.world).stem() : fs::path(a.out);
   fs::create_directories(out);
@@ -180,8 +182,9 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output folder (default renders/<world name>)");
   cmd->add_option("--set", args->sets, "KEY=VALUE override, VALUE parsed as YAML (repeatable)");
   cmd->add_flag("--video", args->video, "Also write trial.mp4: the overhead view at 10 fps");
-  cmd->add_option("--signatures", args->signatures, "Pixy signature file for the block views")
-      ->capture_default_str();
+  cmd->add_option(
+      "--signatures", args->signatures,
+      "Pixy signature file for the block views (default: the world's camera.signatures)");
   cmd->add_option("--width", args->width, "Overhead view width in px")->capture_default_str();
   return {cmd, [args] { return runRenderCommand(*args); }};
 }
