@@ -123,7 +123,7 @@ class World {
     bool counted = false;    // already a stuck event
   };
   std::map<std::pair<int, int>, ContactRun> contacts_;  // robot pairs in a run of contact
-  Polygon puck_footprint_;  // body frame, m
+  Polygon puck_footprint_;                              // body frame, m
 };
 
 }  // namespace zt::sim

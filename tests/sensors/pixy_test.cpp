@@ -93,7 +93,8 @@ TEST(GeometricPixy, PuckBehindGivesNothing) {
 
 TEST(GeometricPixy, TheOwnSkirtAndPlateFillTheBottomOfTheImageOnly) {
   // Pitched 30 deg down with a 34 deg half-height, the bottom row looks 64 deg down: at the
-  // plate just ahead of the lens (0.07 m ahead of the centre, 0.11 m high). The top row looks 4 deg below the horizon, far over the skirt.
+  // plate just ahead of the lens (0.07 m ahead of the centre, 0.11 m high). The top row looks 4 deg
+  // below the horizon, far over the skirt.
   const desc::WorldDescription w = shippedWorld();
   GeometricPixy camera(w);
   const auto& own = camera.ownBodyMask();
@@ -128,7 +129,7 @@ TEST(GeometricPixy, MarkerAheadLeftWithinRangeSetsRobotLeftOnly) {
 }
 
 TEST(GeometricPixy, RobotBeyondRobotRangeSetsNoFlag) {
-  Scene s(shippedWorld());  // robot_range 0.173 m
+  Scene s(shippedWorld());    // robot_range 0.173 m
   s.robotAt(0.25, 0.0, 0.0);  // marker 0.30 m away: drawn, beyond range
   ASSERT_FALSE(s.blocksOf(s.world.camera.robot_signature).empty());
   const PixyFrame f = s.received();
