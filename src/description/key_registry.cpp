@@ -45,6 +45,17 @@ std::string oneLine(std::string text) {
   return text.substr(first, last - first + 1);
 }
 
+bool plainScalar(const YAML::Node& n) {
+  return n.IsScalar() && n.Tag() != "!";
+}
+
+std::string shown(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return n.Tag() == "!" ? "\"" + n.Scalar() + "\"" : n.Scalar();
+}
+
 std::string formatNumber(double v) {
   char buf[64];
   const double a = std::abs(v);
@@ -62,21 +73,11 @@ namespace {
 
 using detail::KeySpec;
 using detail::ParseContext;
+using detail::plainScalar;
+using detail::shown;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxSpeed = 400;  // Zumo32U4Motors::setSpeeds limit
-
-// Plain (unquoted) scalars only: "8" in quotes is a string, not a number.
-bool plainScalar(const YAML::Node& n) {
-  return n.IsScalar() && n.Tag() != "!";
-}
-
-std::string shown(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return n.Tag() == "!" ? "\"" + n.Scalar() + "\"" : n.Scalar();
-}
 
 std::optional<long long> toInteger(const YAML::Node& n) {
   if (!plainScalar(n)) return std::nullopt;

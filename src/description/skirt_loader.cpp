@@ -26,16 +26,8 @@ struct SkirtKey {
   std::function<void(const YAML::Node&, SkirtDef&, const std::string& file)> apply;
 };
 
-bool plainScalar(const YAML::Node& n) {
-  return n.IsScalar() && n.Tag() != "!";
-}
-
-std::string shown(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return n.Scalar();
-}
+using detail::plainScalar;
+using detail::shown;
 
 double number(const YAML::Node& n, const std::string& file, const std::string& key) {
   double v = 0.0;

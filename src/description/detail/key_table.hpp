@@ -51,6 +51,12 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
                                                         const std::string& prefix,
                                                         const ParseContext& ctx);
 
+// Plain (unquoted) scalars only: "8" in quotes is a string, not a number.
+bool plainScalar(const YAML::Node& n);
+// What a YAML value is, for an error's "got ...": nothing, a list, a map, or the scalar (quoted if
+// it was quoted).
+std::string shown(const YAML::Node& n);
+
 inline constexpr std::string_view kControllerKey = "robots.controller";
 inline constexpr std::string_view kControllerTypeKey = "robots.controller.type";
 
