@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "sensors/robot_solid.hpp"
+
 namespace zt::sensors {
 namespace {
 
@@ -320,6 +322,7 @@ struct GeometricPixy::Impl {
   Sphere robot_bound;
   std::vector<std::array<Vec3, 3>> caps;  // robot body frame, see capsOf
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
+  RobotSolid robot_solid;             // body frame: the collision shapes, for exact sight lines
   std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
   // Per row, the own body's columns when they form one interval (left > right: none).
   struct OwnSpan {
@@ -343,12 +346,14 @@ struct GeometricPixy::Impl {
     PixelBox box;
   };
   std::vector<Object> objects;
+  std::vector<Iso3> robot_to_body;  // this frame's arena-to-body transform of every robot
 
   Impl(const desc::WorldDescription& w)
       : def(w.camera),
         lens(w.camera.lens),
         width(w.camera.lens.width),
-        height(w.camera.lens.height) {
+        height(w.camera.lens.height),
+        robot_solid(w.robots.body) {
     const desc::Frame* cam = w.robots.body.findFrame("pixy_optical");
     if (cam == nullptr)
       throw std::invalid_argument("GeometricPixy: the robot URDF has no pixy_optical link");
@@ -561,23 +566,30 @@ struct GeometricPixy::Impl {
   bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                      const Vec3& lens_pos) const {
     if (obj.kind == Kind::Marker && !caps.empty()) return true;  // its own Pixy may hide it
-    return otherRobotNear(ph, robot, obj, lens_pos);
+    return !robotsNear(ph, robot, obj, lens_pos).empty();
   }
 
-  // Whether the line of sight to obj crosses a column around some robot other than the viewer
-  // (and, for a marker, other than its own robot, whose parts capsHide() handles).
-  bool otherRobotNear(const phys::PhysicsWorld& ph, int robot, const Object& obj,
-                      const Vec3& lens_pos) const {
+  // A robot that may stand in a line of sight: the arena-to-body transform of its pose.
+  struct Occluder {
+    Iso3 to_body;
+  };
+
+  // The robots other than the viewer (and, for a marker, other than its own robot, whose parts
+  // the caps handle) with a bounding column that the line of sight to obj crosses.
+  std::vector<Occluder> robotsNear(const phys::PhysicsWorld& ph, int robot, const Object& obj,
+                                   const Vec3& lens_pos) const {
+    std::vector<Occluder> out;
     const Vec3 c = obj.pose * obj.outline->centre();
     for (int k = 0; k < ph.robotCount(); ++k) {
       if (k == robot || (obj.kind == Kind::Marker && k == obj.index)) continue;
-      const Iso3 pose = ph.robotPose(k);
-      for (const Column& col : robot_columns) {
-        if (col.crossedBy(pose.inverse() * lens_pos, pose.inverse() * c, obj.outline->radius()))
-          return true;
-      }
+      const Iso3& to_body = robot_to_body[static_cast<std::size_t>(k)];
+      const Vec3 a = to_body * lens_pos, b = to_body * c;
+      if (std::any_of(robot_columns.begin(), robot_columns.end(), [&](const Column& col) {
+            return col.crossedBy(a, b, obj.outline->radius());
+          }))
+        out.push_back(Occluder{to_body});
     }
-    return false;
+    return out;
   }
 
   // One cell of an object's footprint: its pixel rectangle and the sample pixel for its ray.
@@ -607,8 +619,8 @@ struct GeometricPixy::Impl {
   }
 
   // Whether a robot body stands between the lens and the object along the cell's sample ray.
-  bool blocked(const phys::PhysicsWorld& ph, int robot, const Object& obj, const Cell& c,
-               const Iso3& cam, bool rays_needed) {
+  bool blocked(const std::vector<Occluder>& occluders, const Object& obj, const Cell& c,
+               const Iso3& cam) {
     const Outline& o = *obj.outline;
     const Vec3 dir = cam.linear() * lens.unproject(c.sx + 0.5, c.sy + 0.5);
     const Vec3 from = cam.translation();
@@ -625,12 +637,11 @@ struct GeometricPixy::Impl {
         if (t && *t < entry) return true;
       }
     }
-    if (!rays_needed) return false;
+    if (occluders.empty()) return false;
     ++rays;
-    const auto hit = ph.rayCast(from, from + (entry + 0.002) * dir, robot,
-                                phys::PhysicsWorld::RayAccuracy::Fast);
-    if (!hit || hit->body.kind != phys::BodyKind::Robot) return false;
-    return !(is_marker && hit->body.index == obj.index);  // own parts: handled above
+    return std::any_of(occluders.begin(), occluders.end(), [&](const Occluder& k) {
+      return robot_solid.entry(k.to_body * from, k.to_body.linear() * dir, entry).has_value();
+    });
   }
 
   void hide(const Object& obj, const Cell& c) {
@@ -648,7 +659,7 @@ struct GeometricPixy::Impl {
   // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
   void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
                         const Iso3& cam) {
-    const bool rays_needed = otherRobotNear(ph, robot, obj, cam.translation());
+    const std::vector<Occluder> occluders = robotsNear(ph, robot, obj, cam.translation());
     const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
     const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
     std::vector<Cell> cells;
@@ -657,8 +668,7 @@ struct GeometricPixy::Impl {
     }
     std::vector<int> verdict(cells.size(), -1);  // -1 = not cast, 0 = in sight, 1 = hidden
     const auto cast = [&](std::size_t k) {
-      if (verdict[k] < 0 && cells[k].sx >= 0)
-        verdict[k] = blocked(ph, robot, obj, cells[k], cam, rays_needed);
+      if (verdict[k] < 0 && cells[k].sx >= 0) verdict[k] = blocked(occluders, obj, cells[k], cam);
       return verdict[k];
     };
     const std::size_t last = cells.size() - 1;
@@ -691,6 +701,8 @@ std::vector<vision::Block> GeometricPixy::frame(const WorldView& view, int robot
   const Iso3 body = ph.robotPose(robot);
   const Iso3 cam = body * m.camera_in_body;
   const Iso3 cam_inv = cam.inverse();
+  m.robot_to_body.clear();
+  for (int k = 0; k < ph.robotCount(); ++k) m.robot_to_body.push_back(ph.robotPose(k).inverse());
   m.collect(ph, robot, cam_inv, body.translation());
   for (auto& obj : m.objects) m.draw(obj, cam_inv);
   for (const auto& obj : m.objects) {

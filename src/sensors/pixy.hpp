@@ -25,9 +25,10 @@
 //   4. occlusion: a marker's top may be hidden by its own robot's Pixy and post: exact
 //      ray-triangle tests against those visual meshes. Other robots' bodies (skirt, chassis,
 //      Pixy): only for an object whose line of sight crosses a vertical column bounding some
-//      robot's low body or upper parts, rays (PhysicsWorld::rayCast, Fast: cm-accurate,
-//      skipping the own robot). Both sample up to kRayGrid x kRayGrid cells of the drawn
-//      footprint; the four corner cells and the centre one are probed first and, when they
+//      robot's low body or upper parts, exact rays against those robots' collision shapes
+//      (robot_solid.hpp, in closed form: a Bullet ray query cost half a 16-robot trial, and
+//      stopped at a puck in front of the robot). Both sample up to kRayGrid x kRayGrid cells of the
+//      drawn footprint; the four corner cells and the centre one are probed first and, when they
 //      agree, decide for all; a hidden cell is cleared;
 //   5. the buffer's pixels are signature hits, and vision::detectBlocksInHits applies the
 //      firmware's runs, blobs, min area, merging, enclosed-box removal and block order.
