@@ -236,9 +236,12 @@ void lshapeClaims(std::ostream& out, const Study* s) {
       << verdict(at_mid.ci95 && at_short.mean < at_mid.ci95->first) << " (" << fmt(shortest, 3)
       << " m: " << fmt(at_short.mean) << ", " << fmt(middle, 3) << " m: " << fmt(at_mid.mean)
       << ").\n";
-  out << "- Interior malformed at the longest range: not measured (needs a shape metric of the L's "
-         "interior; the "
-         "proportion in the goal does not see it, and overhead renders need the renderer).\n\n";
+  out << "- Interior malformed at the longest range: not judged (needs a shape metric of the L's "
+         "interior, which the proportion in the goal does not see); "
+      << (fs::is_directory(s->dir / "renders")
+              ? "see the final states below."
+              : "scripts/render-final.sh " + s->dir.string() + " adds final-state renders.")
+      << "\n\n";
 }
 
 void perturbationClaims(std::ostream& out, const Study* s) {
@@ -310,6 +313,52 @@ void masksClaims(std::ostream& out, const Study* s) {
       << verdict(rank <= std::max<std::size_t>(1, ranked.size() / 20)) << ".\n\n";
 }
 
+// "key = value, ..." of the grid values a run of the study was made with (runs.csv's columns
+// between "condition" and "trial"); "" when runs.csv does not list the run.
+std::string conditionLabel(const Study& s, const std::string& run_id) {
+  const int id = s.runs.col("run_id"), first = s.runs.col("condition") + 1,
+            end = s.runs.col("trial");
+  if (id < 0 || first < 1 || end < first) return "";
+  for (const auto& r : s.runs.rows) {
+    if (r.size() != s.runs.header.size() || r[static_cast<std::size_t>(id)] != run_id) continue;
+    std::string label;
+    for (int c = first; c < end; ++c) {
+      if (!label.empty()) label += ", ";
+      label += s.runs.header[static_cast<std::size_t>(c)] + " = " + r[static_cast<std::size_t>(c)];
+    }
+    return label;
+  }
+  return "";
+}
+
+// Final-state overhead renders made by scripts/render-final.sh (DIR/renders/<run-id>/*.png).
+void rendersSection(std::ostream& out, const std::vector<Study>& studies,
+                    const fs::path& report_dir) {
+  bool heading = false;
+  for (const Study& s : studies) {
+    if (!fs::is_directory(s.dir / "renders")) continue;
+    std::vector<fs::path> pngs;
+    for (const auto& run : fs::directory_iterator(s.dir / "renders")) {
+      if (!run.is_directory() || run.path().filename().string().starts_with(".")) continue;
+      for (const auto& f : fs::directory_iterator(run.path()))
+        if (f.path().extension() == ".png") pngs.push_back(f.path());
+    }
+    std::sort(pngs.begin(), pngs.end());
+    for (const fs::path& png : pngs) {
+      if (!heading) {
+        out << "## Final states\n\nOverhead renders (scripts/render-final.sh: each run's own "
+               "command re-run to its last time).\n\n";
+        heading = true;
+      }
+      const std::string run = png.parent_path().filename().string();
+      const std::string cond = conditionLabel(s, run);
+      out << "![" << run << "](" << fs::relative(png, report_dir).string() << ")\n\n*"
+          << s.exp.value("name", std::string()) << ", run " << run
+          << (cond.empty() ? "" : ", " + cond) << ", " << png.stem().string() << "*\n\n";
+    }
+  }
+}
+
 void plotsSection(std::ostream& out, const std::vector<Study>& studies,
                   const fs::path& report_dir) {
   out << "## Plots\n\n";
@@ -329,6 +378,7 @@ void plotsSection(std::ostream& out, const std::vector<Study>& studies,
   if (!any)
     out << "None: no plots/ in the folders given (aggregate with python3-matplotlib "
            "installed).\n\n";
+  rendersSection(out, studies, report_dir);
 }
 
 }  // namespace

@@ -132,3 +132,39 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
 
 }  // namespace
 }  // namespace zt::exp
+
+namespace zt::exp {
+namespace {
+
+TEST(Report, EmbedsFinalStateRendersWithTheirRunsCondition) {
+  const fs::path dir = scratch("report3");
+  syntheticStudy(dir / "lshape", "lshape", "camera.puck_range", {1, 2, 3},
+                 {{10, 12}, {8, 9}, {2, 3}}, {100, 100, 100});
+  const std::string run = runId(1, 0, 3, 2);
+  writeFile(dir / "lshape" / "renders" / run / "overhead_240.png", "png bytes");
+  writeFile(dir / "lshape" / "renders" / ".c002-t00.part" / "overhead_240.png", "unfinished");
+  writeReport({dir / "lshape"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(r.find("see the final states below"), std::string::npos) << r;
+  EXPECT_NE(r.find("## Final states"), std::string::npos) << r;
+  EXPECT_NE(r.find("![" + run + "](lshape/renders/" + run + "/overhead_240.png)"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("*lshape, run " + run + ", camera.puck_range = 2, overhead_240*"),
+            std::string::npos)
+      << r;
+  EXPECT_EQ(r.find(".part"), std::string::npos) << r;  // an interrupted render is not shown
+}
+
+TEST(Report, WithoutRendersItSaysHowToMakeThem) {
+  const fs::path dir = scratch("report4");
+  syntheticStudy(dir / "lshape", "lshape", "camera.puck_range", {1, 2, 3}, {{10}, {8}, {2}},
+                 {100, 100, 100});
+  writeReport({dir / "lshape"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(r.find("scripts/render-final.sh"), std::string::npos) << r;
+  EXPECT_EQ(r.find("## Final states"), std::string::npos) << r;
+}
+
+}  // namespace
+}  // namespace zt::exp
