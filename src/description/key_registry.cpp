@@ -917,6 +917,10 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("physics.collision_margin", "m",
                         "Bullet collision margin of convex hulls and boxes",
                         ZT_FIELD(physics.collision_margin), atLeast(0)));
+  t.push_back(numberKey("physics.max_contact_depth", "m",
+                        "A contact point deeper than this is a collision-detection failure and is "
+                        "dropped (counted as rejected_contacts in summary.json)",
+                        ZT_FIELD(physics.max_contact_depth), above(0)));
   t.push_back(boolKey(
       "physics.sleeping",
       "Let resting bodies sleep (not simulated until touched): faster, and pucks at rest stay "

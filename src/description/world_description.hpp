@@ -127,6 +127,11 @@ struct PhysicsDef {
   double broadphase_margin = 0.005;           // m, Bullet gDbvtMargin
   double collision_margin = 0.0005;           // m, convex hull / box margin
   bool sleeping = true;                       // resting pucks sleep
+  // m, a contact point deeper than this is dropped before the solver sees it. Bullet's SAT on the
+  // skirt prism against a 1.7 m wall box now and then returns one point on the wall's far end,
+  // ~1 m "deep" (one step, about 1 run in 15 of 240 s); solved, it shifted the robot 19 mm and
+  // turned it 9 degrees in 4 ms. The deepest real overlap measured, a pinned puck, is 21 mm.
+  double max_contact_depth = 0.05;
 };
 
 // How a robot's Pixy frame is made (camera.mode).

@@ -343,12 +343,17 @@ struct PhysicsWorld::Impl {
     const int n = dispatcher.getNumManifolds();
     for (int i = 0; i < n; ++i) {
       btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-      const int contacts = m->getNumContacts();
-      if (contacts == 0) continue;
+      if (m->getNumContacts() == 0) continue;
       const auto* a = static_cast<const BodyInfo*>(m->getBody0()->getUserPointer());
       const auto* b = static_cast<const BodyInfo*>(m->getBody1()->getUserPointer());
-      for (int j = 0; j < contacts; ++j) {
+      for (int j = 0; j < m->getNumContacts(); ++j) {
         btManifoldPoint& p = m->getContactPoint(j);
+        if (-static_cast<double>(p.getDistance()) > def.max_contact_depth) {
+          // A collision-detection failure, not an overlap the bodies reached: see PhysicsDef.
+          m->removeContactPoint(j--);
+          ++health.rejected_contacts;
+          continue;
+        }
         const Material ma = a->material(p.m_index0);
         const Material mb = b->material(p.m_index1);
         p.m_combinedFriction = friction[static_cast<int>(ma)][static_cast<int>(mb)];

@@ -27,6 +27,7 @@ struct StepHealth {
   double max_robot_puck_penetration = 0.0;   // m
   double max_puck_screen_penetration = 0.0;  // m
   int nan_bodies = 0;                        // bodies whose state is not finite after the step
+  int rejected_contacts = 0;  // contact points deeper than physics.max_contact_depth, dropped
 };
 
 // Forces the ground took from each track last step (N, along the robot's forward axis, positive

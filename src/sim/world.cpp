@@ -268,6 +268,7 @@ void World::recordHealth(const phys::StepHealth& h) {
   health_.step_depths.push_back(static_cast<float>(depth));
   if (depth > kPenetrationLimit) ++health_.steps_over_2mm;
   health_.nan_count += h.nan_bodies;
+  health_.rejected_contacts += h.rejected_contacts;
   if (physics_->stepCount() % steps_per_control_ != 0) return;
   for (int i = 0; i < physics_->puckCount(); ++i) {
     const Vec3 p = physics_->puckPose(i).translation();

@@ -34,6 +34,7 @@ struct Health {
   std::vector<float> step_depths;            // m, per step max(robot-puck, puck-screen) depth
   std::set<int> escaped_pucks;               // left the screen area or fell below it
   int nan_count = 0;                         // non-finite body states seen (the trial stops)
+  std::int64_t rejected_contacts = 0;        // contact points dropped as deeper than possible
   double depthQuantile(double q) const;      // m, e.g. q = 0.999
 };
 

@@ -113,6 +113,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.contact_breaking_threshold",
                         "physics.broadphase_margin",
                         "physics.collision_margin",
+                        "physics.max_contact_depth",
                         "physics.sleeping",
                         "camera.mode",
                         "camera.lens.model",

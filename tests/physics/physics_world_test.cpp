@@ -110,3 +110,32 @@ TEST(PhysicsWorld, RayHitsAWallAtItsDistance) {
 
 }  // namespace
 }  // namespace zt::phys
+
+namespace zt::phys {
+namespace {
+
+// A contact point deeper than physics.max_contact_depth is taken as a collision-detection failure:
+// dropped before the solver (the puck stays where it was put) and counted. A shallower one is kept.
+TEST(PhysicsWorld, ContactDeeperThanTheLimitIsDroppedAndCounted) {
+  for (const double limit : {0.001, 0.05}) {
+    desc::PhysicsDef def;
+    def.max_contact_depth = limit;
+    PhysicsWorld w(def, arenaBody());
+    w.addRobot(robotBody(), {}, Pose2{0.5, 0.5, 0.0});
+    const double half = 0.0318 / 2, overlap = 0.004;
+    const double y0 = 0.5 + zt::testing::kSkirtRadius + half - overlap;
+    w.addPuck(puckBody(), Pose2{0.5, y0, 0.0});
+    const StepHealth h = w.step();
+    if (limit < overlap) {
+      EXPECT_GT(h.rejected_contacts, 0) << limit;
+      EXPECT_LT(h.max_robot_puck_penetration, limit) << limit;
+      EXPECT_NEAR(w.puckPose(0).translation().y(), y0, 1e-4) << limit;
+    } else {
+      EXPECT_EQ(h.rejected_contacts, 0) << limit;
+      EXPECT_GT(h.max_robot_puck_penetration, 0.5 * overlap) << limit;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace zt::phys
