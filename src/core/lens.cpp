@@ -89,7 +89,7 @@ std::string Lens::renderable(const LensDef& def) {
       text, sizeof text,
       "a lens the renderer covers: at most 75 deg off axis in the image corners (this one "
       "sees %.1f deg; narrow h_fov)",
-      angle * 180.0 / 3.14159265358979323846);
+      angle * 180.0 / std::numbers::pi);
   return text;
 }
 

@@ -214,50 +214,14 @@ std::vector<Column> columnsOf(const desc::BodyDescription& body, double split) {
   return out;
 }
 
-// Entry distance of the ray (origin o, unit d, both in the box's frame) into the box [lo, hi].
-std::optional<double> slabEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
-  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(d[k]) < 1e-12) {
-      if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
-      continue;
-    }
-    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (t0 > t1) return std::nullopt;
-  }
-  return t0;
-}
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();  // m, an unbounded ray
 
 // Entry distance of the ray (o, unit d) into the upright cylinder inscribed in the box [lo, hi]
 // (the marker collar); nullopt when it misses.
-std::optional<double> cylinderEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
-  const double r = 0.25 * ((hi.x() - lo.x()) + (hi.y() - lo.y()));
-  const double cx = 0.5 * (lo.x() + hi.x()), cy = 0.5 * (lo.y() + hi.y());
-  std::optional<double> best;
-  const auto take = [&](double t) {
-    if (t >= 0 && (!best || t < *best)) best = t;
-  };
-  const double ox = o.x() - cx, oy = o.y() - cy;
-  const double qa = d.x() * d.x() + d.y() * d.y();
-  if (qa > 1e-18) {
-    const double qb = 2 * (ox * d.x() + oy * d.y()), qc = ox * ox + oy * oy - r * r;
-    const double disc = qb * qb - 4 * qa * qc;
-    if (disc >= 0) {
-      const double t = (-qb - std::sqrt(disc)) / (2 * qa);
-      const double z = o.z() + t * d.z();
-      if (z >= lo.z() && z <= hi.z()) take(t);
-    }
-  }
-  for (double zc : {lo.z(), hi.z()}) {
-    if (std::abs(d.z()) < 1e-12) continue;
-    const double t = (zc - o.z()) / d.z();
-    const double x = ox + t * d.x(), y = oy + t * d.y();
-    if (x * x + y * y <= r * r) take(t);
-  }
-  return best;
+std::optional<double> collarEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  return uprightCylinderEntry(o, d, 0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()),
+                              0.25 * ((hi.x() - lo.x()) + (hi.y() - lo.y())), lo.z(), hi.z(),
+                              kNoLimit);
 }
 
 struct P2 {
@@ -562,32 +526,20 @@ struct GeometricPixy::Impl {
     }
   }
 
-  // Step 4: does some robot body stand between the lens and this object?
-  bool mayBeOccluded(const phys::PhysicsWorld& ph, int robot, const Object& obj,
-                     const Vec3& lens_pos) const {
-    if (obj.kind == Kind::Marker && !caps.empty()) return true;  // its own Pixy may hide it
-    return !robotsNear(ph, robot, obj, lens_pos).empty();
-  }
-
-  // A robot that may stand in a line of sight: the arena-to-body transform of its pose.
-  struct Occluder {
-    Iso3 to_body;
-  };
-
-  // The robots other than the viewer (and, for a marker, other than its own robot, whose parts
-  // the caps handle) with a bounding column that the line of sight to obj crosses.
-  std::vector<Occluder> robotsNear(const phys::PhysicsWorld& ph, int robot, const Object& obj,
-                                   const Vec3& lens_pos) const {
-    std::vector<Occluder> out;
+  // Step 4: the robots that may stand between the lens and obj: every robot other than the
+  // viewer (and, for a marker, other than its own robot, whose parts the caps handle) with a
+  // bounding column that the line of sight crosses. Indices into robot_to_body.
+  std::vector<int> robotsNear(int robot, const Object& obj, const Vec3& lens_pos) const {
+    std::vector<int> out;
     const Vec3 c = obj.pose * obj.outline->centre();
-    for (int k = 0; k < ph.robotCount(); ++k) {
+    for (int k = 0; k < static_cast<int>(robot_to_body.size()); ++k) {
       if (k == robot || (obj.kind == Kind::Marker && k == obj.index)) continue;
       const Iso3& to_body = robot_to_body[static_cast<std::size_t>(k)];
       const Vec3 a = to_body * lens_pos, b = to_body * c;
       if (std::any_of(robot_columns.begin(), robot_columns.end(), [&](const Column& col) {
             return col.crossedBy(a, b, obj.outline->radius());
           }))
-        out.push_back(Occluder{to_body});
+        out.push_back(k);
     }
     return out;
   }
@@ -619,7 +571,7 @@ struct GeometricPixy::Impl {
   }
 
   // Whether a robot body stands between the lens and the object along the cell's sample ray.
-  bool blocked(const std::vector<Occluder>& occluders, const Object& obj, const Cell& c,
+  bool blocked(const std::vector<int>& occluders, const Object& obj, const Cell& c,
                const Iso3& cam) {
     const Outline& o = *obj.outline;
     const Vec3 dir = cam.linear() * lens.unproject(c.sx + 0.5, c.sy + 0.5);
@@ -628,7 +580,7 @@ struct GeometricPixy::Impl {
     const Vec3 bo = to_body * from, bd = to_body.linear() * dir;
     const bool is_marker = obj.kind == Kind::Marker;
     const double entry =
-        (is_marker ? cylinderEntry(bo, bd, o.lo, o.hi) : slabEntry(bo, bd, o.lo, o.hi))
+        (is_marker ? collarEntry(bo, bd, o.lo, o.hi) : boxEntry(bo, bd, o.lo, o.hi, kNoLimit))
             .value_or((obj.pose * o.centre() - from).norm());
     // The marker's own robot's parts above it: exact ray-triangle tests in the body frame.
     if (is_marker) {
@@ -639,8 +591,9 @@ struct GeometricPixy::Impl {
     }
     if (occluders.empty()) return false;
     ++rays;
-    return std::any_of(occluders.begin(), occluders.end(), [&](const Occluder& k) {
-      return robot_solid.entry(k.to_body * from, k.to_body.linear() * dir, entry).has_value();
+    return std::any_of(occluders.begin(), occluders.end(), [&](int k) {
+      const Iso3& to_body = robot_to_body[static_cast<std::size_t>(k)];
+      return robot_solid.entry(to_body * from, to_body.linear() * dir, entry).has_value();
     });
   }
 
@@ -657,9 +610,7 @@ struct GeometricPixy::Impl {
   // Step 4 on a grid of up to kRayGrid x kRayGrid cells. The four corner cells and the centre
   // one are probed first; when they agree the whole footprint takes their verdict (an object
   // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
-  void resolveOcclusion(const phys::PhysicsWorld& ph, int robot, const Object& obj,
-                        const Iso3& cam) {
-    const std::vector<Occluder> occluders = robotsNear(ph, robot, obj, cam.translation());
+  void resolveOcclusion(const Object& obj, const std::vector<int>& occluders, const Iso3& cam) {
     const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
     const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
     std::vector<Cell> cells;
@@ -706,8 +657,10 @@ std::vector<vision::Block> GeometricPixy::frame(const WorldView& view, int robot
   m.collect(ph, robot, cam_inv, body.translation());
   for (auto& obj : m.objects) m.draw(obj, cam_inv);
   for (const auto& obj : m.objects) {
-    if (!obj.box.empty() && m.mayBeOccluded(ph, robot, obj, cam.translation()))
-      m.resolveOcclusion(ph, robot, obj, cam);
+    if (obj.box.empty()) continue;
+    const std::vector<int> occluders = m.robotsNear(robot, obj, cam.translation());
+    const bool own_caps = obj.kind == Impl::Kind::Marker && !m.caps.empty();  // its own Pixy
+    if (own_caps || !occluders.empty()) m.resolveOcclusion(obj, occluders, cam);
   }
   return vision::detectBlocksInHits(m.hits, m.def.ccc);
 }

@@ -40,21 +40,44 @@ std::optional<double> sphereEntry(double r, const Vec3& o, const Vec3& d, double
   return t;
 }
 
-// An upright cylinder about the shape frame's z axis, |z| <= h.
-std::optional<double> cylinderEntry(double r, double h, const Vec3& o, const Vec3& d,
-                                    double max_t) {
+bool samePlane(const Plane& a, const Plane& b) {
+  return a.normal.dot(b.normal) > 1 - 1e-9 && std::abs(a.offset - b.offset) < 1e-7;
+}
+
+}  // namespace
+
+std::optional<double> boxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi,
+                               double max_t) {
+  double t0 = 0.0, t1 = max_t;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return std::nullopt;
+  }
+  return t0;
+}
+
+std::optional<double> uprightCylinderEntry(const Vec3& o, const Vec3& d, double cx, double cy,
+                                           double r, double z0, double z1, double max_t) {
   double t0 = 0.0, t1 = max_t;
   if (std::abs(d.z()) < 1e-15) {
-    if (std::abs(o.z()) > h) return std::nullopt;
+    if (o.z() < z0 || o.z() > z1) return std::nullopt;
   } else {
-    double a = (-h - o.z()) / d.z(), b = (h - o.z()) / d.z();
+    double a = (z0 - o.z()) / d.z(), b = (z1 - o.z()) / d.z();
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
   }
+  const double ox = o.x() - cx, oy = o.y() - cy;
   const double qa = d.x() * d.x() + d.y() * d.y();
-  const double qb = o.x() * d.x() + o.y() * d.y();
-  const double qc = o.x() * o.x() + o.y() * o.y() - r * r;
+  const double qb = ox * d.x() + oy * d.y();
+  const double qc = ox * ox + oy * oy - r * r;
   if (qa < 1e-18) {
     if (qc > 0) return std::nullopt;
   } else {
@@ -67,20 +90,6 @@ std::optional<double> cylinderEntry(double r, double h, const Vec3& o, const Vec
   if (t0 > t1) return std::nullopt;
   return t0;
 }
-
-std::vector<Plane> boxPlanes(const Vec3& half) {
-  std::vector<Plane> out;
-  for (int k = 0; k < 3; ++k) {
-    for (double s : {-1.0, 1.0}) out.push_back(Plane{s * Vec3::Unit(k), half[k]});
-  }
-  return out;
-}
-
-bool samePlane(const Plane& a, const Plane& b) {
-  return a.normal.dot(b.normal) > 1 - 1e-9 && std::abs(a.offset - b.offset) < 1e-7;
-}
-
-}  // namespace
 
 std::vector<Plane> hullPlanes(const std::vector<Vec3>& pts) {
   std::vector<Plane> out;
@@ -117,7 +126,6 @@ RobotSolid::RobotSolid(const desc::BodyDescription& body) {
     switch (s.kind) {
       case desc::ShapeKind::Box:
         p.half = 0.5 * s.box_size;
-        p.planes = boxPlanes(p.half);
         p.bound_radius = p.half.norm();
         break;
       case desc::ShapeKind::Sphere:
@@ -146,8 +154,9 @@ std::optional<double> RobotSolid::partEntry(const Part& p, const Vec3& o, const 
     case desc::ShapeKind::Sphere:
       return sphereEntry(p.radius, so, sd, max_t);
     case desc::ShapeKind::Cylinder:
-      return cylinderEntry(p.radius, p.half.z(), so, sd, max_t);
+      return uprightCylinderEntry(so, sd, 0.0, 0.0, p.radius, -p.half.z(), p.half.z(), max_t);
     case desc::ShapeKind::Box:
+      return boxEntry(so, sd, -p.half, p.half, max_t);
     case desc::ShapeKind::ConvexHull:
       break;
   }

@@ -21,6 +21,14 @@ struct Plane {
 // of points and are built once per world). Coplanar duplicates are merged.
 std::vector<Plane> hullPlanes(const std::vector<Vec3>& points);
 
+// Entry distance (m) of the ray (origin o, unit d) into the box [lo, hi] / into the upright
+// cylinder of radius r about (cx, cy) spanning z in [z0, z1], when it lies within [0, max_t]; 0
+// when o is inside. Frames are the caller's.
+std::optional<double> boxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi,
+                               double max_t);
+std::optional<double> uprightCylinderEntry(const Vec3& o, const Vec3& d, double cx, double cy,
+                                           double r, double z0, double z1, double max_t);
+
 class RobotSolid {
  public:
   explicit RobotSolid(const desc::BodyDescription& body);
