@@ -14,18 +14,23 @@ struct BenchArgs {
   std::string world = "worlds/line.yaml";
   double duration = 20.0;          // s simulated per scene
   double rendered_duration = 2.0;  // s simulated with the rendered camera (0 = skip)
+  std::vector<std::string> sets;   // KEY=VALUE world overrides, applied after the bench's own
 };
 
 int runBench(const BenchArgs& a) {
+  std::vector<desc::Override> extra;
+  for (const std::string& s : a.sets) extra.push_back(desc::parseOverride(s));
   const std::vector<exp::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
   std::cout << "Real-time factor, one thread, " << a.duration
-            << " s simulated per scene, robots wandering (" << a.world << ")\n\n";
-  const auto rows = exp::runBenchmark(a.world, cases, a.duration);
+            << " s simulated per scene, robots wandering (" << a.world << ")\n";
+  for (const std::string& s : a.sets) std::cout << "  --set " << s << "\n";
+  std::cout << "\n";
+  const auto rows = exp::runBenchmark(a.world, cases, a.duration, extra);
   exp::printBenchTable(std::cout, rows);
   std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz (" << a.world << ")\n\n";
-  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(a.world, false, a.duration)};
+  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(a.world, false, a.duration, extra)};
   if (a.rendered_duration > 0)
-    cams.push_back(exp::runCameraBenchmark(a.world, true, a.rendered_duration));
+    cams.push_back(exp::runCameraBenchmark(a.world, true, a.rendered_duration, extra));
   exp::printCameraBenchTable(std::cout, cams);
   return 0;
 }
@@ -43,6 +48,9 @@ Command addBenchCommand(CLI::App& app) {
                   "Simulated seconds with the rendered camera (0 = skip)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--set", args->sets,
+                  "KEY=VALUE world override after the bench's own, VALUE parsed as YAML "
+                  "(repeatable), e.g. physics.solver_iterations=20");
   return {cmd, [args] { return runBench(*args); }};
 }
 

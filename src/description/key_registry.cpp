@@ -892,6 +892,14 @@ std::vector<KeySpec> buildTable() {
       "physics.solver_iterations", "-",
       "Bullet constraint solver iterations per step; more gives stiffer contacts and costs time",
       ZT_FIELD(physics.solver_iterations), atLeast(1)));
+  t.push_back(numberKey("physics.contact_erp", "-",
+                        "Share of a contact's penetration removed per step by the split-impulse "
+                        "pass (Bullet m_erp2); 1 removes it all, without adding velocity",
+                        ZT_FIELD(physics.contact_erp), closed(0, 1)));
+  t.push_back(numberKey("physics.warmstart_factor", "-",
+                        "Share of each contact's last-step impulse the solver starts from (Bullet "
+                        "m_warmstartingFactor); 1 carries it over whole",
+                        ZT_FIELD(physics.warmstart_factor), closed(0, 1)));
   t.push_back(numberKey("physics.puck_friction", "-",
                         "Friction coefficient of a puck (ABS) on the screen film",
                         ZT_FIELD(physics.puck_friction), atLeast(0)));

@@ -23,22 +23,27 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 desc::WorldDescription benchWorld(const std::filesystem::path& file, const BenchCase& c,
-                                  double sim_seconds) {
-  return desc::loadWorld(file, {{"robots.count", std::to_string(c.robots)},
-                                {"pucks.count", std::to_string(c.pucks)},
-                                {"robots.poses", "[]"},
-                                {"pucks.poses", "[]"},
-                                {"robots.controller", "{type: wander}"},
-                                {"trial.duration", std::to_string(sim_seconds)}});
+                                  double sim_seconds, const std::vector<desc::Override>& extra,
+                                  bool rendered = false) {
+  std::vector<desc::Override> sets{{"robots.count", std::to_string(c.robots)},
+                                   {"pucks.count", std::to_string(c.pucks)},
+                                   {"robots.poses", "[]"},
+                                   {"pucks.poses", "[]"},
+                                   {"robots.controller", "{type: wander}"},
+                                   {"trial.duration", std::to_string(sim_seconds)}};
+  if (rendered) sets.push_back({"camera.mode", "rendered"});
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return desc::loadWorld(file, sets);
 }
 
 }  // namespace
 
 std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
-                                   const std::vector<BenchCase>& cases, double sim_seconds) {
+                                   const std::vector<BenchCase>& cases, double sim_seconds,
+                                   const std::vector<desc::Override>& extra) {
   std::vector<BenchRow> rows;
   for (const BenchCase& c : cases) {
-    const desc::WorldDescription world = benchWorld(world_file, c, sim_seconds);
+    const desc::WorldDescription world = benchWorld(world_file, c, sim_seconds, extra);
     sim::World full(world);
     const std::int64_t steps = full.totalSteps();
     std::vector<float> belts;  // per step, per robot: left, right (m/s), as the full run set them
@@ -79,17 +84,9 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
 }
 
 CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
-                                  double sim_seconds) {
-  desc::WorldDescription world = benchWorld(world_file, BenchCase{}, sim_seconds);
-  if (rendered) {
-    world = desc::loadWorld(world_file, {{"robots.count", "4"},
-                                         {"pucks.count", "40"},
-                                         {"robots.poses", "[]"},
-                                         {"pucks.poses", "[]"},
-                                         {"robots.controller", "{type: wander}"},
-                                         {"trial.duration", std::to_string(sim_seconds)},
-                                         {"camera.mode", "rendered"}});
-  }
+                                  double sim_seconds, const std::vector<desc::Override>& extra) {
+  const desc::WorldDescription world =
+      benchWorld(world_file, BenchCase{}, sim_seconds, extra, rendered);
   sim::World trial(world);
   std::unique_ptr<sensors::PixyCamera> camera = sensors::makePixyCamera(world);
   const auto steps_per_frame =

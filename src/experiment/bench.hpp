@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "description/world_loader.hpp"
+
 namespace zt::exp {
 
 struct BenchCase {
@@ -36,12 +38,15 @@ struct CameraBenchRow {
   double render_share = 0.0;    // rendered: frames actually rendered / frames asked
 };
 
+// `extra` overrides apply after the bench's own (scene size, wander, duration), e.g. solver keys.
 CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
-                                  double sim_seconds);
+                                  double sim_seconds,
+                                  const std::vector<desc::Override>& extra = {});
 void printCameraBenchTable(std::ostream& out, const std::vector<CameraBenchRow>& rows);
 
 std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
-                                   const std::vector<BenchCase>& cases, double sim_seconds);
+                                   const std::vector<BenchCase>& cases, double sim_seconds,
+                                   const std::vector<desc::Override>& extra = {});
 void printBenchTable(std::ostream& out, const std::vector<BenchRow>& rows);
 
 }  // namespace zt::exp

@@ -18,6 +18,9 @@ namespace {
 // track belts (conveyor contacts).
 enum class Material : std::uint8_t { Screen, Wall, LeftTrack, RightTrack, RobotShell, Puck, Count };
 constexpr int kMaterials = static_cast<int>(Material::Count);
+// m (negative: a depth), contacts deeper than this are pushed apart by Bullet's split-impulse pass
+// (positions only); the -4 cm default would never act at mm scale.
+constexpr double kSplitImpulseDepth = -0.0001;
 
 bool isTrack(Material m) {
   return m == Material::LeftTrack || m == Material::RightTrack;
@@ -236,11 +239,11 @@ struct PhysicsWorld::Impl {
     world->getDispatchInfo().m_enableSatConvex = true;
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = def.solver_iterations;
+    info.m_warmstartingFactor = static_cast<btScalar>(def.warmstart_factor);
     // Conveyor contacts need the solver to keep our friction directions and constrain both.
     info.m_solverMode |=
         SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
-    // Split impulse acts only below this depth; the -4 cm default never acts at mm scale.
-    info.m_splitImpulsePenetrationThreshold = btScalar(-0.0001);
+    info.m_splitImpulsePenetrationThreshold = btScalar(kSplitImpulseDepth);
     fillFrictionTable();
   }
 
@@ -366,6 +369,7 @@ struct PhysicsWorld::Impl {
                                false);
         }
         recordDepth(*a, *b, ma, mb, -static_cast<double>(p.getDistance()));
+        setSplitImpulseErp(p);
         if (isTrack(ma) && !isTrack(mb) && b->ref.kind != BodyKind::Robot) {
           driveBelt(p, robots[static_cast<std::size_t>(a->ref.index)], ma, true);
         } else if (isTrack(mb) && !isTrack(ma) && a->ref.kind != BodyKind::Robot) {
@@ -404,6 +408,20 @@ struct PhysicsWorld::Impl {
       if (level.length2() < btScalar(1e-12)) return;
     }
     p.m_normalWorldOnB = level.normalized();
+  }
+
+  // Bullet uses one ERP (m_erp2) both for the velocity bias of shallow contacts and for the
+  // split-impulse push of deep ones. A high one on shallow contacts is a stiff Baumgarte term that
+  // rocks a robot on its six track spheres (a drag of 0.5-0.7 N while cruising, measured); on deep
+  // ones it only moves positions. So contact_erp acts on the deep contacts alone (of any pair:
+  // leaving the track contacts out doubled the steps > 2 mm, README *Health*).
+  void setSplitImpulseErp(btManifoldPoint& p) const {
+    if (p.getDistance() < btScalar(kSplitImpulseDepth)) {
+      p.m_contactERP = static_cast<btScalar>(def.contact_erp);
+      p.m_contactPointFlags |= BT_CONTACT_FLAG_HAS_CONTACT_ERP;
+    } else {
+      p.m_contactPointFlags &= ~BT_CONTACT_FLAG_HAS_CONTACT_ERP;
+    }
   }
 
   // Bare mode: the conveyor alone, so robots move as in the full model.

@@ -105,6 +105,8 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "trial.stuck_contact_gap",
                         "physics.rate",
                         "physics.solver_iterations",
+                        "physics.contact_erp",
+                        "physics.warmstart_factor",
                         "physics.puck_friction",
                         "physics.puck_puck_friction",
                         "physics.skirt_friction",

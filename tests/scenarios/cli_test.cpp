@@ -61,6 +61,16 @@ TEST(Cli, SetOfAnUnknownKeyIsBadInput) {
   expectInputError("run worlds/line.yaml --set physics.rat=100", "--set", "physics.rat");
 }
 
+TEST(Cli, BenchSetOfAnUnknownKeyIsBadInput) {
+  expectInputError("bench --duration 0.1 --rendered-duration 0 --set physics.rat=100", "--set",
+                   "physics.rat");
+}
+
+TEST(Cli, ContactErpAboveOneIsBadInput) {
+  expectInputError("run worlds/line.yaml --set physics.contact_erp=1.5", "--set",
+                   "physics.contact_erp");
+}
+
 TEST(Cli, MalformedSetIsBadInput) {
   const Result r = zumotwin("run worlds/line.yaml --set robots.count");
   EXPECT_EQ(r.code, 2) << r.err;

@@ -64,10 +64,12 @@ TEST(TrackedRobot, SpinsInPlaceAtTheRateTheCalibratedTrackWidthPredicts) {
   const double eta = w.description().robots.drive.steering_efficiency;
   const double predicted = eta * (right - left) / kGauge;  // rad/s
   EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.5, predicted, 0.04 * predicted);
-  // Spins about a point near, not at, the origin (the COM sits 6.3 mm ahead, models/README.md):
-  // it stays in place within two centimetres.
-  EXPECT_NEAR(b.x, 0.8, 0.02);
-  EXPECT_NEAR(b.y, 0.46, 0.015);
+  // Spins about a point near, not at, the origin (the COM sits 6.3 mm ahead, models/README.md),
+  // and that point wanders as the six track contacts slip: 4-7 cm in 6 s of spinning, measured
+  // with both Bullet's default solver settings and ours. After 1.5 s it is within three
+  // centimetres.
+  EXPECT_NEAR(b.x, 0.8, 0.03);
+  EXPECT_NEAR(b.y, 0.46, 0.03);
 }
 
 TEST(TrackedRobot, ArcsForUnequalCommands) {

@@ -49,15 +49,15 @@ double meanWallDistance(const SkirtBenchRun& run, const std::string& skirt) {
 }
 
 // worlds/skirt/README.md documents 0 of 20 (seed 1) at the 0.03 m criterion: one drive-in, turn
-// and back-out pass lifts a flush corner puck only a few millimetres off the wall, but it does
-// lift it, where the round skirt leaves it where it was.
+// and back-out pass lifts a flush corner puck only a couple of millimetres off the wall (1.8 mm
+// mean of 20), but it does lift it, where the round skirt leaves it where it was (0.1 mm).
 TEST(SkirtBench, DefaultSkirtFreesACornerPuckInTheDocumentedShare) {
   const SkirtBenchRun run = bench({"default", "nowedge"}, "corner", 6);
   EXPECT_EQ(successes(run, "default"), 0);
   EXPECT_EQ(successes(run, "nowedge"), 0);
   const double flush = 0.0159;  // m, the puck's centre against a wall
-  EXPECT_GT(meanWallDistance(run, "default") - flush, 0.002);
-  EXPECT_LT(meanWallDistance(run, "nowedge") - flush, 0.0015);
+  EXPECT_GT(meanWallDistance(run, "default") - flush, 0.001);
+  EXPECT_LT(meanWallDistance(run, "nowedge") - flush, 0.0005);
   for (const SkirtTrialResult& r : run.rows) {
     EXPECT_TRUE(r.ok);
     EXPECT_EQ(r.lost, 0);
