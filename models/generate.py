@@ -1068,9 +1068,16 @@ def arena_robot():
         BEZEL, PANEL_DEPTH)], [Visual(("mesh", "tv_panel.obj"), "tv_panel")])
     walls, joints = [], [Joint("arena", "screen"), Joint("arena", "panel")]
     for name, centre, size in wall_boxes():
+        # The collision box reaches down to the bottom of the screen slab: a puck wedged into a
+        # corner and pushed into the wall was pushed out downwards, where nothing is under the
+        # wall, and fell through (2 of 960 skirt-bench trials, worlds/skirt/README.md).
+        below = SCREEN_COLLISION_DEPTH
+        collision_size = (size[0], size[1], size[2] + below)
         walls.append(Link(name, ["Wall %.2f m thick, %.2f m high (hardware.md 15 EST), inner face on the "
-                                 "screen edge." % (WALL_THICKNESS, WALL_HEIGHT)],
-                          [Visual(("box", size), "arena_wall")], [Collision(name, ("box", size))]))
+                                 "screen edge; its collision box reaches %.2f m below the screen."
+                                 % (WALL_THICKNESS, WALL_HEIGHT, below)],
+                          [Visual(("box", size), "arena_wall")],
+                          [Collision(name, ("box", collision_size), (0, 0, -below / 2))]))
         joints.append(Joint("arena", name, centre))
     header = ["LG 75UK6190 television lying flat as the arena floor, with walls (Vardy & Ibrahim).",
               "Sources: /work/shared/reference/hardware.md 11, 15."]

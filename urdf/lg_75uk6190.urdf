@@ -27,7 +27,7 @@
       <material name="tv_panel"><color rgba="0.15 0.15 0.16 1"/></material>
     </visual>
   </link>
-  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge. -->
+  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_south">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -35,11 +35,11 @@
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_south">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="1.689 0.02 0.03"/></geometry>
+      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
+      <geometry><box size="1.689 0.02 0.05"/></geometry>
     </collision>
   </link>
-  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge. -->
+  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_north">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -47,11 +47,11 @@
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_north">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="1.689 0.02 0.03"/></geometry>
+      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
+      <geometry><box size="1.689 0.02 0.05"/></geometry>
     </collision>
   </link>
-  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge. -->
+  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_west">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -59,11 +59,11 @@
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_west">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.928 0.03"/></geometry>
+      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.928 0.05"/></geometry>
     </collision>
   </link>
-  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge. -->
+  <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_east">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -71,8 +71,8 @@
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_east">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.928 0.03"/></geometry>
+      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.928 0.05"/></geometry>
     </collision>
   </link>
 
