@@ -120,7 +120,7 @@ struct PhysicsDef {
   // Solver settings (README *Health*): pinned squeezes (a 4 g puck between a 0.35 kg robot and a
   // wall) converge slowly in Gauss-Seidel. Bullet's defaults (10 iterations, erp2 0.2, warm start
   // 0.85) left 8.1 % of the OC2 trial's steps with a contact > 2 mm deep (8 seeds x 60 s); these
-  // leave 0.20 %, and 0.30 % in the 16-robot health world (was 1.0 %; target 0.1 %), for 26 % more
+  // leave 0.23 %, and 0.30 % in the 16-robot health world (was 1.0 %; target 0.1 %), for 26 % more
   // instructions in `zumotwin bench`. For sweeps where speed matters more, set 10 / 0.2 / 0.85.
   int solver_iterations = 20;
   double contact_erp = 0.8;       // -, share of a contact's depth the split-impulse pass removes
