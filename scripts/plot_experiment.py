@@ -2,7 +2,8 @@
 """Plots of an experiment folder (zumotwin experiment / aggregate): reads DIR/aggregate.csv and
 DIR/experiment.json, writes DIR/plots/<metric>.png (mean over time per condition with its 95 %
 confidence band) and, when the experiment names a heatmap, DIR/plots/heatmap_<metric>.png (the
-metric's final mean over two grid keys). Needs Debian's python3-matplotlib; exits 3 without it.
+metric's final mean over two grid keys) and, for a `cross:` experiment, DIR/plots/cross_<metric>.png
+(the final mean and 95 % interval along each key's sweep through the centre). Needs Debian's python3-matplotlib; exits 3 without it.
 
 Usage: /usr/bin/python3 scripts/plot_experiment.py DIR
 """
@@ -96,6 +97,44 @@ def heatmap(plt, exp, rows, spec, path):
     plt.close(fig)
 
 
+def final_rows(rows):
+    """condition -> its aggregate row at the last time."""
+    last = {}
+    for r in rows:
+        c = int(r["condition"])
+        if c not in last or num(r["time"]) > num(last[c]["time"]):
+            last[c] = r
+    return last
+
+
+def cross_plot(plt, exp, rows, metric, path):
+    keys, centre = exp["keys"], exp["cross"]
+    last = final_rows(rows)
+    fig, axes = plt.subplots(len(keys), 1, figsize=(9, 3.2 * len(keys)), squeeze=False)
+    for k, (key, ax) in enumerate(zip(keys, axes[:, 0])):
+        others = [i for i in range(len(keys)) if i != k]
+        sweep = [(float(v[k]), c) for c, v in enumerate(exp["conditions"])
+                 if all(v[i] == centre[keys[i]] for i in others) and c in last]
+        sweep.sort()
+        x = [v for v, _ in sweep]
+        mean = [num(last[c][metric + "_mean"]) for _, c in sweep]
+        lo = [m - num(last[c][metric + "_ci_low"]) for m, (_, c) in zip(mean, sweep)]
+        hi = [num(last[c][metric + "_ci_high"]) - m for m, (_, c) in zip(mean, sweep)]
+        ax.errorbar(x, mean, yerr=[lo, hi], fmt="o", markersize=3, capsize=2, linewidth=0.8)
+        ax.axvline(float(centre[key]), color="red", linewidth=1, alpha=0.6,
+                   label=f"centre {key.split('.')[-1]} = {centre[key]}")
+        fixed = ", ".join(f"{keys[i].split('.')[-1]}={centre[keys[i]]}" for i in others)
+        ax.set_xlabel(f"{key}" + (f"  ({fixed})" if fixed else ""))
+        ax.set_ylabel(metric)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="upper right")
+    axes[0, 0].set_title(f"{exp.get('name', '')}: final {metric}, mean and 95 % interval "
+                         "along each key through the centre")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -122,6 +161,10 @@ def main():
         for m in wanted:
             if m in metrics_of(rows):
                 line_plot(plt, exp, rows, m, os.path.join(out, f"{m}.png"))
+    if exp.get("cross"):
+        for m in wanted:
+            if m in metrics_of(rows):
+                cross_plot(plt, exp, rows, m, os.path.join(out, f"cross_{m}.png"))
     spec = exp.get("heatmap")
     if spec and spec["metric"] in metrics_of(rows):
         heatmap(plt, exp, rows, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))

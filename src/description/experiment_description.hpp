@@ -27,13 +27,17 @@ struct HeatmapDef {
 };
 
 struct ExperimentDescription {
-  std::string file;                // the experiment file, for error messages
-  std::string name;                // default: the file's stem
-  std::string report;              // which paper study it reproduces (robots, lshape, perturbation,
-                                   // hardware, masks) or "" for none; `zumotwin report` reads it
-  std::filesystem::path world;     // base world, resolved relative to the experiment file
-  std::vector<Override> fixed;     // `set:` overrides every run gets, in file order
-  std::vector<GridAxis> grid;      // in file order; conditions are their cartesian product
+  std::string file;             // the experiment file, for error messages
+  std::string name;             // default: the file's stem
+  std::string report;           // which paper study it reproduces (robots, lshape, perturbation,
+                                // hardware, masks) or "" for none; `zumotwin report` reads it
+  std::filesystem::path world;  // base world, resolved relative to the experiment file
+  std::vector<Override> fixed;  // `set:` overrides every run gets, in file order
+  std::vector<GridAxis> grid;   // in file order; conditions are their cartesian product
+  // `cross:` (optional): one value per grid key, the centre of a one-at-a-time sweep. Conditions
+  // are then the centre, and each grid key's other values with every other key at the centre,
+  // in grid order: 1 + sum(n_k - 1) conditions instead of prod(n_k).
+  std::vector<Override> cross;
   int trials = 1;                  // runs per condition
   std::uint64_t seed = 1;          // base seed: run seeds are derived from it, condition and trial
   std::optional<double> duration;  // s, overrides trial.duration when given

@@ -16,8 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardware", "masks"};
-const std::set<std::string> kFields{"name",     "world", "set",     "grid",   "trials",     "seed",
-                                    "duration", "plots", "heatmap", "report", "description"};
+const std::set<std::string> kFields{"name",  "world",   "set",    "grid",
+                                    "cross", "trials",  "seed",   "duration",
+                                    "plots", "heatmap", "report", "description"};
 
 YAML::Node readExperimentFile(const fs::path& file) {
   try {
@@ -96,6 +97,32 @@ std::vector<GridAxis> readGrid(const YAML::Node& n, const std::string& file) {
   return out;
 }
 
+// The centre of a one-at-a-time sweep: exactly the grid keys, each at one of its grid values (so
+// the centre is a condition of every key's sweep).
+std::vector<Override> readCross(const YAML::Node& n, const ExperimentDescription& e) {
+  if (!n.IsMap() || e.grid.empty()) {
+    throw InputError(e.file, "cross", "a map giving every grid key one of its grid values");
+  }
+  std::vector<Override> out;
+  for (const GridAxis& axis : e.grid) {
+    const std::string field = "cross." + axis.key;
+    const YAML::Node v = n[axis.key];
+    if (!v) throw InputError(e.file, field, "one of the grid values of " + axis.key + " (missing)");
+    const std::string text = yamlText(v);
+    if (std::find(axis.values.begin(), axis.values.end(), text) == axis.values.end()) {
+      throw InputError(e.file, field, "one of the grid values of " + axis.key + ", got " + text);
+    }
+    out.push_back({axis.key, text});
+  }
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    const bool in_grid =
+        std::any_of(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.key == key; });
+    if (!in_grid) throw InputError(e.file, "cross." + key, "a grid key");
+  }
+  return out;
+}
+
 std::vector<std::string> readPlots(const YAML::Node& n, const std::string& file) {
   std::vector<std::string> out;
   if (!n) return out;
@@ -160,8 +187,8 @@ ExperimentDescription loadExperiment(const fs::path& file) {
     const std::string key = kv.first.as<std::string>();
     if (!kFields.count(key)) {
       throw InputError(e.file, key,
-                       "one of name, world, set, grid, trials, seed, duration, plots, heatmap, "
-                       "report, description");
+                       "one of name, world, set, grid, cross, trials, seed, duration, plots, "
+                       "heatmap, report, description");
     }
   }
   e.name = root["name"] ? scalarText(root["name"], e.file, "name", "a name") : file.stem().string();
@@ -172,6 +199,7 @@ ExperimentDescription loadExperiment(const fs::path& file) {
     throw InputError(e.file, "world", "an existing world file, got " + world);
   e.fixed = readFixed(root["set"], e.file);
   e.grid = readGrid(root["grid"], e.file);
+  if (root["cross"]) e.cross = readCross(root["cross"], e);
   if (root["trials"]) e.trials = static_cast<int>(integer(root["trials"], e.file, "trials", 1));
   if (root["seed"]) e.seed = static_cast<std::uint64_t>(integer(root["seed"], e.file, "seed", 0));
   if (root["duration"]) {

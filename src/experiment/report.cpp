@@ -273,6 +273,29 @@ void perturbationClaims(std::ostream& out, const Study* s) {
       << verdict(after < before && end >= 0.9 * before) << ".\n\n";
 }
 
+using RankedCells = std::vector<std::pair<double, std::pair<int, int>>>;  // best first
+
+// The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
+// 18, and among the align masks at puck mask 13.
+void crossArms(std::ostream& out, const RankedCells& ranked) {
+  std::size_t puck_rank = 0, puck_n = 0, align_rank = 0, align_n = 0;
+  for (const auto& [mean, cell] : ranked) {
+    if (cell.second == 18) {
+      ++puck_n;
+      if (cell.first == 13) puck_rank = puck_n;
+    }
+    if (cell.first == 13) {
+      ++align_n;
+      if (cell.second == 18) align_rank = align_n;
+    }
+  }
+  out << "The cells are the cross through (13, 18) (`cross:`), not the whole grid: PUCK_MASK 13 "
+         "ranks "
+      << puck_rank << " of " << puck_n << " puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks "
+      << align_rank << " of " << align_n
+      << " align masks at PUCK_MASK 13. A pair far from both is not measured.\n\n";
+}
+
 void masksClaims(std::ostream& out, const Study* s) {
   out << "### PUCK_MASK x ALIGN_MASK\n\n";
   if (s == nullptr) {
@@ -294,7 +317,7 @@ void masksClaims(std::ostream& out, const Study* s) {
       cells[{std::stoi(r[static_cast<std::size_t>(p)]), std::stoi(r[static_cast<std::size_t>(a)])}]
           .push_back(*v);
   }
-  std::vector<std::pair<double, std::pair<int, int>>> ranked;
+  RankedCells ranked;
   for (const auto& [cell, v] : cells) ranked.push_back({summarize(v).mean, cell});
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
@@ -308,8 +331,9 @@ void masksClaims(std::ostream& out, const Study* s) {
   const auto rank = static_cast<std::size_t>(it - ranked.begin()) + 1;
   out << "Cells finished: " << ranked.size() << ". Best: (" << ranked[0].second.first << ", "
       << ranked[0].second.second << ") at " << fmt(ranked[0].first) << ". (13, 18): rank " << rank
-      << " at " << fmt(it->first) << ".\n\n"
-      << "- 13/18 among the best masks (rank within the top 5 % of cells): "
+      << " at " << fmt(it->first) << ".\n\n";
+  if (s->exp.contains("cross")) crossArms(out, ranked);
+  out << "- 13/18 among the best masks (rank within the top 5 % of cells): "
       << verdict(rank <= std::max<std::size_t>(1, ranked.size() / 20)) << ".\n\n";
 }
 

@@ -106,6 +106,10 @@ nlohmann::json experimentJson(const desc::ExperimentDescription& e, int trials) 
   }
   j["set"] = nlohmann::json::object();
   for (const desc::Override& o : e.fixed) j["set"][o.key] = o.value;
+  if (!e.cross.empty()) {
+    j["cross"] = nlohmann::json::object();
+    for (const desc::Override& o : e.cross) j["cross"][o.key] = o.value;
+  }
   if (e.duration) j["duration"] = *e.duration;
   j["plots"] = e.plots;
   if (e.heatmap)
@@ -246,18 +250,16 @@ class Progress {
   int total_;
 };
 
-}  // namespace
-
-std::vector<Condition> conditions(const desc::ExperimentDescription& e) {
+std::vector<Condition> cartesianConditions(const std::vector<desc::GridAxis>& grid) {
   std::size_t count = 1;
-  for (const desc::GridAxis& a : e.grid) count *= a.values.size();
+  for (const desc::GridAxis& a : grid) count *= a.values.size();
   std::vector<Condition> out;
   out.reserve(count);
   for (std::size_t c = 0; c < count; ++c) {
     Condition cond{static_cast<int>(c), {}};
     std::size_t rest = c;
     std::vector<desc::Override> reversed;
-    for (auto a = e.grid.rbegin(); a != e.grid.rend(); ++a) {  // last key fastest
+    for (auto a = grid.rbegin(); a != grid.rend(); ++a) {  // last key fastest
       reversed.push_back({a->key, a->values[rest % a->values.size()]});
       rest /= a->values.size();
     }
@@ -265,6 +267,27 @@ std::vector<Condition> conditions(const desc::ExperimentDescription& e) {
     out.push_back(std::move(cond));
   }
   return out;
+}
+
+// The centre first, then each key's sweep in grid order, the centre not repeated.
+std::vector<Condition> crossConditions(const std::vector<desc::GridAxis>& grid,
+                                       const std::vector<desc::Override>& centre) {
+  std::vector<Condition> out{{0, centre}};
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    for (const std::string& v : grid[k].values) {
+      if (v == centre[k].value) continue;
+      Condition cond{static_cast<int>(out.size()), centre};
+      cond.values[k].value = v;
+      out.push_back(std::move(cond));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Condition> conditions(const desc::ExperimentDescription& e) {
+  return e.cross.empty() ? cartesianConditions(e.grid) : crossConditions(e.grid, e.cross);
 }
 
 std::string runId(int condition, int trial, int condition_count, int trial_count) {

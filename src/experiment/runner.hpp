@@ -1,6 +1,6 @@
 #pragma once
 // The experiment runner: an ExperimentDescription becomes conditions (the cartesian product of its
-// grid, first key slowest), each condition `trials` runs, each run one `zumotwin run` in a child
+// grid, first key slowest; or, with `cross:`, one-at-a-time sweeps through a centre), each condition `trials` runs, each run one `zumotwin run` in a child
 // process so a crash stays contained. Layout of the output folder DIR:
 //   DIR/experiment.json       what was run (hash of the experiment and base world, grid, seeds)
 //   DIR/runs/<id>.part/       a run in progress, killed or failed (error.txt says why)

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "physics/row_solvers.hpp"
+#include "physics/separation_cache.hpp"
 
 namespace zt::phys {
 namespace {
@@ -203,8 +204,9 @@ struct PhysicsWorld::Impl {
   std::int64_t steps = 0;
   btScalar friction[kMaterials][kMaterials] = {};
 
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{separationCachingConstructionInfo()};
   btCollisionDispatcher dispatcher{&config};
+  SeparationCachingConvexAlgorithm::CreateFunc separation_caching;  // physics/separation_cache.hpp
   btDbvtBroadphase broadphase;
   Sse2ImpulseSolver solver;  // physics/row_solvers.hpp
   std::unique_ptr<TrackedWorld> world;
@@ -234,6 +236,7 @@ struct PhysicsWorld::Impl {
     dispatcher.setDispatcherFlags(
         dispatcher.getDispatcherFlags() &
         ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
+    useSeparationCaching(dispatcher, separation_caching);
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
     world->getDispatchInfo().m_enableSatConvex = true;

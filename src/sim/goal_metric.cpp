@@ -71,12 +71,14 @@ MaskOverlap footprintOnMask(const Polygon& footprint, const ImageRgba8& mask, do
   const int r1 = static_cast<int>(std::ceil(hi.y));
   bool any_goal = false;
   bool all_goal = true;
-  for (int row = r0; row < r1; ++row) {
+  for (int row = r0; row < r1 && !(any_goal && !all_goal); ++row) {
     for (int col = c0; col < c1; ++col) {
+      const bool goal = isGoalPixel(mask, col, row);  // off the image: not goal
+      // The overlap test is the cost; skip it where its answer cannot change either flag.
+      if (goal ? any_goal : !all_goal) continue;
       const ArenaPos a = pixelToArena(col, row + 1, arena_w, arena_h, mask.width, mask.height);
       const ArenaPos b = pixelToArena(col + 1, row, arena_w, arena_h, mask.width, mask.height);
       if (!polygonOverlapsRect(footprint, a.x, a.y, b.x, b.y)) continue;
-      const bool goal = isGoalPixel(mask, col, row);  // off the image: not goal
       any_goal = any_goal || goal;
       all_goal = all_goal && goal;
     }

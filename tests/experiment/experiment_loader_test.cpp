@@ -58,6 +58,26 @@ TEST(ExperimentLoader, AValueTheWorldRejectsNamesItsIndex) {
   expectError("world: tiny_world.yaml\ngrid: {robots.count: [1, -3]}\n", "grid.robots.count[1]");
 }
 
+TEST(ExperimentLoader, ReadsACrossCentreInGridOrder) {
+  const ExperimentDescription e = loadText(
+      "world: tiny_world.yaml\ngrid:\n  robots.count: [1, 2]\n  pucks.count: [3, 4, 5]\n"
+      "cross: {pucks.count: 4, robots.count: 1}\n");
+  ASSERT_EQ(e.cross.size(), 2u);
+  EXPECT_EQ(e.cross[0].key, "robots.count");
+  EXPECT_EQ(e.cross[0].value, "1");
+  EXPECT_EQ(e.cross[1].value, "4");
+}
+
+TEST(ExperimentLoader, ACrossOffTheGridIsAnError) {
+  const std::string grid =
+      "world: tiny_world.yaml\ngrid: {robots.count: [1, 2], pucks.count: [3]}\n";
+  expectError(grid + "cross: {robots.count: 5, pucks.count: 3}\n", "cross.robots.count");
+  expectError(grid + "cross: {robots.count: 1}\n", "cross.pucks.count");
+  expectError(grid + "cross: {robots.count: 1, pucks.count: 3, trial.seed: 2}\n",
+              "cross.trial.seed");
+  expectError("world: tiny_world.yaml\ncross: {robots.count: 1}\n", "cross");
+}
+
 TEST(ExperimentLoader, MissingWorldAndBadTrialsAreErrors) {
   expectError("world: nowhere.yaml\n", "world");
   expectError("world: tiny_world.yaml\ntrials: 0\n", "trials");

@@ -128,6 +128,37 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
   // top 5 % of 9 cells = the best one only
   EXPECT_NE(r.find("(rank within the top 5 % of cells): **does not hold**"), std::string::npos)
       << r;
+  EXPECT_EQ(r.find("The cells are the cross"), std::string::npos) << r;
+}
+
+TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
+  const fs::path m = scratch("report_cross") / "masks";
+  // The cross through (13, 18) of puck_mask {12, 13, 14} x align_mask {17, 18, 19}.
+  const std::vector<std::pair<int, int>> cells{{13, 18}, {12, 18}, {14, 18}, {13, 17}, {13, 19}};
+  const std::vector<double> values{0.5, 0.7, 0.2, 0.3, 0.4};
+  std::string conds = "[";
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    conds += (c ? ", [\"" : "[\"") + std::to_string(cells[c].first) + "\", \"" +
+             std::to_string(cells[c].second) + "\"]";
+    const fs::path run = m / "runs" / runId(static_cast<int>(c), 0, 5, 1);
+    writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+    writeFile(run / "summary.json", "{\"proportion_in_goal\": " + std::to_string(values[c]) + "}");
+  }
+  writeFile(m / "experiment.json",
+            R"({"name": "masks-cross", "report": "masks", "keys": ["robots.controller.puck_mask",
+                "robots.controller.align_mask"], "cross": {"robots.controller.puck_mask": "13",
+                "robots.controller.align_mask": "18"}, "conditions": )" +
+                conds + "], \"base_seed\": 1}");
+  aggregateExperiment(m, {});
+  writeReport({m}, m / "report.md");
+  const std::string r = slurp(m / "report.md");
+  EXPECT_NE(r.find("Cells finished: 5. Best: (12, 18) at 0.70. (13, 18): rank 2 at 0.50."),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("PUCK_MASK 13 ranks 2 of 3 puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks 1 "
+                   "of 3 align masks at PUCK_MASK 13."),
+            std::string::npos)
+      << r;
 }
 
 }  // namespace

@@ -79,6 +79,18 @@ TEST(Runner, ConditionsAreTheCartesianProductWithTheFirstKeySlowest) {
   EXPECT_EQ(runs[3].seed, runSeed(1, 1, 1));
 }
 
+TEST(Runner, ACrossSweepsEachKeyThroughTheCentreAndListsTheCentreOnce) {
+  desc::ExperimentDescription e;
+  e.grid = {{"a", {"1", "2", "3"}}, {"b", {"x", "y"}}};
+  e.cross = {{"a", "2"}, {"b", "y"}};
+  const std::vector<Condition> c = conditions(e);
+  std::vector<std::string> got;
+  for (const Condition& k : c) got.push_back(k.values[0].value + k.values[1].value);
+  EXPECT_EQ(got, (std::vector<std::string>{"2y", "1y", "3y", "2x"}));  // 1 + (3-1) + (2-1)
+  EXPECT_EQ(c[3].index, 3);
+  EXPECT_EQ(c[3].values[1].key, "b");
+}
+
 TEST(Runner, BadShardsAreInputErrors) {
   for (const char* s : {"3/3", "0/0", "-1/2", "1", "a/b", "1/"})
     EXPECT_THROW(parseShard(s), InputError) << s;

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <string>
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
@@ -68,21 +70,48 @@ TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
   }
 }
 
-// The scenario: 1 robot and 8 pucks 10-20 cm from the line put >= 6 on the goal within
-// 180 s simulated. Not met yet (docs/oc2-diagnosis.md): with the camera mount that sees the puck
-// at the wedge, seeds 1-4 end with 3, 7, 0 and 6 pucks on the goal (seed 1, the one here: 3);
-// before it, 0 for every seed.
-TEST(Oc2OnTheLine, DISABLED_OneRobotPutsSixOfEightNearbyPucksOnTheLine) {
-  const auto d = desc::loadWorld("worlds/line.yaml",
-                                 {{"robots.count", "1"},
-                                  {"robots.poses", "[[0.8245, 0.15, 0.0]]"},
-                                  {"pucks.count", "8"},
-                                  {"pucks.poses",
-                                   "[[0.60, 0.30], [0.75, 0.32], [0.90, 0.31], [1.05, 0.30], "
-                                   "[0.60, 0.63], [0.75, 0.61], [0.90, 0.62], [1.05, 0.63]]"},
-                                  {"trial.duration", "180"},
-                                  {"trial.record_rate", "0"}});
-  World w(d);
+// The scenario: 1 robot, 8 pucks 10-20 cm from the line (four above, four below).
+World oneRobotEightPucks(std::uint64_t seed) {
+  return World(desc::loadWorld("worlds/line.yaml",
+                               {{"robots.count", "1"},
+                                {"robots.poses", "[[0.8245, 0.15, 0.0]]"},
+                                {"pucks.count", "8"},
+                                {"pucks.poses",
+                                 "[[0.60, 0.30], [0.75, 0.32], [0.90, 0.31], [1.05, 0.30], "
+                                 "[0.60, 0.63], [0.75, 0.61], [0.90, 0.62], [1.05, 0.63]]"},
+                                {"trial.seed", std::to_string(seed)},
+                                {"trial.duration", "180"},
+                                {"trial.record_rate", "0"}}));
+}
+
+// The first whole second, up to `seconds`, at which >= `count` pucks touch the goal; -1 if none.
+int firstSecondWithOnTheGoal(World& w, int count, int seconds) {
+  const int steps_per_s = static_cast<int>(std::lround(w.description().physics.rate));
+  for (int s = 1; s <= seconds; ++s) {
+    for (int i = 0; i < steps_per_s; ++i) w.step();
+    if (w.goalCount().value().touching >= count) return s;
+  }
+  return -1;
+}
+
+// It puts >= 6 of the 8 on the goal within 60 s simulated. Measured (seeds 1-8, 180 s runs): all 8
+// touch the goal at some second between 12 and 30 s in every seed; >= 6 first at 12-30 s. Before
+// the camera mount change (docs/oc2-diagnosis.md §3) no seed got any puck onto the goal.
+TEST(Oc2OnTheLine, OneRobotPutsSixOfEightNearbyPucksOnTheLineWithinAMinute) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    World w = oneRobotEightPucks(seed);
+    const int t = firstSecondWithOnTheGoal(w, 6, 60);
+    EXPECT_GT(t, 0) << "seed " << seed << ": fewer than 6 of 8 on the goal in 60 s";
+    EXPECT_FALSE(w.failed());
+  }
+}
+
+// ... and keeps them there: not met. The robot drives into the black band with C and R black and
+// the queued L bright, where no rule of Algorithm 1 turns it out, and follows the band, pushing
+// the pile off its end (docs/oc2-diagnosis.md §2). Seeds 1-8 end at 180 s with 5, 4, 0, 3, 0, 3,
+// 3 and 8 of 8 on the goal (mean 3.25); the hardware's lone robot ends its trials with 31-39 of 40.
+TEST(Oc2OnTheLine, DISABLED_OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
+  World w = oneRobotEightPucks(1);
   while (w.stepCount() < w.totalSteps()) w.step();
   const auto c = w.goalCount();
   ASSERT_TRUE(c.has_value());

@@ -113,7 +113,7 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
 }
 
-// The physics issue's target on its own world, not met with default settings (0.30 % of steps over
+// The physics issue's target on its own world, not met with default settings (0.29 % of steps over
 // 2 mm; 1.0 % with Bullet's solver defaults; README "Health"): disabled so the suite states it;
 // run with --gtest_also_run_disabled_tests (about 4 min).
 TEST(Trial, DISABLED_CrowdedTrialMeetsThePenetrationTarget) {

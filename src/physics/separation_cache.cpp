@@ -1,0 +1,107 @@
+#include "physics/separation_cache.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+#include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
+
+#include <new>
+
+namespace zt::phys {
+namespace {
+
+const btConvexPolyhedron* polyhedronOf(const btCollisionObjectWrapper* w) {
+  const btCollisionShape* s = w->getCollisionShape();
+  if (!s->isPolyhedral()) return nullptr;
+  return static_cast<const btPolyhedralConvexShape*>(s)->getConvexPolyhedron();
+}
+
+// Bullet's own separation test (btPolyhedralContactClipping's TestSepAxis): the two projections
+// on `axis` do not overlap.
+bool separates(const btConvexPolyhedron& a, const btTransform& ta, const btConvexPolyhedron& b,
+               const btTransform& tb, const btVector3& axis) {
+  btScalar min_a, max_a, min_b, max_b;
+  btVector3 w0, w1;
+  a.project(ta, axis, min_a, max_a, w0, w1);
+  b.project(tb, axis, min_b, max_b, w0, w1);
+  return max_a < min_b || max_b < min_a;
+}
+
+// A face normal of either polyhedron that separates them (the smaller one's faces first), if any.
+bool findSeparatingFaceNormal(const btConvexPolyhedron& a, const btTransform& ta,
+                              const btConvexPolyhedron& b, const btTransform& tb, btVector3& axis) {
+  const bool a_first = a.m_faces.size() <= b.m_faces.size();
+  const btConvexPolyhedron* order[2] = {a_first ? &a : &b, a_first ? &b : &a};
+  const btTransform* frames[2] = {a_first ? &ta : &tb, a_first ? &tb : &ta};
+  for (int k = 0; k < 2; ++k) {
+    for (int f = 0; f < order[k]->m_faces.size(); ++f) {
+      const btScalar* p = order[k]->m_faces[f].m_plane;
+      const btVector3 n = frames[k]->getBasis() * btVector3(p[0], p[1], p[2]);
+      if (separates(a, ta, b, tb, n)) {
+        axis = n;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool touches(const btPersistentManifold& m) {
+  for (int i = 0; i < m.getNumContacts(); ++i)
+    if (m.getContactPoint(i).getDistance() <= 0) return true;
+  return false;
+}
+
+}  // namespace
+
+void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
+                                                        const btCollisionObjectWrapper* body1,
+                                                        const btDispatcherInfo& info,
+                                                        btManifoldResult* out) {
+  const btConvexPolyhedron* a = polyhedronOf(body0);
+  const btConvexPolyhedron* b = polyhedronOf(body1);
+  btManifoldArray owned;
+  getAllContactManifolds(owned);
+  if (a == nullptr || b == nullptr || !info.m_enableSatConvex) {
+    btConvexConvexAlgorithm::processCollision(body0, body1, info, out);
+    return;
+  }
+  const btTransform& ta = body0->getWorldTransform();
+  const btTransform& tb = body1->getWorldTransform();
+  if (has_axis_ && owned.size() == 1 && separates(*a, ta, *b, tb, axis_)) {
+    out->setPersistentManifold(owned[0]);
+    out->refreshContactPoints();
+    return;
+  }
+  has_axis_ = false;
+  btConvexConvexAlgorithm::processCollision(body0, body1, info, out);
+  const btPersistentManifold* m = getManifold();
+  if (m != nullptr && !touches(*m)) has_axis_ = findSeparatingFaceNormal(*a, ta, *b, tb, axis_);
+}
+
+btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollisionAlgorithm(
+    btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+    const btCollisionObjectWrapper* body1) {
+  void* mem =
+      ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(SeparationCachingConvexAlgorithm));
+  // Bullet's default convex-convex CreateFunc: no perturbation iterations, threshold 3.
+  return new (mem)
+      SeparationCachingConvexAlgorithm(ci.m_manifold, ci, body0, body1, &depth_solver, 0, 3);
+}
+
+btDefaultCollisionConstructionInfo separationCachingConstructionInfo() {
+  btDefaultCollisionConstructionInfo ci;
+  ci.m_customCollisionAlgorithmMaxElementSize =
+      static_cast<int>(sizeof(SeparationCachingConvexAlgorithm));
+  return ci;
+}
+
+void useSeparationCaching(btCollisionDispatcher& dispatcher,
+                          SeparationCachingConvexAlgorithm::CreateFunc& func) {
+  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &func);
+  dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, &func);
+  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                         &func);
+}
+
+}  // namespace zt::phys
