@@ -12,8 +12,9 @@ namespace zt::phys {
 // Bullet does when its SAT finds a separation (refresh the manifold's old points, add none).
 // Any separating axis proves separation, and Bullet's SAT then adds nothing either, so contacts
 // are unchanged (same state hashes). Why: 92 % of the SAT calls of an OC2 trial were pairs that
-// do not touch (the skirt prism 2 mm above the screen slab, pucks beside a skirt), each
-// projecting the 64-point skirt prism on dozens of axes: 15 % of all instructions.
+// do not touch (the skirt prism 2 mm above the screen slab, pucks beside a skirt). Skipping them
+// saves 4-5 % of a trial's instructions (callgrind); the SAT of touching pairs (~65 k
+// instructions a call against the 64-point prism) is most of what remains.
 class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
  public:
   using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
