@@ -127,6 +127,26 @@ TEST(Runner, TinyExperimentRunsEndToEndAndEachCommandReproducesItsRun) {
             summary["state_hash"]);
 }
 
+TEST(Runner, ACrossExperimentRunsItsConditionsAndDrawsEachArm) {
+  const fs::path dir = scratch("cross");
+  writeFile(dir / "tiny_world.yaml", test::kTinyWorld);
+  const desc::ExperimentDescription e = desc::loadExperiment(
+      writeFile(dir / "cross.yaml",
+                "world: tiny_world.yaml\ngrid:\n  pucks.count: [2, 3, 4]\n  robots.count: [1, 2]\n"
+                "cross: {pucks.count: 3, robots.count: 1}\nseed: 7\nduration: 1\n"
+                "set: {arena.field: worlds/fields/line/field.png, arena.eval: "
+                "worlds/fields/line/eval.png}\n"));
+  RunnerOptions o = quiet(dir / "out", 2);
+  o.plotter = fs::path(ZT_SOURCE_ROOT) / "scripts" / "plot_experiment.py";
+  const ExperimentResult r = runExperiment(e, o);
+  EXPECT_EQ(r.planned, 4);  // the centre (3, 1), then pucks 2 and 4, then robots 2
+  EXPECT_EQ(r.complete, 4);
+  const auto exp = nlohmann::json::parse(slurp(dir / "out" / "experiment.json"));
+  EXPECT_EQ(exp["cross"]["pucks.count"], "3");
+  EXPECT_EQ(exp["conditions"].dump(), R"([["3","1"],["2","1"],["4","1"],["3","2"]])");
+  EXPECT_TRUE(fs::exists(dir / "out" / "plots" / "cross_proportion_in_goal.png"));
+}
+
 TEST(Runner, OneAndTwoJobsGiveIdenticalRunsAndAggregate) {
   const fs::path dir = scratch("jobs");
   const desc::ExperimentDescription e = desc::loadExperiment(tinyExperiment(dir));
