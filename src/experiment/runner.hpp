@@ -1,7 +1,8 @@
 #pragma once
 // The experiment runner: an ExperimentDescription becomes conditions (the cartesian product of its
-// grid, first key slowest; or, with `cross:`, one-at-a-time sweeps through a centre), each condition `trials` runs, each run one `zumotwin run` in a child
-// process so a crash stays contained. Layout of the output folder DIR:
+// grid, first key slowest; or, with `cross:`, one-at-a-time sweeps through a centre), each
+// condition `trials` runs, each run one `zumotwin run` in a child process so a crash stays
+// contained. Layout of the output folder DIR:
 //   DIR/experiment.json       what was run (hash of the experiment and base world, grid, seeds)
 //   DIR/runs/<id>.part/       a run in progress, killed or failed (error.txt says why)
 //   DIR/runs/<id>/            a complete run: summary.json, metrics.csv, command, run.json
