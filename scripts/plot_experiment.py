@@ -62,21 +62,26 @@ def line_plot(plt, exp, rows, metric, path):
     plt.close(fig)
 
 
+def final_rows(rows):
+    """condition -> its aggregate row at the last time."""
+    last = {}
+    for r in rows:
+        c = int(r["condition"])
+        if c not in last or num(r["time"]) > num(last[c]["time"]):
+            last[c] = r
+    return last
+
+
 def heatmap(plt, exp, rows, spec, path):
     keys = exp["keys"]
     xi, yi = keys.index(spec["x"]), keys.index(spec["y"])
     metric = spec["metric"]
-    final = {}  # condition -> (time, mean) at its last time
-    for r in rows:
-        c, t = int(r["condition"]), num(r["time"])
-        if c not in final or t > final[c][0]:
-            final[c] = (t, num(r[metric + "_mean"]))
     xs = sorted({v[xi] for v in exp["conditions"]}, key=lambda s: float(s))
     ys = sorted({v[yi] for v in exp["conditions"]}, key=lambda s: float(s))
     grid = [[math.nan] * len(xs) for _ in ys]
-    for c, (_, m) in final.items():
+    for c, r in final_rows(rows).items():
         v = exp["conditions"][c]
-        grid[ys.index(v[yi])][xs.index(v[xi])] = m
+        grid[ys.index(v[yi])][xs.index(v[xi])] = num(r[metric + "_mean"])
     fig, ax = plt.subplots(figsize=(8, 7))
     im = ax.imshow(grid, origin="lower", aspect="auto", interpolation="nearest",
                    extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
@@ -95,16 +100,6 @@ def heatmap(plt, exp, rows, spec, path):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
-
-
-def final_rows(rows):
-    """condition -> its aggregate row at the last time."""
-    last = {}
-    for r in rows:
-        c = int(r["condition"])
-        if c not in last or num(r["time"]) > num(last[c]["time"]):
-            last[c] = r
-    return last
 
 
 def cross_plot(plt, exp, rows, metric, path):

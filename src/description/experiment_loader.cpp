@@ -97,6 +97,10 @@ std::vector<GridAxis> readGrid(const YAML::Node& n, const std::string& file) {
   return out;
 }
 
+bool isGridKey(const ExperimentDescription& e, const std::string& key) {
+  return std::any_of(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.key == key; });
+}
+
 // The centre of a one-at-a-time sweep: exactly the grid keys, each at one of its grid values (so
 // the centre is a condition of every key's sweep).
 std::vector<Override> readCross(const YAML::Node& n, const ExperimentDescription& e) {
@@ -116,9 +120,7 @@ std::vector<Override> readCross(const YAML::Node& n, const ExperimentDescription
   }
   for (const auto& kv : n) {
     const std::string key = kv.first.as<std::string>();
-    const bool in_grid =
-        std::any_of(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.key == key; });
-    if (!in_grid) throw InputError(e.file, "cross." + key, "a grid key");
+    if (!isGridKey(e, key)) throw InputError(e.file, "cross." + key, "a grid key");
   }
   return out;
 }
@@ -140,9 +142,7 @@ HeatmapDef readHeatmap(const YAML::Node& n, const ExperimentDescription& e) {
   h.y = scalarText(n["y"], e.file, "heatmap.y", "a grid key");
   h.metric = scalarText(n["metric"], e.file, "heatmap.metric", "a metrics.csv column name");
   for (const auto& [field, key] : {std::pair{"heatmap.x", h.x}, std::pair{"heatmap.y", h.y}}) {
-    const bool in_grid =
-        std::any_of(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.key == key; });
-    if (!in_grid) throw InputError(e.file, field, "one of the grid keys, got " + key);
+    if (!isGridKey(e, key)) throw InputError(e.file, field, "one of the grid keys, got " + key);
   }
   return h;
 }

@@ -60,18 +60,20 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
                                                         btManifoldResult* out) {
   const btConvexPolyhedron* a = polyhedronOf(body0);
   const btConvexPolyhedron* b = polyhedronOf(body1);
-  btManifoldArray owned;
-  getAllContactManifolds(owned);
   if (a == nullptr || b == nullptr || !info.m_enableSatConvex) {
     btConvexConvexAlgorithm::processCollision(body0, body1, info, out);
     return;
   }
   const btTransform& ta = body0->getWorldTransform();
   const btTransform& tb = body1->getWorldTransform();
-  if (has_axis_ && owned.size() == 1 && separates(*a, ta, *b, tb, axis_)) {
-    out->setPersistentManifold(owned[0]);
-    out->refreshContactPoints();
-    return;
+  if (has_axis_ && separates(*a, ta, *b, tb, axis_)) {
+    owned_.resize(0);
+    getAllContactManifolds(owned_);  // Bullet refreshes only a manifold it owns
+    if (owned_.size() == 1) {
+      out->setPersistentManifold(owned_[0]);
+      out->refreshContactPoints();
+      return;
+    }
   }
   has_axis_ = false;
   btConvexConvexAlgorithm::processCollision(body0, body1, info, out);

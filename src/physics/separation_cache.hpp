@@ -33,6 +33,7 @@ class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
  private:
   bool has_axis_ = false;
   btVector3 axis_{0, 0, 0};  // world frame, unit
+  btManifoldArray owned_;    // reused: getAllContactManifolds() would allocate on every call
 };
 
 // Bullet's default configuration with its algorithm pool sized for the class above.
