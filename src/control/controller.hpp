@@ -18,10 +18,11 @@ struct Readings {
   // Scalar-field values, calibrated 0..1 (0 = black, the goal band; 1 = the brightest calibrated
   // value), i.e. 1 - Zumo32U4LineSensors::readCalibrated() / 1000 on the modified phototransistors
   // (readCalibrated gives 1000 for the darkest; sensors/phototransistor.hpp):
-  float left = 0;    // L: the left outer phototransistor, read through a fixed-length queue (an
-                     // older reading, standing in for a sensor further back)
-  float centre = 0;  // C: mean of the two middle phototransistors, current reading
-  float right = 0;   // R: the right outer phototransistor, through a queue like L
+  float left = 0;       // L: the left outer phototransistor, read through a fixed-length queue (an
+                        // older reading, standing in for a sensor further back)
+  float centre = 0;     // C: mean of the two middle phototransistors, current reading
+  float right = 0;      // R: the right outer phototransistor, through a queue like L
+  float right_now = 0;  // the right outer phototransistor's reading this tick (R before its queue)
   // Pixy blocks (paper §II): a block is on the left if x - w/2 < W/2, on the right if
   // x + w/2 > W/2; one block may be on both sides.
   bool puck_left = false;    // a "puck" block in the left half of the image

@@ -92,9 +92,10 @@ Twist Oc2Controller::decide(const Readings& readings) {
 
   // Lines 17-25: choose the action.
   const Twist veer_left{params_.v_max, params_.omega_max};
+  const float black_test = params_.black_from_current_right ? readings.right_now : r;
   const bool goal = params_.simulator_goal_rule
                         ? static_cast<double>(c) < params_.black_threshold
-                        : static_cast<double>(r) < params_.black_threshold && c >= l;
+                        : static_cast<double>(black_test) < params_.black_threshold && c >= l;
   if (goal) {
     branch_ = Oc2Branch::kGoalVeerLeft;  // veer left away from the goal zone
     return veer_left;

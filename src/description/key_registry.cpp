@@ -733,6 +733,11 @@ std::vector<KeySpec> buildTable() {
       "replace line 17 (R black and C >= L) by the 2D simulator's rule (C black -> veer left)",
       [](Oc2Params& p) -> bool& { return p.simulator_goal_rule; }, Range{}));
   t.push_back(controllerKeyAt<Oc2Params>(
+      "black_from_current_right", "-",
+      "line 17 tests the right outer sensor as read this tick, not the queued R, for 'R "
+      "indicates black' (the order still uses the queued R)",
+      [](Oc2Params& p) -> bool& { return p.black_from_current_right; }, Range{}));
+  t.push_back(controllerKeyAt<Oc2Params>(
       "recovery", "-", "run Algorithm 1's recovery (lines 1-4)",
       [](Oc2Params& p) -> bool& { return p.recovery; }, Range{}));
   t.push_back(controllerKey(

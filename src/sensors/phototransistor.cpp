@@ -154,6 +154,7 @@ FieldReading Phototransistors::read(const phys::PhysicsWorld& world, const TvScr
   r.centre = static_cast<float>(0.5 * (value[1] + value[2]));
   r.left = delayed(left_queue_, static_cast<float>(value[0]), def_.queue_length);
   r.right = delayed(right_queue_, static_cast<float>(value[3]), def_.queue_length);
+  r.right_now = static_cast<float>(value[3]);
   return r;
 }
 

@@ -83,6 +83,7 @@ struct FieldReading {
   float left = 0;                      // L, queued
   float centre = 0;                    // C
   float right = 0;                     // R, queued
+  float right_now = 0;                 // the right outer sensor this tick, before the queue
 };
 
 // One robot's phototransistors: frames, noise streams, calibration and the L/R queues.

@@ -144,6 +144,7 @@ ctl::Readings World::sense(int i, double control_dt) {
   in.left = r.field.left;
   in.centre = r.field.centre;
   in.right = r.field.right;
+  in.right_now = r.field.right_now;
   in.puck_left = r.pixy_frame.flags.puck_left;
   in.robot_left = r.pixy_frame.flags.robot_left;
   in.robot_right = r.pixy_frame.flags.robot_right;

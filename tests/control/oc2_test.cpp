@@ -262,6 +262,27 @@ TEST(Oc2Controller, SimulatorGoalRuleVeersLeftWheneverTheCentreIsBlack) {
   EXPECT_EQ(d.branch, Oc2Branch::kAlignVeerLeft) << describe(d);
 }
 
+TEST(Oc2Controller, CurrentRightSensorOptionTestsTheUnqueuedReadingForBlack) {
+  // The right outer sensor is on the band now; its queued reading R is still bright, C > L.
+  Readings readings = tick(0, {0.5f, 0.8f, 0.9f});
+  readings.right_now = 0.0f;
+  Oc2Params current;
+  current.black_from_current_right = true;
+  Oc2Controller with_current(current);
+  with_current.update(readings);
+  EXPECT_EQ(with_current.lastBranch(), Oc2Branch::kGoalVeerLeft);
+  EXPECT_EQ(with_current.lastOrder(), kOrderRCL) << "the order still uses the queued R";
+  Oc2Controller as_written(Oc2Params{});
+  as_written.update(readings);
+  EXPECT_EQ(as_written.lastBranch(), Oc2Branch::kVeerRight) << "line 17 reads the queued R";
+  // And the other way round: the queued R black but the sensor bright now is not the goal rule.
+  readings = tick(0, {0.5f, 0.8f, 0.0f});
+  readings.right_now = 0.9f;
+  Oc2Controller bright_now(current);
+  bright_now.update(readings);
+  EXPECT_NE(bright_now.lastBranch(), Oc2Branch::kGoalVeerLeft);
+}
+
 TEST(Oc2Controller, RobotOnTheLeftBlocksBothLeftRules) {
   for (const OrderCase& o : kOrders) {
     // Puck and align orderings alike: with a robot on the left no left turn, the right turn

@@ -63,6 +63,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "robots.controller.slow_fraction",
                         "robots.controller.black_threshold",
                         "robots.controller.simulator_goal_rule",
+                        "robots.controller.black_from_current_right",
                         "robots.controller.recovery",
                         "robots.controller.recovery_window",
                         "robots.controller.recovery_change",

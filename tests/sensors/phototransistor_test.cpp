@@ -161,6 +161,7 @@ TEST(Phototransistor, TheOuterSensorsLagByExactlyTheQueueLength) {
     EXPECT_FLOAT_EQ(r[k].centre, black_now ? 0.0f : 1.0f) << k;
     EXPECT_FLOAT_EQ(r[k].left, black_queued ? 0.0f : 1.0f) << k;
     EXPECT_FLOAT_EQ(r[k].right, black_queued ? 0.0f : 1.0f) << k;
+    EXPECT_FLOAT_EQ(r[k].right_now, black_now ? 0.0f : 1.0f) << k;  // the same sensor, unqueued
     EXPECT_EQ(r[k].raw[0], black_now ? 2000 : 54) << k;
   }
 }
