@@ -75,7 +75,8 @@ struct Oc2Params {
   // Which reading line 17's "R indicates black" tests. false: R itself, the queued right sensor
   // (the paper's text: L and R come from the queues). true: the right outer sensor as read this
   // tick (the order of lines 5-16 still uses the queued R). The paper does not say which its
-  // firmware tests; docs/oc2-diagnosis.md §5 measures both.
+  // firmware tests; docs/oc2-diagnosis.md §5 measures both. Unused when simulator_goal_rule is
+  // set (that rule does not test R).
   bool black_from_current_right = false;
   // Recovery (lines 1-4): if none of L, C, R has moved by more than recovery_change (max - min)
   // over the last recovery_window, start (or restart) the recovery timer of recovery_duration;
