@@ -10,6 +10,7 @@ add_executable(zumotwin
   experiment_command.cpp
   report_command.cpp
   camera_check_command.cpp
+  kinematic_command.cpp
   skirt_command.cpp
   skirt_bench_command.cpp)
 target_link_libraries(zumotwin PRIVATE

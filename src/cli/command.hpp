@@ -26,5 +26,6 @@ Command addReportCommand(CLI::App& app);
 Command addCameraCheckCommand(CLI::App& app);
 Command addSkirtCommand(CLI::App& app);
 Command addSkirtBenchCommand(CLI::App& app);
+Command addKinematicCommand(CLI::App& app);
 
 }  // namespace zt::cli

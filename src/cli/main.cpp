@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       zt::cli::addCameraCheckCommand(app),
       zt::cli::addSkirtCommand(app),
       zt::cli::addSkirtBenchCommand(app),
+      zt::cli::addKinematicCommand(app),
       // clang-format on
   };
 

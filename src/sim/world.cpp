@@ -23,6 +23,8 @@ constexpr double kPenetrationLimit = 0.002;  // m, the issue's health target
 constexpr double kEscapeTolerance = 0.01;    // m, beyond the screen edge (walls are 2 cm thick)
 constexpr double kBelowScreen = -0.005;      // m, a puck origin this far under z = 0 has fallen
 
+}  // namespace
+
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
                                                 std::uint64_t seed) {
   return std::visit(
@@ -45,8 +47,6 @@ std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
       },
       def);
 }
-
-}  // namespace
 
 struct World::Robot {
   phys::TrackMotor left;

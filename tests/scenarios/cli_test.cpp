@@ -185,6 +185,27 @@ TEST(Cli, BadShapesAreBadInput) {
                    "shapes[0].width");
 }
 
+TEST(Cli, KinematicWithoutAFieldOrWithABadStartIsBadInput) {
+  expectInputError("kinematic worlds/line.yaml --set 'arena.field=\"\"' --set 'arena.eval=\"\"'",
+                   "worlds/line.yaml", "arena.field");
+  expectInputError("kinematic worlds/line.yaml --start 1,2", "--start", "--start");
+  expectInputError("kinematic worlds/line.yaml --geometry tri", "--geometry", "--geometry");
+}
+
+TEST(Cli, KinematicPrintsOneRowPerStart) {
+  const fs::path out = scratch("kinematic.txt");
+  ASSERT_EQ(std::system((std::string(ZUMOTWIN_EXE) +
+                         " kinematic worlds/line.yaml --duration 2 --settle 0 --start 0.3,0.2,0 "
+                         "--start 1.2,0.7,3 > " +
+                         out.string())
+                            .c_str()),
+            0);
+  std::ifstream in(out);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) rows += line.rfind("[", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(rows, 2);
+}
+
 TEST(Cli, FieldAndEvalOfDifferentSizesAreBadInput) {
   const fs::path small = scratch("small_field");
   ASSERT_EQ(zumotwin("field worlds/fields/line/shape.yaml --width 48 --out " + small.string()).code,

@@ -1,0 +1,85 @@
+// The kinematic model (experiment/kinematic.hpp): the world's controller on an ideal unicycle.
+#include "experiment/kinematic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "description/world_loader.hpp"
+
+namespace zt::exp {
+namespace {
+
+desc::WorldDescription lineWith(const std::string& controller) {
+  return desc::loadWorld("worlds/line.yaml", {{"robots.controller", controller}});
+}
+
+// setSpeeds 200 on both tracks: belts at 200 / 400 * 0.65 m/s = 0.325 m/s, no turn, no lag.
+TEST(Kinematic, EqualTrackCommandsDriveStraightAtTheBeltSpeed) {
+  KinematicOptions o;
+  o.lag = 0.0;
+  o.duration = 1.0;
+  o.settle = 0.0;
+  const KinematicResult r =
+      runKinematic(lineWith("{type: constant, left: 200, right: 200}"), {0.3, 0.2, 0.0}, 0, o);
+  EXPECT_NEAR(r.end.x, 0.3 + 0.325, 1e-9);
+  EXPECT_NEAR(r.end.y, 0.2, 1e-12);
+  EXPECT_NEAR(r.end.yaw, 0.0, 1e-12);
+}
+
+// Opposite commands: omega = 2 * 0.1625 m/s * 0.77 / 0.085 m = 2.944 rad/s, in place.
+TEST(Kinematic, OppositeTrackCommandsSpinInPlaceAtTheCalibratedRate) {
+  KinematicOptions o;
+  o.lag = 0.0;
+  o.duration = 1.0;
+  o.settle = 0.0;
+  const KinematicResult r =
+      runKinematic(lineWith("{type: constant, left: -100, right: 100}"), {0.8, 0.4, 0.0}, 0, o);
+  EXPECT_NEAR(r.end.yaw, 2.0 * 0.1625 * 0.77 / 0.085, 1e-9);
+  EXPECT_NEAR(r.end.x, 0.8, 1e-12);
+  EXPECT_NEAR(r.end.y, 0.4, 1e-12);
+}
+
+// The authors' 2D simulator (sensor triangle, "C == 0 turns left") orbits the line clockwise and
+// off the black band from every start: the configuration their simulations ran.
+TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTheBand) {
+  const desc::WorldDescription w =
+      desc::loadWorld("worlds/line.yaml", {{"robots.controller.simulator_goal_rule", "true"}});
+  KinematicOptions o;
+  o.geometry = SensorGeometry::Simulator;
+  o.duration = 60.0;
+  const auto starts = defaultKinematicStarts(w);
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const KinematicResult r = runKinematic(w, starts[k], static_cast<int>(k), o);
+    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << k;
+    EXPECT_LT(r.on_black, 0.05) << "start " << k;
+    EXPECT_GT(r.near_goal, 0.99) << "start " << k;
+  }
+}
+
+// With the robot's co-linear sensors the same rule still orbits clockwise, but the robot's centre
+// rides on the band: C, 4.5 cm ahead, tracks the band's edge.
+TEST(Kinematic, RobotSensorsWithTheSimulatorRuleRideOnTheBand) {
+  const desc::WorldDescription w =
+      desc::loadWorld("worlds/line.yaml", {{"robots.controller.simulator_goal_rule", "true"}});
+  KinematicOptions o;
+  o.duration = 60.0;
+  const KinematicResult r = runKinematic(w, defaultKinematicStarts(w)[0], 0, o);
+  EXPECT_GT(r.clockwise_speed, 0.05);
+  EXPECT_GT(r.on_black, 0.9);
+}
+
+TEST(Kinematic, SameWorldAndStartGiveTheSamePath) {
+  const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml");
+  KinematicOptions o;
+  o.duration = 10.0;
+  const KinematicResult a = runKinematic(w, {0.4, 0.3, 1.0}, 2, o);
+  const KinematicResult b = runKinematic(w, {0.4, 0.3, 1.0}, 2, o);
+  EXPECT_EQ(a.end.x, b.end.x);
+  EXPECT_EQ(a.end.y, b.end.y);
+  EXPECT_EQ(a.end.yaw, b.end.yaw);
+}
+
+}  // namespace
+}  // namespace zt::exp
