@@ -28,8 +28,9 @@
 // - goal rule: the simulator turns left when C == 0 exactly; the paper (and this code) when R
 //   indicates black (R < black_threshold) and C >= L. params.simulator_goal_rule switches to the
 //   simulator's rule (C < black_threshold) for comparison (docs/oc2-diagnosis.md §2).
-//   params.black_from_current_right tests the right outer sensor as read this tick instead of
-//   the queued R (the paper does not say which one its firmware tests; diagnosis §5).
+//   params.black_from_current_right (default true) tests the right outer sensor as read this
+//   tick instead of the queued R (the paper does not say which one its firmware tests;
+//   diagnosis §5-§7).
 // - blocked side: the simulator picks a side first (puck or align rule -> left, else right) and
 //   goes slowly straight if a robot is on that side; the paper checks robot_left inside both left
 //   rules and falls through to "veer right if no robot_right", so e.g. an align ordering with a

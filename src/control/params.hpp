@@ -52,16 +52,20 @@ struct Oc2Params {
   // unused.
   std::uint8_t puck_mask = 13;   // bits {0, 2, 3}: paper §III, best of the 64 x 64 sweep
   std::uint8_t align_mask = 18;  // bits {1, 4}: paper §III
-  // Speeds. The turn keeps the 2D simulator's curvature omega/v = 0.125 rad / 2 px = 36.1 rad/m
-  // (peer-2d-simulator.md §1, §4), and v_max makes one 50 Hz control tick (the default
-  // robots.control_rate) one simulator step: 2 px x 1.729 mm/px x 50 Hz = 0.173 m/s and
-  // 0.125 rad x 50 Hz = 6.25 rad/s (3.5 mm and 7.2 deg of bang-bang turning per decision, as in the
-  // simulator where the masks were tuned). Feasible on the tracks: the track-speed half-difference
-  // is omega * gauge / (2 * steering_efficiency) = 0.345 m/s, so the outer track runs at 0.518 m/s
-  // (setSpeeds 319 of 400 at 0.65 m/s full speed, 20 % headroom) and the inner one backwards at
-  // -0.172 m/s (-106). Straight driving at v_max is 27 % duty.
+  // Speeds. v_max makes one 50 Hz control tick (the default robots.control_rate) one step of the
+  // 2D simulator: 2 px x 1.729 mm/px x 50 Hz = 0.173 m/s (peer-2d-simulator.md §1, §4). The turn
+  // rate is not published for the robots. The 2D simulator's 0.125 rad per step would be
+  // 6.25 rad/s, but on the robot's co-linear, queued sensors (a few mm footprint each) that turn
+  // makes Algorithm 1 follow the goal band counter-clockwise, against the paper's "clockwise
+  // pattern around the structure"; 2.5-3.5 rad/s orbits clockwise and off the band from every
+  // start, in the kinematic model (`zumotwin kinematic`) and in the twin, and 3.0 is the middle
+  // of that range (docs/oc2-diagnosis.md §6, §7: chosen by the orbit, then the gathering was
+  // measured). Feasible on the tracks: the track-speed half-difference is
+  // omega * gauge / (2 * steering_efficiency) = 0.166 m/s, so the outer track runs at 0.339 m/s
+  // (setSpeeds 208 of 400 at 0.65 m/s full speed) and the inner one at 0.007 m/s (5). Straight
+  // driving at v_max is 27 % duty.
   double v_max = 0.173;         // m/s, forward speed of the veer actions
-  double omega_max = 6.25;      // rad/s, turn rate of the veer actions
+  double omega_max = 3.0;       // rad/s, turn rate of the veer actions (6.25 before 14 Dec 2026)
   double slow_fraction = 0.25;  // of v_max, the "go slowly forwards" action (paper line 25)
   // "R indicates black" (line 17) means right < black_threshold. The goal band is exactly 0 in the
   // field and calibrated black reads ~0 (the RC timeout); 0.05 sits above calibration noise and the
@@ -75,9 +79,11 @@ struct Oc2Params {
   // Which reading line 17's "R indicates black" tests. false: R itself, the queued right sensor
   // (the paper's text: L and R come from the queues). true: the right outer sensor as read this
   // tick (the order of lines 5-16 still uses the queued R). The paper does not say which its
-  // firmware tests; docs/oc2-diagnosis.md §5 measures both. Unused when simulator_goal_rule is
-  // set (that rule does not test R).
-  bool black_from_current_right = false;
+  // firmware tests. true is the default because with the queued R a robot whose right sensor
+  // meets the band keeps turning into it for the queue's 6 ticks, and the clockwise band-following
+  // of line 17 is lost (docs/oc2-diagnosis.md §5-§7). Unused when simulator_goal_rule is set (that
+  // rule does not test R).
+  bool black_from_current_right = true;
   // Recovery (lines 1-4): if none of L, C, R has moved by more than recovery_change (max - min)
   // over the last recovery_window, start (or restart) the recovery timer of recovery_duration;
   // while it runs, reverse with a (v, omega) drawn once per recovery. Unpublished; defaults EST:
@@ -94,8 +100,9 @@ struct Oc2Params {
                                    // 2 px = 69 mm, controllers.hpp @ c37c73a)
   double recovery_speed_min = 0.0865;  // m/s, reverse speed magnitude, uniform in [min, max]:
   double recovery_speed_max = 0.173;   //   0.5 v_max .. v_max (the disabled backup used -v_max)
-  double recovery_omega_min = -3.125;  // rad/s, uniform in [min, max]: +-omega_max / 2, a heading
-  double recovery_omega_max = 3.125;   //   change of up to +-90 deg over the recovery
+  double recovery_omega_min = -3.125;  // rad/s, uniform in [min, max]: half the 2D simulator's
+  double recovery_omega_max = 3.125;   //   turn rate, a heading change of up to +-90 deg over the
+                                       //   recovery
   DriveCalibration drive;              // (v, omega) -> setSpeeds
   std::uint64_t seed = 0;              // set per robot by the simulator; drives the recovery draws
 };

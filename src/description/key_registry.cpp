@@ -735,7 +735,8 @@ std::vector<KeySpec> buildTable() {
   t.push_back(controllerKeyAt<Oc2Params>(
       "black_from_current_right", "-",
       "line 17 tests the right outer sensor as read this tick, not the queued R, for 'R "
-      "indicates black' (the order still uses the queued R; unused with simulator_goal_rule)",
+      "indicates black' (the order still uses the queued R; false: the queued R; unused with "
+      "simulator_goal_rule)",
       [](Oc2Params& p) -> bool& { return p.black_from_current_right; }, Range{}));
   t.push_back(controllerKeyAt<Oc2Params>(
       "recovery", "-", "run Algorithm 1's recovery (lines 1-4)",

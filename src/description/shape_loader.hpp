@@ -4,7 +4,7 @@
 //   tv: urdf/lg_75uk6190.urdf   # optional; the arena size is its "screen" link's box
 //   size: [1.649, 0.928]        # optional, m; overrides tv
 //   resolution: 960             # optional, px across the arena width (height keeps the aspect)
-//   exponent: 3                 # optional, f = 1 - (d / d_max)^exponent outside the goal
+//   exponent: 2                 # optional, f = 1 - (d / d_max)^exponent outside the goal
 //   shapes:
 //     - {type: segment, from: [x, y], to: [x, y], width: w}   # points within w/2 of the segment
 //     - {type: polyline, points: [[x, y], ...], width: w}     # the union of its segments
@@ -38,9 +38,10 @@ struct ShapeDescription {
   double arena_height = 0.928;  // m
   int width_px = 960;           // image columns: the authors' 2D simulator's 960 x 540 (4K / 4)
   int height_px = 540;          // rows, round(width_px * arena_height / arena_width)
-  // f = 1 - (d / d_max)^exponent outside the goal (field/field.hpp): 3 keeps the field nearly
-  // flat by the goal and steep far away, which makes OC2 orbit clockwise (worlds/fields/README.md)
-  double exponent = 3.0;
+  // f = 1 - (d / d_max)^exponent outside the goal (field/field.hpp): 2 keeps a gradient at the
+  // goal band, which OC2 needs to track it, and with omega_max 3 rad/s it orbits clockwise
+  // (worlds/fields/README.md, docs/oc2-diagnosis.md §7)
+  double exponent = 2.0;
   std::vector<ShapePrimitive> primitives;  // the goal region is their union; at least one
 };
 

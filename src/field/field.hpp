@@ -4,7 +4,7 @@
 //
 //   d(p)   = distance in m from p to the goal region (the union of the primitives), 0 inside it
 //   d_max  = the largest d over the image's pixel centres
-//   field  = 0 (black) where d = 0; elsewhere f = 1 - (d / d_max)^p (shape.exponent, default 3),
+//   field  = 0 (black) where d = 0; elsewhere f = 1 - (d / d_max)^p (shape.exponent, default 2),
 //            brightest at the goal's edge and falling off with distance. Stored either as the grey
 //            whose calibrated phototransistor reading is f (a GreyResponse, what `zumotwin field`
 //            does by default) or as round(255 f). Grey 0 appears only in the goal: elsewhere >= 1.

@@ -58,19 +58,19 @@ TEST(ToSetSpeeds, SteeringEfficiencyWidensTheTrackSpeedDifference) {
   EXPECT_EQ(b.left, -105);
 }
 
-TEST(ToSetSpeeds, ArcAtTheDefaultOc2TurnNeedsNoClampingAndReversesTheInnerTrack) {
+TEST(ToSetSpeeds, ArcAtTheDefaultOc2TurnNeedsNoClampingAndKeepsTheInnerTrackCrawling) {
   const Oc2Params params;
   const MotorCommand left_turn = toSetSpeeds(params.v_max, params.omega_max, params.drive);
-  // 0.173 -+ 0.345 m/s -> -105.8 and 318.7.
-  EXPECT_EQ(left_turn.left, -106);
-  EXPECT_EQ(left_turn.right, 319);
+  // 0.173 -+ 3 x 0.085 / (2 x 0.77) = 0.173 -+ 0.1656 m/s -> 4.6 and 208.4.
+  EXPECT_EQ(left_turn.left, 5);
+  EXPECT_EQ(left_turn.right, 208);
   EXPECT_EQ(left_turn.left, std::lround(dutyLeft(params.v_max, params.omega_max, params.drive)));
   EXPECT_EQ(left_turn.right, std::lround(dutyRight(params.v_max, params.omega_max, params.drive)));
   const MotorCommand right_turn = toSetSpeeds(params.v_max, -params.omega_max, params.drive);
-  EXPECT_EQ(right_turn.left, 319);
-  EXPECT_EQ(right_turn.right, -106);
-  // The chosen turn keeps the 2D simulator's curvature, 36.1 rad/m.
-  EXPECT_NEAR(params.omega_max / params.v_max, 36.1, 0.1);
+  EXPECT_EQ(right_turn.left, 208);
+  EXPECT_EQ(right_turn.right, 5);
+  // A turn of radius v / omega = 5.8 cm (docs/oc2-diagnosis.md §7).
+  EXPECT_NEAR(params.v_max / params.omega_max, 0.0577, 0.0001);
   // A gentle arc: both tracks forward, the right one faster.
   const MotorCommand arc = toSetSpeeds(0.3, 1.5, DriveCalibration{});
   EXPECT_EQ(arc.left, std::lround(dutyLeft(0.3, 1.5, DriveCalibration{})));    // 133.7 -> 134

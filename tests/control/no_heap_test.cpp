@@ -81,6 +81,7 @@ std::size_t oc2AllocationsDuring(Oc2Controller& controller, bool branches_seen[7
     readings.left = static_cast<float>((j * 7) % 11) / 10.0f;
     readings.centre = static_cast<float>((j * 3) % 13) / 12.0f;
     readings.right = static_cast<float>((j * 5) % 17) / 16.0f;
+    readings.right_now = static_cast<float>((j * 11) % 17) / 16.0f;
     readings.puck_left = (k / 2) % 2 == 1;
     readings.robot_left = (k / 4) % 2 == 1;
     readings.robot_right = (k / 8) % 2 == 1;

@@ -51,6 +51,7 @@ Readings tick(long k, Field f, Seen seen = {}) {
   readings.left = f.l;
   readings.centre = f.c;
   readings.right = f.r;
+  readings.right_now = f.r;  // a steady field: the right sensor reads now what its queue gives
   readings.puck_left = seen.puck_left;
   readings.robot_left = seen.robot_left;
   readings.robot_right = seen.robot_right;
@@ -272,7 +273,9 @@ TEST(Oc2Controller, CurrentRightSensorOptionTestsTheUnqueuedReadingForBlack) {
   with_current.update(readings);
   EXPECT_EQ(with_current.lastBranch(), Oc2Branch::kGoalVeerLeft);
   EXPECT_EQ(with_current.lastOrder(), kOrderRCL) << "the order still uses the queued R";
-  Oc2Controller as_written(Oc2Params{});
+  Oc2Params queued;
+  queued.black_from_current_right = false;
+  Oc2Controller as_written(queued);
   as_written.update(readings);
   EXPECT_EQ(as_written.lastBranch(), Oc2Branch::kVeerRight) << "line 17 reads the queued R";
   // And the other way round: the queued R black but the sensor bright now is not the goal rule.

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,11 +42,13 @@ TEST(Kinematic, OppositeTrackCommandsSpinInPlaceAtTheCalibratedRate) {
   EXPECT_NEAR(r.end.y, 0.4, 1e-12);
 }
 
-// The authors' 2D simulator (sensor triangle, "C == 0 turns left") orbits the line clockwise and
-// off the black band from every start: the configuration their simulations ran.
+// The authors' 2D simulator (sensor triangle, "C == 0 turns left", 0.125 rad per step = 6.25 rad/s)
+// orbits the line clockwise and off the black band from every start: the configuration their
+// simulations ran.
 TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTheBand) {
-  const desc::WorldDescription w =
-      desc::loadWorld("worlds/line.yaml", {{"robots.controller.simulator_goal_rule", "true"}});
+  const desc::WorldDescription w = desc::loadWorld(
+      "worlds/line.yaml",
+      {{"robots.controller.simulator_goal_rule", "true"}, {"robots.controller.omega_max", "6.25"}});
   KinematicOptions o;
   o.geometry = SensorGeometry::Simulator;
   o.duration = 60.0;
@@ -61,13 +64,38 @@ TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTh
 // With the robot's co-linear sensors the same rule still orbits clockwise, but the robot's centre
 // rides on the band: C, 4.5 cm ahead, tracks the band's edge.
 TEST(Kinematic, RobotSensorsWithTheSimulatorRuleRideOnTheBand) {
-  const desc::WorldDescription w =
-      desc::loadWorld("worlds/line.yaml", {{"robots.controller.simulator_goal_rule", "true"}});
+  const desc::WorldDescription w = desc::loadWorld(
+      "worlds/line.yaml",
+      {{"robots.controller.simulator_goal_rule", "true"}, {"robots.controller.omega_max", "6.25"}});
   KinematicOptions o;
   o.duration = 60.0;
   const KinematicResult r = runKinematic(w, defaultKinematicStarts(w)[0], 0, o);
   EXPECT_GT(r.clockwise_speed, 0.05);
   EXPECT_GT(r.on_black, 0.9);
+}
+
+// The criterion the OC2 defaults were chosen by (control/params.hpp, docs/oc2-diagnosis.md §7):
+// the shipped line field, line 17 on the current right sensor and omega_max 3 rad/s orbit
+// clockwise and off the band from every start with a 4 mm sensor footprint; with the 2D
+// simulator's 6.25 rad/s some starts follow the band counter-clockwise.
+TEST(Kinematic, DefaultOc2OrbitsTheLineClockwiseOffTheBandWithAMillimetreFootprint) {
+  const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml");
+  KinematicOptions o;
+  o.footprint_radius = 0.004;
+  o.duration = 60.0;
+  const auto starts = defaultKinematicStarts(w);
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const KinematicResult r = runKinematic(w, starts[k], static_cast<int>(k), o);
+    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << k;
+    EXPECT_LT(r.on_black, 0.05) << "start " << k;
+  }
+  const desc::WorldDescription fast =
+      desc::loadWorld("worlds/line.yaml", {{"robots.controller.omega_max", "6.25"}});
+  double slowest = 1.0;
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    slowest =
+        std::min(slowest, runKinematic(fast, starts[k], static_cast<int>(k), o).clockwise_speed);
+  EXPECT_LT(slowest, -0.05);
 }
 
 TEST(Kinematic, SameWorldAndStartGiveTheSamePath) {

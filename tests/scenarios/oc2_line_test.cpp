@@ -53,8 +53,10 @@ Circulation circulation(World& w, double seconds) {
 
 // With no puck or robot in view (no Pixy), one OC2 robot climbs the field to the line and then
 // circulates around it clockwise seen from above (paper §III, Fig. vectors), from any start.
-// Measured (worlds/fields/README.md): 0.018-0.049 m/s clockwise, 97-99 % of the time within
-// 0.15 m of the goal, over six starts of 120 s.
+// Measured with the defaults of 14 December 2026 (omega_max 3 rad/s, line 17 on the current right
+// sensor, field exponent 2; docs/oc2-diagnosis.md §7): 0.085-0.125 m/s clockwise, 90-92 % of the
+// time within 0.15 m of the goal, over four starts of 120 s (the turn of radius 5.8 cm swings
+// wide at the band's ends).
 TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
   for (const char* pose : {"[[0.8245, 0.2, 0.0]]", "[[0.2, 0.2, -1.0]]", "[[1.5, 0.8, 0.5]]"}) {
     const auto d = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
@@ -65,7 +67,7 @@ TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
     World w(d);
     const Circulation c = circulation(w, 120.0);
     EXPECT_GT(c.clockwise_speed, 0.01) << pose;
-    EXPECT_GT(c.near_fraction, 0.9) << pose;
+    EXPECT_GT(c.near_fraction, 0.85) << pose;
     EXPECT_FALSE(w.failed());
   }
 }
@@ -94,9 +96,9 @@ int firstSecondWithOnTheGoal(World& w, int count, int seconds) {
   return -1;
 }
 
-// It puts >= 6 of the 8 on the goal within 60 s simulated. Measured (seeds 1-8, 180 s runs): all 8
-// touch the goal at some second between 12 and 30 s in every seed; >= 6 first at 12-30 s. Before
-// the camera mount change (docs/oc2-diagnosis.md §3) no seed got any puck onto the goal.
+// It puts >= 6 of the 8 on the goal within 60 s simulated. Measured (seeds 1-8, 180 s runs, the
+// defaults of 14 December 2026): >= 6 first at 18-41 s, all 8 at 28-49 s. Before the camera mount
+// change (docs/oc2-diagnosis.md §3) no seed got any puck onto the goal.
 TEST(Oc2OnTheLine, OneRobotPutsSixOfEightNearbyPucksOnTheLineWithinAMinute) {
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     World w = oneRobotEightPucks(seed);
@@ -106,16 +108,19 @@ TEST(Oc2OnTheLine, OneRobotPutsSixOfEightNearbyPucksOnTheLineWithinAMinute) {
   }
 }
 
-// ... and keeps them there: not met. The robot drives into the black band with C and R black and
-// the queued L bright, where no rule of Algorithm 1 turns it out, and follows the band, pushing
-// the pile off its end (docs/oc2-diagnosis.md §2). Seeds 1-8 end at 180 s with 5, 4, 0, 3, 0, 3,
-// 3 and 8 of 8 on the goal (mean 3.25); the hardware's lone robot ends its trials with 31-39 of 40.
-TEST(Oc2OnTheLine, DISABLED_OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
-  World w = oneRobotEightPucks(1);
-  while (w.stepCount() < w.totalSteps()) w.step();
-  const auto c = w.goalCount();
-  ASSERT_TRUE(c.has_value());
-  EXPECT_GE(c->touching, 6);
+// ... and keeps them there. Measured (docs/oc2-diagnosis.md §7, seeds 1-8, 180 s): 8 of 8 on the
+// goal at the end in seven seeds (0 in seed 6, which pushed the pile through the band at 177-179
+// s), 7.96 of 8 held on average over 60-180 s. With the defaults before 14 December 2026
+// (omega_max 6.25 rad/s, line 17 on the queued R, field exponent 3) the seeds ended with 5, 4, 0,
+// 3, 0, 3, 3 and 8.
+TEST(Oc2OnTheLine, OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    World w = oneRobotEightPucks(seed);
+    while (w.stepCount() < w.totalSteps()) w.step();
+    const auto c = w.goalCount();
+    ASSERT_TRUE(c.has_value());
+    EXPECT_GE(c->touching, 6) << "seed " << seed;
+  }
 }
 
 }  // namespace
