@@ -6,24 +6,35 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "description/world_loader.hpp"
 
 namespace zt::exp {
 namespace {
 
-desc::WorldDescription lineWith(const std::string& controller) {
-  return desc::loadWorld("worlds/line.yaml", {{"robots.controller", controller}});
+std::vector<KinematicResult> fromEveryDefaultStart(const desc::WorldDescription& w,
+                                                   const KinematicOptions& o) {
+  std::vector<KinematicResult> out;
+  const auto starts = defaultKinematicStarts(w);
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    out.push_back(runKinematic(w, starts[k], static_cast<int>(k), o));
+  return out;
 }
 
-// setSpeeds 200 on both tracks: belts at 200 / 400 * 0.65 m/s = 0.325 m/s, no turn, no lag.
-TEST(Kinematic, EqualTrackCommandsDriveStraightAtTheBeltSpeed) {
+// One second of a constant setSpeeds command from `start`, no lag, every tick scored.
+KinematicResult oneSecondOf(const std::string& controller, const Pose2& start) {
   KinematicOptions o;
   o.lag = 0.0;
   o.duration = 1.0;
   o.settle = 0.0;
-  const KinematicResult r =
-      runKinematic(lineWith("{type: constant, left: 200, right: 200}"), {0.3, 0.2, 0.0}, 0, o);
+  return runKinematic(desc::loadWorld("worlds/line.yaml", {{"robots.controller", controller}}),
+                      start, 0, o);
+}
+
+// setSpeeds 200 on both tracks: belts at 200 / 400 * 0.65 m/s = 0.325 m/s, no turn, no lag.
+TEST(Kinematic, EqualTrackCommandsDriveStraightAtTheBeltSpeed) {
+  const KinematicResult r = oneSecondOf("{type: constant, left: 200, right: 200}", {0.3, 0.2, 0.0});
   EXPECT_NEAR(r.end.x, 0.3 + 0.325, 1e-9);
   EXPECT_NEAR(r.end.y, 0.2, 1e-12);
   EXPECT_NEAR(r.end.yaw, 0.0, 1e-12);
@@ -31,12 +42,8 @@ TEST(Kinematic, EqualTrackCommandsDriveStraightAtTheBeltSpeed) {
 
 // Opposite commands: omega = 2 * 0.1625 m/s * 0.77 / 0.085 m = 2.944 rad/s, in place.
 TEST(Kinematic, OppositeTrackCommandsSpinInPlaceAtTheCalibratedRate) {
-  KinematicOptions o;
-  o.lag = 0.0;
-  o.duration = 1.0;
-  o.settle = 0.0;
   const KinematicResult r =
-      runKinematic(lineWith("{type: constant, left: -100, right: 100}"), {0.8, 0.4, 0.0}, 0, o);
+      oneSecondOf("{type: constant, left: -100, right: 100}", {0.8, 0.4, 0.0});
   EXPECT_NEAR(r.end.yaw, 2.0 * 0.1625 * 0.77 / 0.085, 1e-9);
   EXPECT_NEAR(r.end.x, 0.8, 1e-12);
   EXPECT_NEAR(r.end.y, 0.4, 1e-12);
@@ -52,12 +59,10 @@ TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTh
   KinematicOptions o;
   o.geometry = SensorGeometry::Simulator;
   o.duration = 60.0;
-  const auto starts = defaultKinematicStarts(w);
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const KinematicResult r = runKinematic(w, starts[k], static_cast<int>(k), o);
-    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << k;
-    EXPECT_LT(r.on_black, 0.05) << "start " << k;
-    EXPECT_GT(r.near_goal, 0.99) << "start " << k;
+  for (const KinematicResult& r : fromEveryDefaultStart(w, o)) {
+    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << r.start.x << ", " << r.start.y;
+    EXPECT_LT(r.on_black, 0.05) << "start " << r.start.x << ", " << r.start.y;
+    EXPECT_GT(r.near_goal, 0.99) << "start " << r.start.x << ", " << r.start.y;
   }
 }
 
@@ -83,18 +88,15 @@ TEST(Kinematic, DefaultOc2OrbitsTheLineClockwiseOffTheBandWithAMillimetreFootpri
   KinematicOptions o;
   o.footprint_radius = 0.004;
   o.duration = 60.0;
-  const auto starts = defaultKinematicStarts(w);
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const KinematicResult r = runKinematic(w, starts[k], static_cast<int>(k), o);
-    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << k;
-    EXPECT_LT(r.on_black, 0.05) << "start " << k;
+  for (const KinematicResult& r : fromEveryDefaultStart(w, o)) {
+    EXPECT_GT(r.clockwise_speed, 0.1) << "start " << r.start.x << ", " << r.start.y;
+    EXPECT_LT(r.on_black, 0.05) << "start " << r.start.x << ", " << r.start.y;
   }
   const desc::WorldDescription fast =
       desc::loadWorld("worlds/line.yaml", {{"robots.controller.omega_max", "6.25"}});
   double slowest = 1.0;
-  for (std::size_t k = 0; k < starts.size(); ++k)
-    slowest =
-        std::min(slowest, runKinematic(fast, starts[k], static_cast<int>(k), o).clockwise_speed);
+  for (const KinematicResult& r : fromEveryDefaultStart(fast, o))
+    slowest = std::min(slowest, r.clockwise_speed);
   EXPECT_LT(slowest, -0.05);
 }
 
