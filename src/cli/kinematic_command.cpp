@@ -55,6 +55,9 @@ int runKinematicCommand(const KinematicArgs& a) {
   std::vector<Pose2> starts;
   for (const std::string& s : a.starts) starts.push_back(parseStart(s));
   if (starts.empty()) starts = exp::defaultKinematicStarts(world);
+  std::vector<exp::KinematicResult> results;  // every start first: bad input prints nothing
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    results.push_back(exp::runKinematic(world, starts[k], static_cast<int>(k), o));
 
   std::printf(
       "kinematic %s: geometry %s, footprint %.4f m, lag %s, %.0f s per start (first %.0f s "
@@ -64,8 +67,7 @@ int runKinematicCommand(const KinematicArgs& a) {
       a.settle);
   std::printf("%-26s %-26s %12s %9s %9s\n", "start [x, y, yaw]", "end [x, y, yaw]", "cw m/s",
               "on black", "near goal");
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const exp::KinematicResult r = exp::runKinematic(world, starts[k], static_cast<int>(k), o);
+  for (const exp::KinematicResult& r : results) {
     char s0[64], s1[64];
     std::snprintf(s0, sizeof s0, "[%.3f, %.3f, %.2f]", r.start.x, r.start.y, r.start.yaw);
     std::snprintf(s1, sizeof s1, "[%.3f, %.3f, %.2f]", r.end.x, r.end.y,

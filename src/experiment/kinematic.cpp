@@ -10,6 +10,7 @@
 
 #include "control/oc2.hpp"
 #include "core/arena_image.hpp"
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "sensors/phototransistor.hpp"
 #include "sim/world.hpp"
@@ -17,8 +18,8 @@
 namespace zt::exp {
 namespace {
 
-constexpr double kNearGoal = 0.15;  // m, "near the goal" distance, as the orbit tests use
-constexpr int kFootprintPoints = 12;
+constexpr double kNearGoal = 0.15;    // m, "near the goal" distance, as the orbit tests use
+constexpr int kFootprintPoints = 12;  // samples on the disc besides its centre
 
 // The 2D simulator's sensor triangle, robot frame (x ahead, y left), m: peer-2d-simulator.md §7.1.
 constexpr double kSimAhead = 0.0726;
@@ -62,7 +63,7 @@ GoalGeometry goalOf(const desc::ArenaDef& arena) {
       if (x % stride == 0 && y % stride == 0) g.cells.push_back({p.x, p.y});
     }
   }
-  if (n == 0) throw std::invalid_argument("kinematic: the eval mask has no goal pixel");
+  if (n == 0) throw InputError(arena.eval, "arena.eval", "at least one goal pixel (red < 128)");
   g.cx /= n;
   g.cy /= n;
   return g;
