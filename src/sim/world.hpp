@@ -24,7 +24,7 @@
 namespace zt::sim {
 
 // The controller a robot runs, from its world definition; `seed` seeds its random streams (the
-// simulator derives it from (trial seed, trial, robot, "controller")).
+// simulator derives it from (trial seed, trial, robot, "oc2") for OC2, "wander" otherwise).
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def, std::uint64_t seed);
 
 // Numerical health of a trial so far (issue targets: 0 escaped, 0 NaN, penetration <= 2 mm in
