@@ -138,10 +138,9 @@ KinematicResult runKinematic(const desc::WorldDescription& w, const Pose2& start
   const GoalGeometry goal = goalOf(w.arena);
   const std::uint64_t seed = deriveSeed(w.trial.seed, w.trial.index, start_index, "kinematic");
   FieldSampler sampler(w, o.footprint_radius, seed);
-  const char* stream =
-      std::holds_alternative<ctl::Oc2Params>(w.robots.controller) ? "oc2" : "wander";
-  auto controller = sim::makeController(
-      w.robots.controller, deriveSeed(w.trial.seed, w.trial.index, start_index, stream));
+  auto controller = sim::makeController(w.robots.controller,
+                                        deriveSeed(w.trial.seed, w.trial.index, start_index,
+                                                   sim::controllerSeedStream(w.robots.controller)));
   const ctl::DriveCalibration drive = driveOf(w.robots.controller);
   const auto offsets = robotSensorOffsets(w);
   const double dt = 1.0 / w.robots.control_rate;

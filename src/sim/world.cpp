@@ -25,6 +25,10 @@ constexpr double kBelowScreen = -0.005;      // m, a puck origin this far under 
 
 }  // namespace
 
+const char* controllerSeedStream(const desc::ControllerDef& def) {
+  return std::holds_alternative<ctl::Oc2Params>(def) ? "oc2" : "wander";
+}
+
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def,
                                                 std::uint64_t seed) {
   return std::visit(
@@ -89,7 +93,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
     const desc::ControllerDef& controller = world.robots.controller_per_robot.empty()
                                                 ? world.robots.controller
                                                 : world.robots.controller_per_robot.at(i);
-    const char* stream = std::holds_alternative<ctl::Oc2Params>(controller) ? "oc2" : "wander";
+    const char* stream = controllerSeedStream(controller);
     const auto seed =
         deriveSeed(world.trial.seed, world.trial.index, static_cast<std::int64_t>(i), stream);
     auto r = std::unique_ptr<Robot>(

@@ -23,8 +23,12 @@
 
 namespace zt::sim {
 
+// The name of the random stream a robot's controller is seeded from: "oc2" for OC2, "wander"
+// otherwise (deriveSeed(trial seed, trial, robot, name)).
+const char* controllerSeedStream(const desc::ControllerDef& def);
+
 // The controller a robot runs, from its world definition; `seed` seeds its random streams (the
-// simulator derives it from (trial seed, trial, robot, "oc2") for OC2, "wander" otherwise).
+// simulator derives it from controllerSeedStream).
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def, std::uint64_t seed);
 
 // Numerical health of a trial so far (issue targets: 0 escaped, 0 NaN, penetration <= 2 mm in
