@@ -984,7 +984,8 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey(
       "camera.robot_range", "m",
       "Robot blocks farther than this on the ground (robot centre to the block centre's ray "
-      "at the marker's height) are ignored; default 100 px of the 2D simulator at 1.729 mm/px",
+      "at the marker's height) are ignored; default 140 px of the 2D simulator at 1.729 mm/px "
+      "(its robotViewRadius 100 px on the other robot's disc, radius 40 px)",
       ZT_FIELD(camera.robot_range), above(0)));
   t.push_back(numberKey(
       "camera.frame_rate", "Hz",

@@ -164,12 +164,19 @@ struct CameraDef {
   int robot_signature = 2;                       // signature id of the robot marker
   // m on the ground from the robot's centre to where the block's ray meets the ground (pucks:
   // bottom centre of the block on z = 0; robots: block centre on the marker's centre height).
-  // Defaults: the 2D simulator's puckViewRadius 420 px and robotViewRadius 100 px at 1.729 mm/px
-  // (peer-2d-simulator.md 7.3, 7.4); the paper's L-shape study varies the puck range over 420,
-  // 100 and 80 px (0.726, 0.173, 0.138 m).
-  double puck_range = 0.72618;  // m, 420 px x 1.729 mm/px
-  double robot_range = 0.1729;  // m, 100 px x 1.729 mm/px
-  double frame_rate = 50.0;     // Hz, colour connected components run in mode 1 (hardware.md 8)
+  // Defaults: the regions of the 2D simulator at 1.729 mm/px (peer-2d-simulator.md 7.3, 7.4),
+  // whose tests are on the object's disc reaching within the view radius. Pucks: puckViewRadius
+  // 420 px; the twin's estimate also reaches the puck's near edge (the block's bottom). Robots:
+  // the other robot's disc within robotViewRadius 100 px, i.e. its centre within 100 + 40 px
+  // (robotRadius) = 0.242 m; the twin's estimate reaches the marker, which stands 0.05 m ahead of
+  // the other robot's centre, so the centre distance is what matches. With 100 px (0.173 m) on
+  // the marker a robot saw another only once their skirts touched (16 December 2026: 0 % of
+  // ticks with another robot 0.18-0.30 m ahead, 12 % at 0.16-0.18 m; docs/oc2-diagnosis.md §8).
+  // The paper's L-shape study varies the puck range over 420, 100 and 80 px (0.726, 0.173,
+  // 0.138 m).
+  double puck_range = 0.72618;   // m, 420 px x 1.729 mm/px
+  double robot_range = 0.24206;  // m, (100 + 40) px x 1.729 mm/px (0.1729 before 16 Dec 2026)
+  double frame_rate = 50.0;      // Hz, colour connected components run in mode 1 (hardware.md 8)
   // s from capture to the controller: frame time + processing + I2C transfer (hardware.md 10,
   // EST 25-45 ms). The controller uses the newest frame captured at least this long ago.
   double latency = 0.03;

@@ -123,5 +123,42 @@ TEST(Oc2OnTheLine, OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
   }
 }
 
+// A robot that meets the wall at an angle ends with its wedge's side flat on it (heading -35.5 deg
+// at the bottom wall: the wedge's half-angle). Veering right presses it in and a turn of radius
+// 5.8 cm cannot swing round inside the room it has, so only lines 1-4 of Algorithm 1 free it
+// ("used to get the robot unstuck from the boundary", paper §III). Measured (16 December 2026,
+// seeds 1-8, no pucks): free after 7.6-25.8 s with the default recovery (mean 14.2 s), never
+// within 60 s without it.
+World robotWedgedAgainstTheBottomWall(std::uint64_t seed, bool recovery) {
+  return World(desc::loadWorld("worlds/line.yaml",
+                               {{"robots.count", "1"},
+                                {"robots.poses", "[[1.50, 0.072, -0.62]]"},
+                                {"robots.controller.recovery", recovery ? "true" : "false"},
+                                {"pucks.count", "0"},
+                                {"trial.seed", std::to_string(seed)},
+                                {"trial.record_rate", "0"}}));
+}
+
+// s until robot 0's centre is farther than `clearance` (m) from every wall; < 0 if not within
+// `seconds`.
+double secondsToLeaveTheWalls(World& w, double seconds, double clearance) {
+  const auto& arena = w.description().arena;
+  while (w.time() < seconds) {
+    w.step();
+    const Pose2 p = w.robot(0).pose;
+    if (std::min({p.x, arena.width - p.x, p.y, arena.height - p.y}) > clearance) return w.time();
+  }
+  return -1.0;
+}
+
+TEST(Oc2OnTheLine, RecoveryFreesARobotWedgedAgainstTheWall) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    World with = robotWedgedAgainstTheBottomWall(seed, true);
+    EXPECT_GT(secondsToLeaveTheWalls(with, 40.0, 0.2), 0.0) << "seed " << seed;
+    World without = robotWedgedAgainstTheBottomWall(seed, false);
+    EXPECT_LT(secondsToLeaveTheWalls(without, 40.0, 0.2), 0.0) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace zt::sim

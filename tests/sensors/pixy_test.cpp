@@ -128,8 +128,20 @@ TEST(GeometricPixy, MarkerAheadLeftWithinRangeSetsRobotLeftOnly) {
   EXPECT_FALSE(f.flags.puck_left);
 }
 
+// The default range reaches as far as the 2D simulator's robot region (other robot's centre within
+// 0.242 m): a robot whose skirt is still 4.6 cm from ours is seen before the two touch.
+TEST(GeometricPixy, RobotAFewCentimetresBeyondSkirtContactSetsARobotFlag) {
+  Scene s(shippedWorld());           // robot_range 0.242 m
+  s.robotAt(0.16, 0.09, 1.5707963);  // centre 0.184 m away, skirts 0.046 m apart; marker 0.21 m
+  const PixyFrame f = s.received();
+  EXPECT_TRUE(f.flags.robot_left);
+  Scene narrow(shippedWorld({{"camera.robot_range", "0.1729"}}));  // the default before 16 Dec
+  narrow.robotAt(0.16, 0.09, 1.5707963);
+  EXPECT_FALSE(narrow.received().flags.robot_left);
+}
+
 TEST(GeometricPixy, RobotBeyondRobotRangeSetsNoFlag) {
-  Scene s(shippedWorld());    // robot_range 0.173 m
+  Scene s(shippedWorld());    // robot_range 0.242 m
   s.robotAt(0.25, 0.0, 0.0);  // marker 0.30 m away: drawn, beyond range
   ASSERT_FALSE(s.blocksOf(s.world.camera.robot_signature).empty());
   const PixyFrame f = s.received();
