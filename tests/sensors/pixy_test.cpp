@@ -129,10 +129,10 @@ TEST(GeometricPixy, MarkerAheadLeftWithinRangeSetsRobotLeftOnly) {
 }
 
 // The default range reaches as far as the 2D simulator's robot region (other robot's centre within
-// 0.242 m): a robot whose skirt is still 4.6 cm from ours is seen before the two touch.
+// 0.242 m): a robot whose skirt is still 3 cm from our wedge is seen before the two touch.
 TEST(GeometricPixy, RobotAFewCentimetresBeyondSkirtContactSetsARobotFlag) {
   Scene s(shippedWorld());           // robot_range 0.242 m
-  s.robotAt(0.16, 0.09, 1.5707963);  // centre 0.184 m away, skirts 0.046 m apart; marker 0.21 m
+  s.robotAt(0.16, 0.09, 1.5707963);  // centre 0.184 m away, 0.03 m from the apex; marker 0.21 m
   const PixyFrame f = s.received();
   EXPECT_TRUE(f.flags.robot_left);
   Scene narrow(shippedWorld({{"camera.robot_range", "0.1729"}}));  // the default before 16 Dec
