@@ -659,7 +659,8 @@ std::vector<KeySpec> buildTable() {
       skirtPathKey("robots.skirt",
                    "SKIRT.yaml (zumotwin skirt) whose skirt replaces the robot URDF's skirt link "
                    "(collision and visuals; mass properties stay the URDF's) and whose friction "
-                   "replaces physics.skirt_friction; \"\" = the URDF's own skirt",
+                   "replaces physics.skirt_friction and physics.skirt_skirt_friction; \"\" = the "
+                   "URDF's own skirt",
                    ZT_FIELD(robots.skirt)));
   t.push_back(posesKey(
       "robots.poses",
@@ -911,10 +912,13 @@ std::vector<KeySpec> buildTable() {
                         ZT_FIELD(physics.puck_friction), atLeast(0)));
   t.push_back(numberKey("physics.puck_puck_friction", "-", "Friction coefficient between two pucks",
                         ZT_FIELD(physics.puck_puck_friction), atLeast(0)));
-  t.push_back(numberKey(
-      "physics.skirt_friction", "-",
-      "Friction coefficient of a robot's foam-board skirt against pucks, robots and walls",
-      ZT_FIELD(physics.skirt_friction), atLeast(0)));
+  t.push_back(
+      numberKey("physics.skirt_friction", "-",
+                "Friction coefficient of a robot's foam-board skirt against pucks and tracks",
+                ZT_FIELD(physics.skirt_friction), atLeast(0)));
+  t.push_back(numberKey("physics.skirt_skirt_friction", "-",
+                        "Friction coefficient between the foam-board skirts of two robots",
+                        ZT_FIELD(physics.skirt_skirt_friction), atLeast(0)));
   t.push_back(numberKey("physics.wall_friction", "-", "Friction coefficient of the arena walls",
                         ZT_FIELD(physics.wall_friction), atLeast(0)));
   t.push_back(numberKey("physics.restitution", "-",

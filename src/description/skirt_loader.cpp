@@ -110,8 +110,9 @@ const std::vector<SkirtKey>& keyTable() {
     t.push_back(numberKey("thickness", "m", "Foam board thickness", &SkirtDef::thickness));
     t.push_back(
         numberKey("friction", "-",
-                  "Friction of the skirt (and robot shell) on pucks, robots and walls; replaces "
-                  "physics.skirt_friction in a world that names this skirt",
+                  "Friction of the skirt (and robot shell) on pucks, tracks and other skirts; "
+                  "replaces physics.skirt_friction and physics.skirt_skirt_friction in a world "
+                  "that names this skirt",
                   &SkirtDef::friction));
     t.push_back(numberKey("plate_bottom", "m", "Acrylic plate underside above the floor (visual)",
                           &SkirtDef::plate_bottom));

@@ -129,8 +129,10 @@ struct PhysicsDef {
                                   // from (Bullet m_warmstartingFactor)
   double puck_friction = 0.35;    // ABS puck on the screen film
   double puck_puck_friction = 0.4;
-  double skirt_friction = 0.4;  // foam board against pucks, robots and walls
-  double wall_friction = 0.4;
+  double skirt_friction = 0.4;        // foam board against pucks and tracks (hardware.md §13, EST)
+  double skirt_skirt_friction = 0.4;  // foam board against another robot's foam board (EST: the
+                                      // paper-faced board on itself, as ABS on foam board)
+  double wall_friction = 0.4;         // arena walls against skirts, tracks and pucks (EST)
   double restitution = 0.1;
   double contact_breaking_threshold = 0.002;  // m, Bullet gContactBreakingThreshold
   double broadphase_margin = 0.005;           // m, Bullet gDbvtMargin

@@ -298,6 +298,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     w.robots.skirt_def = loadSkirtFile(resolvePath(w.robots.skirt, file));
     w.robots.body = withSkirt(w.robots.body, skirt::buildSkirt(w.robots.skirt_def));
     w.physics.skirt_friction = w.robots.skirt_def.friction;
+    w.physics.skirt_skirt_friction = w.robots.skirt_def.friction;  // both robots wear this foam
   }
   if (!w.arena.field.empty())
     w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");

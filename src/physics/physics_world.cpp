@@ -269,6 +269,7 @@ struct PhysicsWorld::Impl {
     }
     setPair(Material::Puck, Material::Screen, def.puck_friction);
     setPair(Material::Puck, Material::Puck, def.puck_puck_friction);
+    setPair(Material::RobotShell, Material::RobotShell, def.skirt_skirt_friction);
     // Track pairs come from robots.drive.track_friction, shared by all robots (addRobot).
   }
 

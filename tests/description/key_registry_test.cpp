@@ -111,6 +111,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.puck_friction",
                         "physics.puck_puck_friction",
                         "physics.skirt_friction",
+                        "physics.skirt_skirt_friction",
                         "physics.wall_friction",
                         "physics.restitution",
                         "physics.contact_breaking_threshold",

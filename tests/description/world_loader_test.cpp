@@ -90,6 +90,7 @@ TEST(WorldLoader, FullWorldSetsEveryKeyItNames) {
   EXPECT_DOUBLE_EQ(w.physics.puck_friction, 0.3);
   EXPECT_DOUBLE_EQ(w.physics.puck_puck_friction, 0.45);
   EXPECT_DOUBLE_EQ(w.physics.skirt_friction, 0.5);
+  EXPECT_DOUBLE_EQ(w.physics.skirt_skirt_friction, 0.25);
   EXPECT_DOUBLE_EQ(w.physics.wall_friction, 0.2);
   EXPECT_DOUBLE_EQ(w.physics.restitution, 0.05);
   EXPECT_DOUBLE_EQ(w.physics.contact_breaking_threshold, 0.001);

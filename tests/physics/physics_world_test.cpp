@@ -99,6 +99,31 @@ TEST(PhysicsWorld, PuckFacePressedOnTheSkirtGivesAContactAtOnce) {
   }
 }
 
+// Robot B drives past robot A (tracks stopped) with their skirts overlapping by 8 mm. A skirt
+// contact's normal passes through A's centre, so without friction B only shoves A aside; with
+// skirt-on-skirt friction B's skirt drags A's round, clockwise (B passes on A's left).
+double yawOfARobotBrushedPast(double skirt_skirt_friction) {
+  desc::PhysicsDef def;
+  def.skirt_skirt_friction = skirt_skirt_friction;
+  PhysicsWorld w(def, arenaBody());
+  w.addRobot(robotBody(), {}, Pose2{0.8, 0.46, 0.0});
+  w.addRobot(robotBody(), {}, Pose2{0.5, 0.46 + 2 * zt::testing::kSkirtRadius - 0.008, 0.0});
+  for (int i = 0; i < static_cast<int>(2.5 / w.timeStep()); ++i) {
+    w.setBeltSpeeds(0, 0.0, 0.0);
+    w.setBeltSpeeds(1, 0.2, 0.2);
+    w.step();
+  }
+  const Eigen::Matrix3d r = w.robotPose(0).rotation();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+TEST(PhysicsWorld, SkirtOnSkirtFrictionTurnsARobotThatIsBrushedPast) {
+  const double slippery = yawOfARobotBrushedPast(0.0);
+  const double grippy = yawOfARobotBrushedPast(1.0);
+  EXPECT_LT(std::abs(slippery), 0.02) << slippery;
+  EXPECT_LT(grippy, slippery - 0.3) << grippy << " against " << slippery;
+}
+
 TEST(PhysicsWorld, RayHitsAWallAtItsDistance) {
   desc::PhysicsDef def;
   PhysicsWorld w(def, arenaBody());

@@ -101,6 +101,7 @@ TEST(SkirtOnRobot, WorldKeyRobotsSkirtPutsTheSkirtOnEveryRobot) {
   const WorldDescription slippery =
       loadWorld(world, {{"robots.skirt", writeSkirt("slippery.yaml", "friction: 0.1\n").string()}});
   EXPECT_DOUBLE_EQ(slippery.physics.skirt_friction, 0.1);
+  EXPECT_DOUBLE_EQ(slippery.physics.skirt_skirt_friction, 0.1);
 }
 
 // The URDF `zumotwin skirt` writes loads with the same collision as the in-memory replacement.

@@ -43,6 +43,7 @@ physics:
   puck_friction: 0.3
   puck_puck_friction: 0.45
   skirt_friction: 0.5
+  skirt_skirt_friction: 0.25
   wall_friction: 0.2
   restitution: 0.05
   contact_breaking_threshold: 0.001
