@@ -191,11 +191,24 @@ void robotsClaims(std::ostream& out, const Study* s) {
     return reach[n] ? fmt(*reach[n], 0) + " s" : std::string("never");
   };
   const auto faster = [&](double n) { return reach[n] && (!reach[1] || *reach[n] < *reach[1]); };
-  out << "| Robots | final mean proportion | time to reach " << fmt(level)
-      << " (0.75 x 1 robot's final) |\n|---|---|---|\n";
+  // Per-run finals for the intervals: "worse" is judged as the L shape's "incompletely" is, a
+  // mean below the other count's 95 % interval, so that noise between two close means is not
+  // read as interference.
+  std::map<double, SampleSummary> runs;
+  for (const auto& [n, v] : finalsByKey(*s, "robots.count", "proportion_in_goal"))
+    runs[n] = summarize(v);
+  const auto runInterval = [&](double n) {
+    return runs.count(n) ? interval(runs[n], 2) : std::string("not measured");
+  };
+  out << "| Robots | final mean proportion | 95 % interval of the final | time to reach "
+      << fmt(level) << " (0.75 x 1 robot's final) |\n|---|---|---|---|\n";
   for (const auto& [n, f] : final)
-    out << "| " << fmt(n, 0) << " | " << fmt(f) << " | " << t(n) << " |\n";
+    out << "| " << fmt(n, 0) << " | " << fmt(f) << " | " << runInterval(n) << " | " << t(n)
+        << " |\n";
   out << "\n";
+  const std::optional<double> floor4 =
+      runs.count(4) && runs[4].ci95 ? std::optional<double>(runs[4].ci95->first) : std::nullopt;
+  const bool worse = floor4 && final[8] < *floor4 && final[16] < *floor4;
   const bool high = final[1] >= 0.9 * best;
   out << "- 1 robot slow but high (final within 90 % of the best count's, and 2 or 4 robots reach "
          "the level sooner): "
@@ -204,9 +217,10 @@ void robotsClaims(std::ostream& out, const Study* s) {
   out << "- 2-4 robots faster (both reach the level before 1 robot): "
       << verdict(faster(2) && faster(4)) << " (2: " << t(2) << ", 4: " << t(4) << ", 1: " << t(1)
       << ").\n";
-  out << "- 8-16 robots worse from interference (both final means below 4 robots'): "
-      << verdict(final[8] < final[4] && final[16] < final[4]) << " (8: " << fmt(final[8])
-      << ", 16: " << fmt(final[16]) << ", 4: " << fmt(final[4]) << ").\n\n";
+  out << "- 8-16 robots worse from interference (both final means below 4 robots' 95 % "
+         "interval): "
+      << verdict(worse) << " (8: " << fmt(final[8]) << ", 16: " << fmt(final[16])
+      << ", 4: " << fmt(final[4]) << " " << runInterval(4) << ").\n\n";
 }
 
 void lshapeClaims(std::ostream& out, const Study* s) {

@@ -67,8 +67,8 @@ TEST(Report, TableIAndClaimsFromKnownNumbers) {
   EXPECT_NE(r.find("- 2-4 robots faster (both reach the level before 1 robot): **holds**"),
             std::string::npos)
       << r;
-  EXPECT_NE(r.find("- 8-16 robots worse from interference (both final means below 4 robots'): "
-                   "**does not hold**"),
+  EXPECT_NE(r.find("- 8-16 robots worse from interference (both final means below 4 robots' 95 "
+                   "% interval): **does not hold**"),
             std::string::npos)
       << r;
   EXPECT_NE(r.find("### L shape and puck-sensing range\n\nNot measured"), std::string::npos) << r;
@@ -79,6 +79,26 @@ TEST(Report, TableIAndClaimsFromKnownNumbers) {
 
 namespace zt::exp {
 namespace {
+
+// "Worse" means below 4 robots' 95 % interval, not merely below its mean: 8 robots at 29.5 of 40
+// sit below the 4 robots' mean (31.0) but inside its interval, so the claim does not hold; at
+// 11 of 40 they are far below it, and it holds.
+TEST(Report, EightToSixteenWorseNeedsMeansBelowTheFourRobotInterval) {
+  for (const bool far_below : {false, true}) {
+    const fs::path dir = scratch(far_below ? "report-worse" : "report-noise");
+    const std::vector<int> eight = far_below ? std::vector<int>{10, 12} : std::vector<int>{29, 30};
+    syntheticStudy(dir / "robots", "robots", "robots.count", {1, 2, 4, 8, 16},
+                   {{38, 38}, {36, 36}, {20, 36, 28, 40}, eight, {8, 8}}, {200, 80, 60, 60, 60});
+    writeReport({dir / "robots"}, dir / "report.md");
+    const std::string r = slurp(dir / "report.md");
+    const std::string claim =
+        "- 8-16 robots worse from interference (both final means below 4 robots' 95 % "
+        "interval): ";
+    EXPECT_NE(r.find(claim + (far_below ? "**holds**" : "**does not hold**")), std::string::npos)
+        << r;
+    EXPECT_NE(r.find("| 4 | 0.78 | ["), std::string::npos) << r;
+  }
+}
 
 TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
   const fs::path dir = scratch("report2");
