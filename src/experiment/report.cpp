@@ -206,9 +206,9 @@ void robotsClaims(std::ostream& out, const Study* s) {
     out << "| " << fmt(n, 0) << " | " << fmt(f) << " | " << runInterval(n) << " | " << t(n)
         << " |\n";
   out << "\n";
-  const std::optional<double> floor4 =
-      runs.count(4) && runs[4].ci95 ? std::optional<double>(runs[4].ci95->first) : std::nullopt;
-  const bool worse = floor4 && final[8] < *floor4 && final[16] < *floor4;
+  const auto below4 = [&](double n) {
+    return runs.count(4) && runs[4].ci95 && final[n] < runs[4].ci95->first;
+  };
   const bool high = final[1] >= 0.9 * best;
   out << "- 1 robot slow but high (final within 90 % of the best count's, and 2 or 4 robots reach "
          "the level sooner): "
@@ -219,7 +219,7 @@ void robotsClaims(std::ostream& out, const Study* s) {
       << ").\n";
   out << "- 8-16 robots worse from interference (both final means below 4 robots' 95 % "
          "interval): "
-      << verdict(worse) << " (8: " << fmt(final[8]) << ", 16: " << fmt(final[16])
+      << verdict(below4(8) && below4(16)) << " (8: " << fmt(final[8]) << ", 16: " << fmt(final[16])
       << ", 4: " << fmt(final[4]) << " " << runInterval(4) << ").\n\n";
 }
 
