@@ -9,6 +9,7 @@ class ConstantController final : public Controller {
  public:
   explicit ConstantController(ConstantParams params);
   MotorCommand update(const Readings& readings) override;
+  bool readsProximity() const override { return false; }
 
  private:
   MotorCommand command_;

@@ -40,6 +40,9 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual MotorCommand update(const Readings& readings) = 0;
+  // Whether update() reads prox_left_leds / prox_right_leds. Firmware that never calls
+  // Zumo32U4ProximitySensors::read() leaves them 0, and the simulator then casts no rays for them.
+  virtual bool readsProximity() const { return true; }
 };
 
 }  // namespace zt::ctl

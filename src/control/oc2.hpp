@@ -85,6 +85,7 @@ class Oc2Controller final : public Controller {
  public:
   explicit Oc2Controller(const Oc2Params& params);
   MotorCommand update(const Readings& readings) override;
+  bool readsProximity() const override { return false; }  // Algorithm 1: field sensors and Pixy
 
   Oc2Branch lastBranch() const { return branch_; }
   // Order bits of the last tick (0 on a recovery tick, where lines 5-16 are not reached).

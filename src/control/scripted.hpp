@@ -18,6 +18,7 @@ class ScriptedController final : public Controller {
   // Amortised O(1): an index follows readings.time forward (and back, should time ever go back),
   // never a search from the start. No allocation.
   MotorCommand update(const Readings& readings) override;
+  bool readsProximity() const override { return false; }
 
  private:
   std::vector<ScriptStep> steps_;

@@ -93,11 +93,39 @@ std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
   return out;
 }
 
-// The triangles of the robot's visuals (not the marker) reaching above the marker's bottom, in
-// the body frame: on the Zumo the Pixy and its post, which hide the marker's top seen from the
-// front. Visual meshes, not collision boxes, so that the hidden part matches the renderer's.
-std::vector<std::array<Vec3, 3>> capsOf(const desc::BodyDescription& body, double marker_bottom) {
-  std::vector<std::array<Vec3, 3>> out;
+// The triangles of one visual, in the body frame, with the box around them (a ray that misses
+// the box cannot hit one of them).
+struct Cap {
+  std::vector<std::array<Vec3, 3>> triangles;
+  Vec3 lo = Vec3::Zero();  // m
+  Vec3 hi = Vec3::Zero();  // m
+};
+
+// Whether the ray (o, d) passes through the box [lo, hi], padded by 1 um so that a triangle on
+// its face is never missed by rounding, at a distance in [0, limit] (slab test).
+bool rayMeetsBox(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi, double limit) {
+  constexpr double kPad = 1e-6;  // m
+  double t0 = 0.0, t1 = limit;
+  for (int k = 0; k < 3; ++k) {
+    const double a = lo[k] - kPad, b = hi[k] + kPad;
+    if (d[k] == 0.0) {
+      if (o[k] < a || o[k] > b) return false;
+      continue;
+    }
+    double ta = (a - o[k]) / d[k], tb = (b - o[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// The robot's visuals (not the marker) reaching above the marker's bottom, in the body frame:
+// on the Zumo the Pixy and its post, which hide the marker's top seen from the front. Visual
+// meshes, not collision boxes, so that the hidden part matches the renderer's.
+std::vector<Cap> capsOf(const desc::BodyDescription& body, double marker_bottom) {
+  std::vector<Cap> out;
   for (const desc::Visual& v : body.visuals) {
     if (v.link == "marker" || v.rgba[3] < 1.0f) continue;
     const auto& p = v.mesh.positions;
@@ -108,9 +136,19 @@ std::vector<std::array<Vec3, 3>> capsOf(const desc::BodyDescription& body, doubl
     for (std::size_t k = 0; k + 2 < p.size(); k += 3)
       top = std::max(top, vert(static_cast<std::uint32_t>(k / 3)).z());
     if (top <= marker_bottom) continue;
+    Cap cap;
     const auto& idx = v.mesh.indices;
     for (std::size_t k = 0; k + 2 < idx.size(); k += 3)
-      out.push_back({vert(idx[k]), vert(idx[k + 1]), vert(idx[k + 2])});
+      cap.triangles.push_back({vert(idx[k]), vert(idx[k + 1]), vert(idx[k + 2])});
+    if (cap.triangles.empty()) continue;
+    cap.lo = cap.hi = cap.triangles.front()[0];
+    for (const auto& tri : cap.triangles) {
+      for (const Vec3& p : tri) {
+        cap.lo = cap.lo.cwiseMin(p);
+        cap.hi = cap.hi.cwiseMax(p);
+      }
+    }
+    out.push_back(std::move(cap));
   }
   return out;
 }
@@ -284,7 +322,7 @@ struct GeometricPixy::Impl {
   Outline puck;    // puck body frame
   Outline marker;  // robot body frame
   Sphere robot_bound;
-  std::vector<std::array<Vec3, 3>> caps;  // robot body frame, see capsOf
+  std::vector<Cap> caps;              // robot body frame, see capsOf
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
   RobotSolid robot_solid;             // body frame: the collision shapes, for exact sight lines
   std::vector<std::uint8_t> own;      // 1 where the robot sees its own body
@@ -296,6 +334,7 @@ struct GeometricPixy::Impl {
   };
   std::vector<OwnSpan> own_spans;
   std::vector<std::uint16_t> labels;
+  std::vector<double> row_left, row_right;  // px, draw's scratch: hull crossings per row
   vision::SignatureHits hits;
   int rays = 0;
 
@@ -465,6 +504,31 @@ struct GeometricPixy::Impl {
                      [](const Object& a, const Object& b) { return a.distance > b.distance; });
   }
 
+  // For rows y0..y1, the leftmost and rightmost x where the hull's edges cross the row's pixel
+  // centre line (half-open in y, so a vertex on the line counts once): each edge visits only the
+  // rows its y span covers, a convex hull's two crossings per row instead of every edge per row.
+  void rowCrossings(const std::vector<P2>& hull, int y0, int y1) {
+    const auto rows = static_cast<std::size_t>(y1 - y0 + 1);
+    row_left.assign(rows, std::numeric_limits<double>::infinity());
+    row_right.assign(rows, -std::numeric_limits<double>::infinity());
+    for (std::size_t k = 0; k < hull.size(); ++k) {
+      const P2& a = hull[k];
+      const P2& b = hull[(k + 1) % hull.size()];
+      // A row or so either side of the span; the exact test below decides.
+      const int r0 = std::max(y0, static_cast<int>(std::floor(std::min(a.y, b.y) - 0.5)));
+      const int r1 = std::min(y1, static_cast<int>(std::ceil(std::max(a.y, b.y) - 0.5)));
+      for (int y = r0; y <= r1; ++y) {
+        const double yc = y + 0.5;
+        if ((a.y <= yc && yc < b.y) || (b.y <= yc && yc < a.y)) {
+          const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
+          const auto i = static_cast<std::size_t>(y - y0);
+          row_left[i] = std::min(row_left[i], x);
+          row_right[i] = std::max(row_right[i], x);
+        }
+      }
+    }
+  }
+
   // Step 2: fills the hull of the projected support points; the own body's pixels stay free.
   void draw(Object& obj, const Iso3& cam_inv) {
     const Outline& o = *obj.outline;
@@ -485,18 +549,11 @@ struct GeometricPixy::Impl {
     }
     const int y0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
     const int y1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    if (y0 > y1) return;
+    rowCrossings(hull, y0, y1);
     for (int y = y0; y <= y1; ++y) {
-      const double yc = y + 0.5;
-      double xl = std::numeric_limits<double>::infinity(), xr = -xl;
-      for (std::size_t k = 0; k < hull.size(); ++k) {
-        const P2& a = hull[k];
-        const P2& b = hull[(k + 1) % hull.size()];
-        if ((a.y <= yc && yc < b.y) || (b.y <= yc && yc < a.y)) {
-          const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
-          xl = std::min(xl, x);
-          xr = std::max(xr, x);
-        }
-      }
+      const double xl = row_left[static_cast<std::size_t>(y - y0)];
+      const double xr = row_right[static_cast<std::size_t>(y - y0)];
       if (!(xl <= xr)) continue;
       const int x0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5)));
       const int x1 = std::min(width - 1, static_cast<int>(std::floor(xr - 0.5)));
@@ -584,9 +641,12 @@ struct GeometricPixy::Impl {
             .value_or((obj.pose * o.centre() - from).norm());
     // The marker's own robot's parts above it: exact ray-triangle tests in the body frame.
     if (is_marker) {
-      for (const auto& tri : caps) {
-        const auto t = triangleHit(bo, bd, tri);
-        if (t && *t < entry) return true;
+      for (const Cap& cap : caps) {
+        if (!rayMeetsBox(bo, bd, cap.lo, cap.hi, entry)) continue;
+        for (const auto& tri : cap.triangles) {
+          const auto t = triangleHit(bo, bd, tri);
+          if (t && *t < entry) return true;
+        }
       }
     }
     if (occluders.empty()) return false;
@@ -607,22 +667,33 @@ struct GeometricPixy::Impl {
     }
   }
 
+  // Clears every pixel of obj (its whole box: the cells of resolveOcclusion tile it).
+  void hideAll(const Object& obj) {
+    hide(obj, Cell{obj.box.x0, obj.box.x1 + 1, obj.box.y0, obj.box.y1 + 1});
+  }
+
   // Step 4 on a grid of up to kRayGrid x kRayGrid cells. The four corner cells and the centre
   // one are probed first; when they agree the whole footprint takes their verdict (an object
   // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
+  // Only the probed cells are measured out (a scan of their pixels) until the probes disagree.
   void resolveOcclusion(const Object& obj, const std::vector<int>& occluders, const Iso3& cam) {
     const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
     const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
-    std::vector<Cell> cells;
-    for (int cy = 0; cy < ny; ++cy) {
-      for (int cx = 0; cx < nx; ++cx) cells.push_back(cellOf(obj, cx, cy, nx, ny));
-    }
-    std::vector<int> verdict(cells.size(), -1);  // -1 = not cast, 0 = in sight, 1 = hidden
+    const std::size_t count = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    std::vector<std::optional<Cell>> cells(count);
+    const auto cell = [&](std::size_t k) -> const Cell& {
+      if (!cells[k]) {
+        const int i = static_cast<int>(k);
+        cells[k] = cellOf(obj, i % nx, i / nx, nx, ny);
+      }
+      return *cells[k];
+    };
+    std::vector<int> verdict(count, -1);  // -1 = not cast, 0 = in sight, 1 = hidden
     const auto cast = [&](std::size_t k) {
-      if (verdict[k] < 0 && cells[k].sx >= 0) verdict[k] = blocked(occluders, obj, cells[k], cam);
+      if (verdict[k] < 0 && cell(k).sx >= 0) verdict[k] = blocked(occluders, obj, cell(k), cam);
       return verdict[k];
     };
-    const std::size_t last = cells.size() - 1;
+    const std::size_t last = count - 1;
     const std::size_t probes[] = {0, static_cast<std::size_t>(nx - 1),
                                   last - static_cast<std::size_t>(nx - 1), last,
                                   static_cast<std::size_t>((ny / 2) * nx + nx / 2)};
@@ -634,9 +705,13 @@ struct GeometricPixy::Impl {
       if (seen >= 0 && v != seen) agree = false;
       seen = v;
     }
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      const int v = agree ? seen : cast(k);
-      if (v == 1) hide(obj, cells[k]);
+    if (agree) {
+      if (seen == 1) hideAll(obj);
+      return;
+    }
+    for (std::size_t k = 0; k < count; ++k) cell(k);  // measured before any cell is cleared
+    for (std::size_t k = 0; k < count; ++k) {
+      if (cast(k) == 1) hide(obj, *cells[k]);
     }
   }
 };
@@ -661,6 +736,13 @@ std::vector<vision::Block> GeometricPixy::frame(const WorldView& view, int robot
     const std::vector<int> occluders = m.robotsNear(robot, obj, cam.translation());
     const bool own_caps = obj.kind == Impl::Kind::Marker && !m.caps.empty();  // its own Pixy
     if (own_caps || !occluders.empty()) m.resolveOcclusion(obj, occluders, cam);
+  }
+  m.hits.first_row = m.height;  // the rows the objects' boxes span; none when nothing was drawn
+  m.hits.last_row = -1;
+  for (const auto& obj : m.objects) {
+    if (obj.box.empty()) continue;
+    m.hits.first_row = std::min(m.hits.first_row, obj.box.y0);
+    m.hits.last_row = std::max(m.hits.last_row, obj.box.y1);
   }
   return vision::detectBlocksInHits(m.hits, m.def.ccc);
 }

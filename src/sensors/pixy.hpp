@@ -31,7 +31,8 @@
 //      drawn footprint; the four corner cells and the centre one are probed first and, when they
 //      agree, decide for all; a hidden cell is cleared;
 //   5. the buffer's pixels are signature hits, and vision::detectBlocksInHits applies the
-//      firmware's runs, blobs, min area, merging, enclosed-box removal and block order.
+//      firmware's runs, blobs, min area, merging, enclosed-box removal and block order (told
+//      which rows the drawn objects span, it scans only those).
 // Not modelled geometrically: shading (every drawn pixel is a hit; the rendered path decides by
 // chroma and brightness) and the lens's curvature of straight edges inside one object's hull.
 #include <cstdint>

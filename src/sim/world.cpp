@@ -130,7 +130,9 @@ ctl::Readings World::sense(int i, double control_dt) {
   Robot& r = *robots_[static_cast<std::size_t>(i)];
   const Iso3 pose = physics_->robotPose(i);
   const sensors::ProximityReading prox =
-      sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {});
+      r.controller->readsProximity()
+          ? sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {})
+          : sensors::ProximityReading{};
   r.field = r.phototransistors.read(*physics_, *screen_, pose);
   const double t = time();
   if (r.pixy.frameDue(t)) {

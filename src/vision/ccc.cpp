@@ -198,7 +198,8 @@ std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams
   }
   Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
   const auto w = static_cast<std::size_t>(hits.width);
-  for (int y = 0; y < hits.height; ++y) {
+  const int last = std::min(hits.height - 1, hits.last_row);
+  for (int y = std::max(0, hits.first_row); y <= last; ++y) {
     const std::uint8_t* row = hits.sig.data() + static_cast<std::size_t>(y) * w;
     if (params.run_merge_gap < 1) {  // every hit is its own run: the generic path
       assembleRow(

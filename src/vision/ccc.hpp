@@ -12,6 +12,7 @@
 // columns 10..29 reports width = right - left = 19, and x = left + width / 2 = 19 (integer
 // division), as blobs.cpp getBlock() computes them.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/image.hpp"
@@ -76,6 +77,10 @@ struct SignatureHits {
   int width = 0;   // px
   int height = 0;  // px
   std::vector<std::uint8_t> sig;
+  // Every hit lies in rows first_row..last_row (the rows outside hold 0): a producer that knows
+  // where it drew saves the scan of the empty rest. The defaults claim nothing.
+  int first_row = 0;
+  int last_row = std::numeric_limits<int>::max();
 };
 
 // detectBlocks from step 2 on (runs, blobs, filters, merging, order) for pre-classified pixels.

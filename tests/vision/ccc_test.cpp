@@ -248,6 +248,22 @@ TEST(DetectBlocksInHits, GivesTheSameBlocksAsTheImagePathForTheSameHits) {
   EXPECT_EQ(detectBlocksInHits(hitsOf(img, 1, 2)), from_image);
 }
 
+TEST(DetectBlocksInHits, ScansOnlyTheRowsTheProducerSaysHoldHits) {
+  ImageRgba8 img = test::greyFrame();
+  test::paint(img, 50, 40, 20, 20, test::kRed);    // rows 40-59
+  test::paint(img, 200, 120, 30, 12, test::kRed);  // rows 120-131
+  SignatureHits hits = hitsOf(img, 1, 2);
+  const auto every_row = detectBlocksInHits(hits);
+  ASSERT_EQ(every_row.size(), 2u);
+  hits.first_row = 40;
+  hits.last_row = 131;
+  EXPECT_EQ(detectBlocksInHits(hits), every_row);
+  hits.last_row = 100;  // a producer that claims less than it drew loses the rest
+  const auto upper = detectBlocksInHits(hits);
+  ASSERT_EQ(upper.size(), 1u);
+  EXPECT_LT(upper[0].y, 100);
+}
+
 TEST(DetectBlocksInHits, RejectsABufferOfTheWrongSizeOrSignature) {
   EXPECT_THROW(detectBlocksInHits(SignatureHits{4, 4, std::vector<std::uint8_t>(15, 0)}),
                std::invalid_argument);
