@@ -45,39 +45,48 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
   for (const BenchCase& c : cases) {
     const desc::WorldDescription world = benchWorld(world_file, c, sim_seconds, extra);
     sim::World full(world);
-    const std::int64_t steps = full.totalSteps();
-    std::vector<float> belts;  // per step, per robot: left, right (m/s), as the full run set them
-    belts.reserve(static_cast<std::size_t>(steps * c.robots * 2));
-    const auto t0 = Clock::now();
-    for (std::int64_t s = 0; s < steps; ++s) {
-      full.step();
-      for (int i = 0; i < c.robots; ++i) {
-        const auto [l, r] = full.beltSpeedsUsed(i);
-        belts.push_back(static_cast<float>(l));
-        belts.push_back(static_cast<float>(r));
-      }
-    }
-    const auto t1 = Clock::now();
-
     phys::PhysicsWorld bare(world.physics, world.arena.body, phys::Mode::Bare);
     const sim::Placement placement = sim::placeBodies(world);
     for (const Pose2& p : placement.robots) bare.addRobot(world.robots.body, world.robots.drive, p);
     for (const Pose2& p : placement.pucks) bare.addPuck(world.pucks.body, p);
-    std::size_t k = 0;
-    const auto t2 = Clock::now();
-    for (std::int64_t s = 0; s < steps; ++s) {
-      for (int i = 0; i < c.robots; ++i, k += 2) bare.setBeltSpeeds(i, belts[k], belts[k + 1]);
-      bare.step();
+    // The two loops take turns, a simulated second each: this machine's speed drifts by tens of
+    // percent within minutes, and alternating lets both see the same drift, so their ratio (the
+    // overhead) holds still while the absolute figures move.
+    const std::int64_t steps = full.totalSteps();
+    const std::int64_t chunk = std::max<std::int64_t>(1, std::llround(world.physics.rate));
+    std::vector<float> belts;  // per step of the chunk, per robot: left, right (m/s) as the full
+    belts.reserve(static_cast<std::size_t>(chunk * c.robots * 2));  // run set them
+    double full_s = 0.0, bare_s = 0.0;
+    for (std::int64_t first = 0; first < steps; first += chunk) {
+      const std::int64_t n = std::min(chunk, steps - first);
+      belts.clear();
+      const auto t0 = Clock::now();
+      for (std::int64_t s = 0; s < n; ++s) {
+        full.step();
+        for (int i = 0; i < c.robots; ++i) {
+          const auto [l, r] = full.beltSpeedsUsed(i);
+          belts.push_back(static_cast<float>(l));
+          belts.push_back(static_cast<float>(r));
+        }
+      }
+      const auto t1 = Clock::now();
+      std::size_t k = 0;
+      for (std::int64_t s = 0; s < n; ++s) {
+        for (int i = 0; i < c.robots; ++i, k += 2) bare.setBeltSpeeds(i, belts[k], belts[k + 1]);
+        bare.step();
+      }
+      const auto t2 = Clock::now();
+      full_s += seconds(t0, t1);
+      bare_s += seconds(t1, t2);
     }
-    const auto t3 = Clock::now();
 
     BenchRow row;
     row.scene = c;
     row.sim_seconds = full.time();
-    row.full_rtf = row.sim_seconds / seconds(t0, t1);
-    row.bare_rtf = row.sim_seconds / seconds(t2, t3);
-    row.overhead = seconds(t0, t1) / seconds(t2, t3);
-    row.us_per_step = 1e6 * seconds(t0, t1) / static_cast<double>(steps);
+    row.full_rtf = row.sim_seconds / full_s;
+    row.bare_rtf = row.sim_seconds / bare_s;
+    row.overhead = full_s / bare_s;
+    row.us_per_step = 1e6 * full_s / static_cast<double>(steps);
     rows.push_back(row);
   }
   return rows;
