@@ -282,6 +282,7 @@ struct PhysicsWorld::Impl {
     ci.m_restitution = static_cast<btScalar>(def.restitution);
     auto body = std::make_unique<btRigidBody>(ci);
     body->setUserPointer(&infos.back());
+    body->setUserIndex(static_cast<int>(bodies.size()));  // its index in `bodies`
     btRigidBody* raw = body.get();
     shapes.push_back(std::move(shape));
     motion_states.push_back(std::move(state));
@@ -688,31 +689,51 @@ bool childReaches(const btCollisionObject& obj, const btVector3& lo, const btVec
   return false;
 }
 
-struct AnyBodyNear : btBroadphaseAabbCallback {
-  AnyBodyNear(const btCollisionObject* skip, const btVector3& lo, const btVector3& hi)
-      : skip_(skip), lo_(lo), hi_(hi) {}
+// Bullet's aabbTest visits every overlapping proxy (process's result does not stop it); the
+// bodies are collected in the order it visits them.
+struct BodiesNear : btBroadphaseAabbCallback {
+  BodiesNear(const btCollisionObject* skip, const btVector3& lo, const btVector3& hi,
+             std::vector<int>& out)
+      : skip_(skip), lo_(lo), hi_(hi), out_(out) {}
   bool process(const btBroadphaseProxy* proxy) override {
     const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
     const auto* info = static_cast<const BodyInfo*>(obj->getUserPointer());
     const bool ignored = obj == skip_ || (info->ref.kind == BodyKind::Arena &&
                                           info->child_material.front() == Material::Screen);
-    found = found || (!ignored && childReaches(*obj, lo_, hi_));
-    return !found;  // stop at the first body
+    if (!ignored && childReaches(*obj, lo_, hi_)) out_.push_back(obj->getUserIndex());
+    return true;
   }
   const btCollisionObject* skip_;
   btVector3 lo_;
   btVector3 hi_;
-  bool found = false;
+  std::vector<int>& out_;
 };
 }  // namespace
 
-bool PhysicsWorld::anyBodyNear(const Vec3& lo, const Vec3& hi,
-                               std::optional<int> skip_robot) const {
+void PhysicsWorld::bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot,
+                              std::vector<int>& out) const {
+  out.clear();
   const btCollisionObject* skip =
       skip_robot ? impl_->robots.at(static_cast<std::size_t>(*skip_robot)).body : nullptr;
-  AnyBodyNear cb(skip, toBt(lo), toBt(hi));
+  BodiesNear cb(skip, toBt(lo), toBt(hi), out);
   impl_->broadphase.aabbTest(toBt(lo), toBt(hi), cb);
-  return cb.found;
+}
+
+bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,
+                              RayAccuracy accuracy) const {
+  btTransform from_t = btTransform::getIdentity(), to_t = btTransform::getIdentity();
+  from_t.setOrigin(toBt(from));
+  to_t.setOrigin(toBt(to));
+  for (int k : bodies) {
+    const btRigidBody* b = impl_->bodies.at(static_cast<std::size_t>(k)).get();
+    // What btCollisionWorld::rayTest does with each body whose box the ray crosses.
+    SkipBodyRayCallback cb(from_t.getOrigin(), to_t.getOrigin(), nullptr,
+                           accuracy == RayAccuracy::Exact);
+    btCollisionWorld::rayTestSingle(from_t, to_t, const_cast<btRigidBody*>(b),
+                                    b->getCollisionShape(), b->getWorldTransform(), cb);
+    if (cb.hasHit()) return true;
+  }
+  return false;
 }
 
 std::vector<std::pair<int, int>> PhysicsWorld::touchingRobotPairs() const {

@@ -85,9 +85,15 @@ class PhysicsWorld {
                                 std::optional<int> skip_robot = std::nullopt,
                                 RayAccuracy accuracy = RayAccuracy::Exact) const;
 
-  // True when some body other than the screen (and the skipped robot) has a broadphase box that
-  // overlaps [lo, hi]: a cheap test before casting rays that would hit nothing.
-  bool anyBodyNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
+  // The bodies other than the screen (and the skipped robot) with a collision shape whose box
+  // overlaps [lo, hi], into `out` (cleared first; reused to spare the allocation): every body a
+  // segment inside [lo, hi] can hit. A cheap test before casting rays that would hit nothing.
+  void bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot,
+                  std::vector<int>& out) const;
+  // Whether the segment hits one of `bodies` (from bodiesNear): the hit rayCast would report,
+  // without its walk over every body's box.
+  bool rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,
+                  RayAccuracy accuracy = RayAccuracy::Exact) const;
 
   // Robot pairs (i < j, sorted) whose bodies had a contact point at distance <= 0 in the last
   // step. Computed from Bullet's manifolds when called (no cost to step()).

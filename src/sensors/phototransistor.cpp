@@ -80,22 +80,21 @@ double illuminance(const phys::PhysicsWorld& world, const TvScreen& screen, cons
                    std::optional<int> skip_robot) {
   if (directions.empty()) return 0.0;
   const Vec3 o = sensor.translation();
-  // Rays are cast only when some body's broadphase box reaches into the cone's footprint; the
-  // skirt keeps pucks out from under a robot, so almost always none does and no ray is needed.
+  // Rays are cast only against the bodies whose boxes reach into the cone's footprint. The skirt
+  // keeps pucks out from under a robot, so most reads find none and cast no ray; about one in
+  // four in the OC2 trial finds one (mostly the bounding square of a touching robot's skirt).
   const double reach = o.z() * std::tan(half_angle);
-  const bool maybe_blocked = world.anyBodyNear(
-      Vec3(o.x() - reach, o.y() - reach, kScreenClearance),
-      Vec3(o.x() + reach, o.y() + reach, std::max(o.z(), kScreenClearance)), skip_robot);
+  std::vector<int> near;  // allocates only when a body is near: about one read in four
+  world.bodiesNear(Vec3(o.x() - reach, o.y() - reach, kScreenClearance),
+                   Vec3(o.x() + reach, o.y() + reach, std::max(o.z(), kScreenClearance)),
+                   skip_robot, near);
   double sum = 0.0;
   for (const Vec3& local : directions) {
     const Vec3 d = sensor.linear() * local;
     if (o.z() <= kScreenClearance || d.z() >= 0.0) continue;  // looks away from the screen
     const Vec3 on_screen = o + d * (o.z() / -d.z());
     const Vec3 stop = o + d * ((o.z() - kScreenClearance) / -d.z());
-    if (maybe_blocked &&
-        world.rayCast(o, stop, skip_robot, phys::PhysicsWorld::RayAccuracy::Exact)) {
-      continue;
-    }
+    if (!near.empty() && world.rayHitsAny(near, o, stop)) continue;
     sum += screen.luminance(on_screen.x(), on_screen.y());
   }
   const double s = std::sin(half_angle);

@@ -133,6 +133,30 @@ TEST(PhysicsWorld, RayHitsAWallAtItsDistance) {
   EXPECT_EQ(hit->body.kind, BodyKind::Arena);
 }
 
+// A puck at (0.5, 0.5) and a robot at (1.0, 0.5); short vertical rays above the screen, as the
+// phototransistors cast them (from above the puck: a ray that starts inside a body misses it).
+TEST(PhysicsWorld, RaysAgainstTheBodiesNearAFootprintHitWhatRayCastHits) {
+  desc::PhysicsDef def;
+  PhysicsWorld w(def, arenaBody());
+  w.addPuck(puckBody(), Pose2{0.5, 0.5, 0.0});
+  const int robot = w.addRobot(robotBody(), desc::DriveDef{}, Pose2{1.0, 0.5, 0.0});
+  std::vector<int> near;
+  const auto nearAt = [&](double x, std::optional<int> skip = std::nullopt) {
+    w.bodiesNear(Vec3(x - 0.002, 0.498, 0.0002), Vec3(x + 0.002, 0.502, 0.02), skip, near);
+    return near;
+  };
+  EXPECT_TRUE(nearAt(0.3).empty()) << "the screen alone is never near";
+  ASSERT_EQ(nearAt(0.5).size(), 1u);
+  const Vec3 top(0.5, 0.5, 0.02), bottom(0.5, 0.5, 0.0002);
+  EXPECT_TRUE(w.rayHitsAny(near, top, bottom));
+  EXPECT_TRUE(w.rayCast(top, bottom).has_value());
+  const Vec3 beside_top(0.5, 0.52, 0.02), beside_bottom(0.5, 0.52, 0.0002);  // puck is 16 mm
+  EXPECT_FALSE(w.rayHitsAny(near, beside_top, beside_bottom));
+  EXPECT_FALSE(w.rayCast(beside_top, beside_bottom).has_value());
+  EXPECT_EQ(nearAt(1.0).size(), 1u) << "the robot's skirt reaches under its own centre";
+  EXPECT_TRUE(nearAt(1.0, robot).empty()) << "skipped: a sensor's own robot";
+}
+
 }  // namespace
 }  // namespace zt::phys
 
