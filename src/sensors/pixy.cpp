@@ -371,6 +371,7 @@ struct GeometricPixy::Impl {
     hits.width = width;
     hits.height = height;
     hits.sig.assign(n, 0);
+    hits.row_spans.assign(static_cast<std::size_t>(height), kNoSpan());
     own = ownBodyMask(w);
     maskTranslucentParts(w.robots.body);
     own_spans = ownSpans();
@@ -455,6 +456,14 @@ struct GeometricPixy::Impl {
     return spans;
   }
 
+  vision::SignatureHits::Span kNoSpan() const { return {width, 0}; }
+  // Row y now holds hits in columns [a, b] too.
+  void widenSpan(int y, int a, int b) {
+    vision::SignatureHits::Span& s = hits.row_spans[static_cast<std::size_t>(y)];
+    s.begin = std::min(s.begin, a);
+    s.end = std::max(s.end, b + 1);
+  }
+
   std::size_t at(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
   }
@@ -468,6 +477,7 @@ struct GeometricPixy::Impl {
         const auto b = static_cast<std::ptrdiff_t>(at(obj.box.x1, y)) + 1;
         std::fill(labels.begin() + a, labels.begin() + b, kEmpty);
         std::fill(hits.sig.begin() + a, hits.sig.begin() + b, std::uint8_t{0});
+        hits.row_spans[static_cast<std::size_t>(y)] = kNoSpan();
       }
     }
     objects.clear();
@@ -566,6 +576,7 @@ struct GeometricPixy::Impl {
                   hits.sig.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, sig);
         obj.box.add(a, y);
         obj.box.add(b, y);
+        widenSpan(y, a, b);
       };
       const OwnSpan& os = own_spans[static_cast<std::size_t>(y)];
       if (os.single) {  // the row's own pixels are the columns [os.left, os.right] (maybe none)
@@ -579,6 +590,7 @@ struct GeometricPixy::Impl {
         labels[i] = obj.label;
         hits.sig[i] = sig;
         obj.box.add(x, y);
+        widenSpan(y, x, x);
       }
     }
   }

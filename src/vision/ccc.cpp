@@ -120,12 +120,12 @@ bool wordIsZero(const std::uint8_t* p) {
 // Step 2 for a row of pre-classified hits, a stretch of equal values at a time (a word at a time
 // where it can): the same runs as assembleRow gives for run_merge_gap >= 1, since inside a
 // stretch each hit follows the previous one by one column.
-void assembleStretches(const std::uint8_t* row, std::size_t w, int y, int gap,
+// Columns [x, w) only: the caller knows the row holds no hit outside them.
+void assembleStretches(const std::uint8_t* row, std::size_t x, std::size_t w, int y, int gap,
                        Assemblers& assemblers) {
   int run_sig = 0;
   Run run{y, 0, 0};
   std::size_t prev_x = 0;  // last hit column of the open run
-  std::size_t x = 0;
   while (x < w) {
     const std::uint8_t sig = static_cast<std::uint8_t>(checkedSig(row[x]));
     if (sig == 0) {
@@ -196,6 +196,8 @@ std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams
           static_cast<std::size_t>(hits.width) * static_cast<std::size_t>(hits.height)) {
     throw std::invalid_argument("detectBlocksInHits: buffer does not hold width x height pixels");
   }
+  if (!hits.row_spans.empty() && hits.row_spans.size() != static_cast<std::size_t>(hits.height))
+    throw std::invalid_argument("detectBlocksInHits: row_spans does not hold one span per row");
   Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
   const auto w = static_cast<std::size_t>(hits.width);
   const int last = std::min(hits.height - 1, hits.last_row);
@@ -207,7 +209,13 @@ std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams
           assemblers);
       continue;
     }
-    assembleStretches(row, w, y, params.run_merge_gap, assemblers);
+    std::size_t begin = 0, end = w;
+    if (!hits.row_spans.empty()) {
+      const SignatureHits::Span& span = hits.row_spans.at(static_cast<std::size_t>(y));
+      begin = static_cast<std::size_t>(std::clamp(span.begin, 0, hits.width));
+      end = static_cast<std::size_t>(std::clamp(span.end, 0, hits.width));
+    }
+    assembleStretches(row, begin, std::max(begin, end), y, params.run_merge_gap, assemblers);
   }
   return blocksFrom(assemblers, params);
 }

@@ -81,6 +81,12 @@ struct SignatureHits {
   // where it drew saves the scan of the empty rest. The defaults claim nothing.
   int first_row = 0;
   int last_row = std::numeric_limits<int>::max();
+  // Likewise per row (empty, or one per row): row y's hits lie in columns [begin, end).
+  struct Span {
+    int begin = 0;  // px
+    int end = 0;    // px, one past the last
+  };
+  std::vector<Span> row_spans = {};
 };
 
 // detectBlocks from step 2 on (runs, blobs, filters, merging, order) for pre-classified pixels.

@@ -264,6 +264,23 @@ TEST(DetectBlocksInHits, ScansOnlyTheRowsTheProducerSaysHoldHits) {
   EXPECT_LT(upper[0].y, 100);
 }
 
+TEST(DetectBlocksInHits, ScansOnlyTheColumnsEachRowSpanNames) {
+  ImageRgba8 img = test::greyFrame();
+  test::paint(img, 50, 40, 20, 20, test::kRed);   // columns 50-69
+  test::paint(img, 200, 40, 30, 12, test::kRed);  // columns 200-229, same rows
+  SignatureHits hits = hitsOf(img, 1, 2);
+  const auto every_column = detectBlocksInHits(hits);
+  ASSERT_EQ(every_column.size(), 2u);
+  hits.row_spans.assign(static_cast<std::size_t>(hits.height), SignatureHits::Span{50, 230});
+  EXPECT_EQ(detectBlocksInHits(hits), every_column);
+  hits.row_spans.assign(static_cast<std::size_t>(hits.height), SignatureHits::Span{40, 120});
+  const auto left = detectBlocksInHits(hits);  // the right box lies outside every span
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_LT(left[0].x, 120);
+  hits.row_spans.resize(3);
+  EXPECT_THROW(detectBlocksInHits(hits), std::invalid_argument);
+}
+
 TEST(DetectBlocksInHits, RejectsABufferOfTheWrongSizeOrSignature) {
   EXPECT_THROW(detectBlocksInHits(SignatureHits{4, 4, std::vector<std::uint8_t>(15, 0)}),
                std::invalid_argument);
