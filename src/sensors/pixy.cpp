@@ -371,7 +371,7 @@ struct GeometricPixy::Impl {
     hits.width = width;
     hits.height = height;
     hits.sig.assign(n, 0);
-    hits.row_spans.assign(static_cast<std::size_t>(height), kNoSpan());
+    hits.row_spans.assign(static_cast<std::size_t>(height), noSpan());
     own = ownBodyMask(w);
     maskTranslucentParts(w.robots.body);
     own_spans = ownSpans();
@@ -456,7 +456,7 @@ struct GeometricPixy::Impl {
     return spans;
   }
 
-  vision::SignatureHits::Span kNoSpan() const { return {width, 0}; }
+  vision::SignatureHits::Span noSpan() const { return {width, 0}; }
   // Row y now holds hits in columns [a, b] too.
   void widenSpan(int y, int a, int b) {
     vision::SignatureHits::Span& s = hits.row_spans[static_cast<std::size_t>(y)];
@@ -477,7 +477,7 @@ struct GeometricPixy::Impl {
         const auto b = static_cast<std::ptrdiff_t>(at(obj.box.x1, y)) + 1;
         std::fill(labels.begin() + a, labels.begin() + b, kEmpty);
         std::fill(hits.sig.begin() + a, hits.sig.begin() + b, std::uint8_t{0});
-        hits.row_spans[static_cast<std::size_t>(y)] = kNoSpan();
+        hits.row_spans[static_cast<std::size_t>(y)] = noSpan();
       }
     }
     objects.clear();
