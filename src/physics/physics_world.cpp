@@ -710,13 +710,14 @@ struct BodiesNear : btBroadphaseAabbCallback {
 };
 }  // namespace
 
-void PhysicsWorld::bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot,
-                              std::vector<int>& out) const {
-  out.clear();
+std::vector<int> PhysicsWorld::bodiesNear(const Vec3& lo, const Vec3& hi,
+                                          std::optional<int> skip_robot) const {
+  std::vector<int> out;
   const btCollisionObject* skip =
       skip_robot ? impl_->robots.at(static_cast<std::size_t>(*skip_robot)).body : nullptr;
   BodiesNear cb(skip, toBt(lo), toBt(hi), out);
   impl_->broadphase.aabbTest(toBt(lo), toBt(hi), cb);
+  return out;
 }
 
 bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,
@@ -725,12 +726,12 @@ bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, 
   from_t.setOrigin(toBt(from));
   to_t.setOrigin(toBt(to));
   for (int k : bodies) {
-    const btRigidBody* b = impl_->bodies.at(static_cast<std::size_t>(k)).get();
+    btRigidBody* b = impl_->bodies.at(static_cast<std::size_t>(k)).get();
     // What btCollisionWorld::rayTest does with each body whose box the ray crosses.
     SkipBodyRayCallback cb(from_t.getOrigin(), to_t.getOrigin(), nullptr,
                            accuracy == RayAccuracy::Exact);
-    btCollisionWorld::rayTestSingle(from_t, to_t, const_cast<btRigidBody*>(b),
-                                    b->getCollisionShape(), b->getWorldTransform(), cb);
+    btCollisionWorld::rayTestSingle(from_t, to_t, b, b->getCollisionShape(), b->getWorldTransform(),
+                                    cb);
     if (cb.hasHit()) return true;
   }
   return false;

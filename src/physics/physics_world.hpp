@@ -86,10 +86,9 @@ class PhysicsWorld {
                                 RayAccuracy accuracy = RayAccuracy::Exact) const;
 
   // The bodies other than the screen (and the skipped robot) with a collision shape whose box
-  // overlaps [lo, hi], into `out` (cleared first; reused to spare the allocation): every body a
-  // segment inside [lo, hi] can hit. A cheap test before casting rays that would hit nothing.
-  void bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot,
-                  std::vector<int>& out) const;
+  // overlaps [lo, hi]: every body a segment inside [lo, hi] can hit. A cheap test before casting
+  // rays that would hit nothing (an empty result allocates nothing).
+  std::vector<int> bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
   // Whether the segment hits one of `bodies` (from bodiesNear): the hit rayCast would report,
   // without its walk over every body's box.
   bool rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,

@@ -84,10 +84,9 @@ double illuminance(const phys::PhysicsWorld& world, const TvScreen& screen, cons
   // keeps pucks out from under a robot, so most reads find none and cast no ray; about one in
   // four in the OC2 trial finds one (mostly the bounding square of a touching robot's skirt).
   const double reach = o.z() * std::tan(half_angle);
-  std::vector<int> near;  // allocates only when a body is near: about one read in four
-  world.bodiesNear(Vec3(o.x() - reach, o.y() - reach, kScreenClearance),
-                   Vec3(o.x() + reach, o.y() + reach, std::max(o.z(), kScreenClearance)),
-                   skip_robot, near);
+  const std::vector<int> near = world.bodiesNear(
+      Vec3(o.x() - reach, o.y() - reach, kScreenClearance),
+      Vec3(o.x() + reach, o.y() + reach, std::max(o.z(), kScreenClearance)), skip_robot);
   double sum = 0.0;
   for (const Vec3& local : directions) {
     const Vec3 d = sensor.linear() * local;

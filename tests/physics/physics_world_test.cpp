@@ -142,7 +142,7 @@ TEST(PhysicsWorld, RaysAgainstTheBodiesNearAFootprintHitWhatRayCastHits) {
   const int robot = w.addRobot(robotBody(), desc::DriveDef{}, Pose2{1.0, 0.5, 0.0});
   std::vector<int> near;
   const auto nearAt = [&](double x, std::optional<int> skip = std::nullopt) {
-    w.bodiesNear(Vec3(x - 0.002, 0.498, 0.0002), Vec3(x + 0.002, 0.502, 0.02), skip, near);
+    near = w.bodiesNear(Vec3(x - 0.002, 0.498, 0.0002), Vec3(x + 0.002, 0.502, 0.02), skip);
     return near;
   };
   EXPECT_TRUE(nearAt(0.3).empty()) << "the screen alone is never near";
