@@ -770,6 +770,26 @@ def wall_boxes():
     ]
 
 
+WALL_VISUAL_SEGMENT = 0.25  # m, longest visual box of a wall (see wall_segments)
+
+
+def wall_segments(size):
+    """A wall's visual as abutting boxes at most WALL_VISUAL_SEGMENT long: the camera draws each
+    visual at its own level of detail, chosen by its distance from the lens (src/render/lod.hpp),
+    so the near end of a wall is refined and its far end is not. Same outline as one box."""
+    axis = 0 if size[0] >= size[1] else 1
+    n = max(1, math.ceil(size[axis] / WALL_VISUAL_SEGMENT))
+    step = size[axis] / n
+    visuals = []
+    for k in range(n):
+        xyz = [0.0, 0.0, 0.0]
+        xyz[axis] = -size[axis] / 2 + (k + 0.5) * step
+        seg = list(size)
+        seg[axis] = step
+        visuals.append(Visual(("box", tuple(seg)), "arena_wall", tuple(xyz)))
+    return visuals
+
+
 # =====================================================================================================
 # URDF model and writer
 # =====================================================================================================
@@ -1076,7 +1096,7 @@ def arena_robot():
         walls.append(Link(name, ["Wall %.2f m thick, %.2f m high (hardware.md 15 EST), inner face on the "
                                  "screen edge; its collision box reaches %.2f m below the screen."
                                  % (WALL_THICKNESS, WALL_HEIGHT, below)],
-                          [Visual(("box", size), "arena_wall")],
+                          wall_segments(size),
                           [Collision(name, ("box", collision_size), (0, 0, -below / 2))]))
         joints.append(Joint("arena", name, centre))
     header = ["LG 75UK6190 television lying flat as the arena floor, with walls (Vardy & Ibrahim).",
@@ -1268,7 +1288,11 @@ def readme_text(mesh_rows, mass_rows):
         "  it). The TV body's top is a bezel ring around the active area, so no face is coplanar with the",
         "  screen quad.",
         "- Walls: inner faces exactly on the screen edges; south/north walls span x −0.02 … W + 0.02 m and",
-        "  close the corners, west/east span y 0 … H.",
+        "  close the corners, west/east span y 0 … H. Visual boxes stand 0.03 m above the screen; the collision",
+        "  boxes also reach 0.02 m below it (to the bottom of the screen slab), so a puck pushed into a wall",
+        "  is pushed back out sideways, not down through the floor. Each wall's visual is a row of abutting",
+        "  boxes at most %.2f m long (one collision box): the camera draws every visual at a level of detail" % WALL_VISUAL_SEGMENT,
+        "  chosen by its distance (src/render/lod.hpp), so only the part of a wall near the lens is refined.",
         "",
         "## Choices the brief left open",
         "",

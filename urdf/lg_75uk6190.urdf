@@ -30,8 +30,38 @@
   <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_south">
     <visual>
+      <origin xyz="-0.723857143 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.482571429 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.241285714 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="1.689 0.02 0.03"/></geometry>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.241285714 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.482571429 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.723857143 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_south">
@@ -42,8 +72,38 @@
   <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_north">
     <visual>
+      <origin xyz="-0.723857143 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.482571429 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.241285714 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="1.689 0.02 0.03"/></geometry>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.241285714 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.482571429 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.723857143 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.241285714 0.02 0.03"/></geometry>
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_north">
@@ -54,8 +114,23 @@
   <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_west">
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.928 0.03"/></geometry>
+      <origin xyz="0 -0.348 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.116 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.116 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.348 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_west">
@@ -66,8 +141,23 @@
   <!-- Wall 0.02 m thick, 0.03 m high (hardware.md 15 EST), inner face on the screen edge; its collision box reaches 0.02 m below the screen. -->
   <link name="wall_east">
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.928 0.03"/></geometry>
+      <origin xyz="0 -0.348 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.116 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.116 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
+      <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.348 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.232 0.03"/></geometry>
       <material name="arena_wall"><color rgba="0.8 0.8 0.8 1"/></material>
     </visual>
     <collision name="wall_east">

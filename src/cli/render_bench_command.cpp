@@ -104,6 +104,17 @@ int runRenderBench(const RenderBenchArgs& a) {
     printRow("fisheye + label image, supersample " + std::to_string(ss), cl);
   }
 
+  {
+    render::RenderOptions o;
+    o.fisheye = render::FisheyeMethod::Warp;
+    render::Renderer warp(w, o);
+    const Cost c = costPer(a.frames, [&](int i) {
+      const auto [s, cam] = camera(i);
+      last = warp.renderCamera(*s, cam, LensDef{});
+    });
+    printRow("fisheye 110 deg, warped pinhole (reference)", c);
+  }
+
   render::Renderer r(w);
   std::vector<ImageRgba8> frames;
   for (int i = 0; i < 50; ++i) {

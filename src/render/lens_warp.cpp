@@ -101,6 +101,21 @@ ImageRgba8 averageDown(const ImageRgba8& img, int factor) {
   out.height = img.height / factor;
   out.rgba.assign(static_cast<std::size_t>(out.width) * out.height * 4, 0);
   const int n = factor * factor;
+  if (factor == 2) {  // the 640 x 400 sensor mode: the same sums, row pointers instead of indices
+    const std::size_t in_row = static_cast<std::size_t>(img.width) * 4;
+    std::uint8_t* o = out.rgba.data();
+    for (int y = 0; y < out.height; ++y) {
+      const std::uint8_t* r0 = img.rgba.data() + 2 * static_cast<std::size_t>(y) * in_row;
+      const std::uint8_t* r1 = r0 + in_row;
+      for (int x = 0; x < out.width * 4; x += 4, o += 4) {
+        const int i = 2 * x;
+        for (int k = 0; k < 4; ++k)
+          o[k] = static_cast<std::uint8_t>(
+              (r0[i + k] + r0[i + 4 + k] + r1[i + k] + r1[i + 4 + k] + 2) / 4);
+      }
+    }
+    return out;
+  }
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)
       for (int k = 0; k < 4; ++k) {

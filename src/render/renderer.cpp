@@ -20,62 +20,19 @@
 
 #include "core/arena_image.hpp"
 #include "render/lens_warp.hpp"
+#include "render/lod.hpp"
+#include "render/shaders.hpp"
 
 namespace zt::render {
 namespace {
 
-// One vertex shader for every program. Room lighting is evaluated per vertex (Gouraud): the
-// meshes have per-face normals on their flat faces, so flat faces come out exactly uniform, and
-// llvmpipe's per-fragment pow() would cost more than the rest of the frame.
-constexpr const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_nrm;
-uniform mat4 u_mvp;
-uniform mat4 u_model;
-uniform vec4 u_rgba;
-uniform vec3 u_to_light;
-uniform float u_ambient;
-uniform float u_directional;
-uniform float u_inv_gamma;
-out vec4 v_colour;
-out vec2 v_arena;
-void main() {
-  v_arena = (u_model * vec4(a_pos, 1.0)).xy;
-  float lambert = max(dot(normalize(mat3(u_model) * a_nrm), u_to_light), 0.0);
-  vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
-  v_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
-  gl_Position = u_mvp * vec4(a_pos, 1.0);
-}
-)";
-
-// Lit by the room: the vertex colour.
-constexpr const char* kLitFragment = R"(#version 330 core
-in vec4 v_colour;
-out vec4 o_colour;
-void main() { o_colour = v_colour; }
-)";
-
-// The emissive TV screen: field texel c shown as black + (1 - black) c.
-constexpr const char* kScreenFragment = R"(#version 330 core
-in vec2 v_arena;
-uniform sampler2D u_field;
-uniform vec4 u_uv_map;
-uniform float u_black;
-out vec4 o_colour;
-void main() {
-  vec2 uv = vec2(u_uv_map.x * v_arena.x + u_uv_map.y, u_uv_map.z * v_arena.y + u_uv_map.w);
-  o_colour = vec4(vec3(u_black) + (1.0 - u_black) * texture(u_field, uv).rgb, 1.0);
-}
-)";
-
-// Label ids: a flat colour holding the id's three low bytes (exact through an RGBA8 target).
-constexpr const char* kFlatFragment = R"(#version 330 core
-uniform vec4 u_label;
-out vec4 o_colour;
-void main() { o_colour = u_label; }
-)";
-
 using Mat4f = Eigen::Matrix4f;
+
+// rad: the direct fisheye path clips what lies farther than this off the optical axis, where
+// the equidistant projection wraps round behind the lens. Any triangle reaching the image (at most
+// 75 deg off axis) lies within lod_angle of it, so well inside.
+constexpr double kLensClipAngle = 100.0 * M_PI / 180.0;
+constexpr int kRayGridCell = 8;  // lens px, cell of the plane's ray grid (kPlaneVertexShader)
 
 enum class Shading { Lit, Screen, Transparent };
 
@@ -90,9 +47,27 @@ struct DrawItem {
   std::array<float, 4> rgba{};
   Shading shading = Shading::Lit;
   bool marker = false;  // the robot's "marker" link: its own label id
+  bool cull = false;    // back faces culled (direct fisheye path, opaque, consistent winding)
 };
 
 enum class BodyKind { Arena, Robot, Puck };
+
+// Whether a mesh's back faces may be culled: its triangles wind counter-clockwise seen from the
+// side their vertex normals point to (models/generate.py writes every mesh so; a mesh from
+// elsewhere that does not is drawn with both faces). Mesh frame, any units.
+bool windsOutward(const desc::Mesh& m) {
+  if (m.normals.size() != m.positions.size()) return false;
+  auto at = [&](const std::vector<float>& v, std::uint32_t i) {
+    return Eigen::Vector3f(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  };
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+    const Eigen::Vector3f face =
+        (at(m.positions, b) - at(m.positions, a)).cross(at(m.positions, c) - at(m.positions, a));
+    if (face.dot(at(m.normals, a) + at(m.normals, b) + at(m.normals, c)) < 0.0f) return false;
+  }
+  return true;
+}
 
 struct Fbo {
   GLuint fbo = 0, colour = 0, depth = 0;
@@ -103,6 +78,22 @@ struct Pass {
   int width = 0, height = 0;
   bool labels = false;
   int skip_robot = -1;
+  // Direct fisheye pass (render/lod.hpp) when set: lens intrinsics at this pass's resolution.
+  const Lens* direct = nullptr;
+  Iso3 camera = Iso3::Identity();  // pixy_optical frame in the arena (direct passes)
+  int scale = 1;                   // pass pixels per lens pixel (direct passes)
+};
+
+// A visual for the direct fisheye path: its levels of detail on the GPU, chunk by chunk.
+struct LodItem {
+  LodMesh lod;                            // levels built on first use; their chunk meshes are
+                                          // emptied once on the GPU (spheres kept)
+  std::vector<std::vector<GpuMesh>> gpu;  // [level][chunk], uploaded on first use
+  Eigen::Matrix4d visual_pose;            // visual frame in the body frame
+  std::array<float, 4> rgba{};
+  Shading shading = Shading::Lit;
+  bool marker = false;
+  bool cull = false;  // see DrawItem::cull
 };
 
 void checkShader(GLuint shader, const char* what) {
@@ -228,8 +219,20 @@ struct Renderer::Impl {
   struct Program {
     GLuint id = 0;
     GLint mvp, model, rgba, to_light, ambient, directional, inv_gamma, field, uv_map, black, label;
+    GLint model_view, lens, viewport, cos_clip, cam_rot, cam_pos, screen_rect, panel_rect,
+        panel_rgba, label_mode;
   };
-  Program lit, screen, flat;
+  std::map<LensKey, GpuMesh> ray_grids;  // per lens and pass scale: the plane's grid of lens rays
+  Program lit, screen, flat, lens_lit, lens_flat, plane;
+  std::vector<LodItem> arena_lod, robot_lod, puck_lod;  // direct fisheye path
+  // The robot seen by its own Pixy is fixed in that camera's frame, so what of it the lens can
+  // see is found once per lens: per visual, the level of detail its nearest point needs, only
+  // the triangles within reach of the image.
+  const desc::BodyDescription& robot_body;
+  Iso3 pixy_in_robot = Iso3::Identity();
+  bool has_pixy = false;
+  std::map<LensKey, std::vector<DrawItem>> own_views;
+  std::array<float, 4> panel_rect{}, panel_rgba{};  // bezel outline (m) and its lit colour
   const Program* current = nullptr;
   std::vector<DrawItem> arena, robot, puck;
   Sphere robot_sphere, puck_sphere;
@@ -253,6 +256,7 @@ struct Renderer::Impl {
 
   Impl(const desc::WorldDescription& world, const RenderOptions& o)
       : opt(o),
+        robot_body(world.robots.body),
         description_field(world.arena.field_image),
         arena_w(world.arena.width),
         arena_h(world.arena.height) {
@@ -278,6 +282,16 @@ struct Renderer::Impl {
     arena = upload(world.arena.body, /*is_arena=*/true);
     robot = upload(world.robots.body, false);
     puck = upload(world.pucks.body, false);
+    if (opt.fisheye == FisheyeMethod::Direct) {
+      arena_lod = uploadLod(world.arena.body, true);
+      robot_lod = uploadLod(world.robots.body, false);
+      puck_lod = uploadLod(world.pucks.body, false);
+      setPanel(world.arena.body);
+      if (const desc::Frame* f = world.robots.body.findFrame("pixy_optical")) {
+        pixy_in_robot = f->pose;
+        has_pixy = true;
+      }
+    }
     robot_sphere = boundingSphere(world.robots.body);
     puck_sphere = boundingSphere(world.pucks.body);
     arena_bounds = boundsOf(world.arena.body);
@@ -290,19 +304,28 @@ struct Renderer::Impl {
   ~Impl() {
     if (ctx == nullptr) return;
     makeCurrent();
+    auto release = [](GpuMesh& g) {
+      glDeleteBuffers(1, &g.vbo);
+      glDeleteBuffers(1, &g.ibo);
+      glDeleteVertexArrays(1, &g.vao);
+    };
     for (auto* items : {&arena, &robot, &puck})
-      for (DrawItem& d : *items) {
-        glDeleteBuffers(1, &d.mesh.vbo);
-        glDeleteBuffers(1, &d.mesh.ibo);
-        glDeleteVertexArrays(1, &d.mesh.vao);
-      }
+      for (DrawItem& d : *items) release(d.mesh);
+    for (auto& [key, items] : own_views)
+      for (DrawItem& d : items) release(d.mesh);
+    for (auto* items : {&arena_lod, &robot_lod, &puck_lod})
+      for (LodItem& d : *items)
+        for (auto& level : d.gpu)
+          for (GpuMesh& g : level) release(g);
     for (auto& [size, f] : fbos) {
       glDeleteFramebuffers(1, &f.fbo);
       glDeleteRenderbuffers(1, &f.colour);
       glDeleteRenderbuffers(1, &f.depth);
     }
     glDeleteTextures(1, &field_texture);
-    for (const Program* p : {&lit, &screen, &flat}) glDeleteProgram(p->id);
+    for (auto& [key, grid] : ray_grids) release(grid);
+    for (const Program* p : {&lit, &screen, &flat, &lens_lit, &lens_flat, &plane})
+      if (p->id != 0) glDeleteProgram(p->id);
     OSMesaDestroyContext(ctx);
   }
 
@@ -311,8 +334,8 @@ struct Renderer::Impl {
       throw std::runtime_error("render: OSMesaMakeCurrent failed");
   }
 
-  static Program link(const char* fragment_source, const char* what) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, "vertex");
+  static Program link(const char* vertex_source, const char* fragment_source, const char* what) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, "vertex");
     const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, what);
     Program p;
     p.id = glCreateProgram();
@@ -337,21 +360,37 @@ struct Renderer::Impl {
     p.uv_map = loc("u_uv_map");
     p.black = loc("u_black");
     p.label = loc("u_label");
+    p.model_view = loc("u_model_view");
+    p.lens = loc("u_lens");
+    p.viewport = loc("u_viewport");
+    p.cos_clip = loc("u_cos_clip");
+    p.cam_rot = loc("u_cam_rot");
+    p.cam_pos = loc("u_cam_pos");
+    p.screen_rect = loc("u_screen_rect");
+    p.panel_rect = loc("u_panel_rect");
+    p.panel_rgba = loc("u_panel_rgba");
+    p.label_mode = loc("u_label_mode");
     return p;
   }
 
   void buildProgram() {
-    lit = link(kLitFragment, "lit");
-    screen = link(kScreenFragment, "screen");
-    flat = link(kFlatFragment, "label");
+    lit = link(kVertexShader, kLitFragment, "lit");
+    screen = link(kVertexShader, kScreenFragment, "screen");
+    flat = link(kVertexShader, kFlatFragment, "label");
+    if (opt.fisheye != FisheyeMethod::Direct) return;
+    lens_lit = link(kLensVertexShader, kLitFragment, "lens lit");
+    lens_flat = link(kLensVertexShader, kFlatFragment, "lens label");
+    plane = link(kPlaneVertexShader, kPlaneFragment, "plane");
   }
 
   // Per-pass uniforms of every program (unused ones have location -1, which GL ignores).
-  void setPassUniforms() {
+  void setPassUniforms(const Pass& pass) {
     const Lighting& L = opt.lighting;
     const Vec3 to_light = -L.direction.normalized();
-    for (const Program* p : {&lit, &screen, &flat}) {
+    for (const Program* p : {&lit, &screen, &flat, &lens_lit, &lens_flat, &plane}) {
+      if (p->id == 0) continue;
       glUseProgram(p->id);
+      if (pass.direct != nullptr) setLensUniforms(*p, pass);
       glUniform3f(p->to_light, float(to_light.x()), float(to_light.y()), float(to_light.z()));
       glUniform1f(p->ambient, L.ambient);
       glUniform1f(p->directional, L.directional);
@@ -361,6 +400,66 @@ struct Renderer::Impl {
       glUniform1i(p->field, 0);
     }
     current = nullptr;
+  }
+
+  // Lens, viewport and camera uniforms of a direct fisheye pass.
+  void setLensUniforms(const Program& p, const Pass& pass) {
+    const Lens& lens = *pass.direct;
+    const double k = pass.scale;
+    glUniform4f(p.lens, float(lens.fx() * k), float(lens.fy() * k), float(pass.width / 2.0),
+                float(pass.height / 2.0));
+    glUniform4f(p.viewport, float(pass.width), float(pass.height), float(opt.near_clip),
+                float(opt.far_clip));
+    glUniform1f(p.cos_clip, float(std::cos(kLensClipAngle)));
+    const Eigen::Matrix3f rot = pass.camera.rotation().cast<float>();
+    glUniformMatrix3fv(p.cam_rot, 1, GL_FALSE, rot.data());
+    const Eigen::Vector3f pos = pass.camera.translation().cast<float>();
+    glUniform3f(p.cam_pos, pos.x(), pos.y(), pos.z());
+    glUniform4f(p.screen_rect, 0.0f, 0.0f, float(arena_w), float(arena_h));
+    glUniform4f(p.panel_rect, panel_rect[0], panel_rect[1], panel_rect[2], panel_rect[3]);
+    glUniform4f(p.panel_rgba, panel_rgba[0], panel_rgba[1], panel_rgba[2], panel_rgba[3]);
+    glUniform1i(p.label_mode, pass.labels ? 1 : 0);
+    setLabel(p, kLabelArena);
+  }
+
+  // The plane's mesh for a direct pass: vertices every kRayGridCell lens pixels (and on the far
+  // edges), NDC position and the exact camera-frame lens ray there; made once per lens and scale.
+  const GpuMesh& rayGrid(const Lens& lens, int scale) {
+    const LensKey key = keyOf(lens.def(), scale);
+    auto it = ray_grids.find(key);
+    if (it != ray_grids.end()) return it->second;
+    LensDef fine_def = lens.def();
+    fine_def.width *= scale;
+    fine_def.height *= scale;
+    const Lens fine(fine_def);
+    const int cell = kRayGridCell * scale;
+    auto ticks = [cell](int size) {
+      std::vector<int> t;
+      for (int v = 0; v < size; v += cell) t.push_back(v);
+      t.push_back(size);
+      return t;
+    };
+    const std::vector<int> xs = ticks(fine_def.width), ys = ticks(fine_def.height);
+    desc::Mesh m;
+    for (int py : ys)
+      for (int px : xs) {
+        const Vec3 ray = fine.unproject(px, py);
+        m.positions.insert(m.positions.end(), {float(2.0 * px / fine_def.width - 1.0),
+                                               float(1.0 - 2.0 * py / fine_def.height), 0.0f});
+        m.normals.insert(m.normals.end(), {float(ray.x()), float(ray.y()), float(ray.z())});
+      }
+    const auto nx = static_cast<std::uint32_t>(xs.size());
+    for (std::uint32_t j = 0; j + 1 < ys.size(); ++j)
+      for (std::uint32_t i = 0; i + 1 < nx; ++i) {
+        const std::uint32_t a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+        m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+      }
+    return ray_grids.emplace(key, uploadMesh(m)).first->second;
+  }
+
+  static void setLabel(const Program& p, std::uint32_t label) {
+    glUniform4f(p.label, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
+                float((label >> 16) & 0xFF) / 255.0f, 1.0f);
   }
 
   void use(const Program& p) {
@@ -417,6 +516,52 @@ struct Renderer::Impl {
       items.push_back(d);
     }
     return items;
+  }
+
+  // The direct fisheye path's copies of a body's visuals, each at the levels of detail it is
+  // drawn at (built and uploaded on first use). The arena's screen and panel are left out: the
+  // plane grid draws the plane z = 0 they lie in exactly (the panel's sides and bottom are below
+  // the screen, out of the cameras' sight behind the walls).
+  static std::vector<LodItem> uploadLod(const desc::BodyDescription& body, bool is_arena) {
+    std::vector<LodItem> items;
+    for (const desc::Visual& v : body.visuals) {
+      if (v.mesh.indices.empty()) continue;
+      if (is_arena && (v.link == "screen" || v.link == "panel")) continue;
+      LodItem d;
+      d.lod = LodMesh(v.mesh);
+      d.gpu.resize(d.lod.levelCount());
+      d.visual_pose = v.pose.matrix();
+      d.rgba = v.rgba;
+      d.marker = !is_arena && v.link == "marker";
+      if (v.rgba[3] < 1.0f) d.shading = Shading::Transparent;
+      d.cull = d.shading != Shading::Transparent && windsOutward(v.mesh);
+      items.push_back(std::move(d));
+    }
+    return items;
+  }
+
+  // The bezel: the panel visual's outline in the arena and the colour of its top face (lit as
+  // kVertexShader lights a face looking up). Without a panel the plane is the screen alone.
+  void setPanel(const desc::BodyDescription& arena_body) {
+    panel_rect = {0.0f, 0.0f, static_cast<float>(arena_w), static_cast<float>(arena_h)};
+    for (const desc::Visual& v : arena_body.visuals) {
+      if (v.link != "panel" || v.mesh.positions.empty()) continue;
+      Eigen::AlignedBox3d box;
+      for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
+        box.extend(v.pose *
+                   Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
+      panel_rect = {float(box.min().x()), float(box.min().y()), float(box.max().x()),
+                    float(box.max().y())};
+      const Lighting& L = opt.lighting;
+      const double lambert = std::max(-L.direction.normalized().z(), 0.0);
+      for (int k = 0; k < 3; ++k) {
+        const double lin = std::clamp(
+            v.rgba[static_cast<std::size_t>(k)] * (L.ambient + L.directional * lambert), 0.0, 1.0);
+        panel_rgba[static_cast<std::size_t>(k)] =
+            static_cast<float>(std::pow(lin, 1.0 / L.encoding_gamma));
+      }
+      panel_rgba[3] = 1.0f;
+    }
   }
 
   static Eigen::AlignedBox3d boundsOf(const desc::BodyDescription& body) {
@@ -488,8 +633,7 @@ struct Renderer::Impl {
     glUniformMatrix4fv(p.mvp, 1, GL_FALSE, mvp.data());
     glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
     if (pass.labels)
-      glUniform4f(p.label, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
-                  float((label >> 16) & 0xFF) / 255.0f, 1.0f);
+      setLabel(p, label);
     else
       glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
     glBindVertexArray(d.mesh.vao);
@@ -518,6 +662,184 @@ struct Renderer::Impl {
     draw(arena, Eigen::Matrix4d::Identity(), BodyKind::Arena, 0);
   }
 
+  void drawAny(const SceneState& s, const Pass& pass, bool transparent) {
+    if (pass.direct != nullptr)
+      drawDirectScene(s, pass, transparent);
+    else
+      drawScene(s, pass, transparent);
+  }
+
+  // True when a sphere (centre in the camera frame) lies wholly outside the lens's cone of
+  // `max_angle` off axis or beyond the far clip: none of its triangles can reach a pixel.
+  bool outsideCone(const Vec3& centre, double radius, double max_angle) const {
+    const double dist = centre.norm();
+    if (dist <= radius) return false;
+    if (dist - radius > opt.far_clip) return true;
+    const double off_axis = std::acos(std::clamp(centre.z() / dist, -1.0, 1.0));
+    return off_axis - std::asin(radius / dist) > max_angle;
+  }
+
+  // Level k of a visual, built and uploaded on first use.
+  const std::vector<MeshChunk>& chunksOf(LodItem& d, std::size_t k) {
+    LodLevel& level = d.lod.level(k);
+    if (d.gpu[k].empty())
+      for (MeshChunk& c : level.chunks) {
+        d.gpu[k].push_back(uploadMesh(c.mesh));
+        c.mesh = {};
+      }
+    return level.chunks;
+  }
+
+  // One visual at the coarsest level whose edges subtend at most lod_angle from the camera,
+  // only the chunks inside the lens's cone.
+  void drawLod(LodItem& d, const Eigen::Matrix4d& body, const Eigen::Matrix4d& view,
+               const Pass& pass, double max_angle, std::uint32_t label) {
+    if (d.lod.levelCount() == 0) return;
+    const Eigen::Matrix4d model = body * d.visual_pose;
+    const Eigen::Matrix4d model_view = view * model;
+    const Eigen::Matrix3d rot = model_view.topLeftCorner<3, 3>();
+    const Vec3 shift = model_view.topRightCorner<3, 1>();
+    const Vec3 camera_in_mesh = -(rot.transpose() * shift);
+    const double edge =
+        opt.lod_angle * std::max(d.lod.distanceToBounds(camera_in_mesh), opt.near_clip);
+    const std::size_t level = d.lod.chooseLevel(edge);
+    const std::vector<MeshChunk>& chunks = chunksOf(d, level);
+    const Program& p = pass.labels ? lens_flat : lens_lit;
+    bool uniforms_set = false;
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+      if (outsideCone(rot * chunks[k].centre + shift, chunks[k].radius, max_angle)) continue;
+      if (!uniforms_set) {
+        use(p);
+        setCulling(d.cull);
+        const Mat4f mv = model_view.cast<float>(), modelf = model.cast<float>();
+        glUniformMatrix4fv(p.model_view, 1, GL_FALSE, mv.data());
+        glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
+        if (pass.labels)
+          setLabel(p, label);
+        else
+          glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+        uniforms_set = true;
+      }
+      const GpuMesh& g = d.gpu[level][k];
+      glBindVertexArray(g.vao);
+      glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  // Back faces of closed, outward-wound meshes never show; culling them halves what llvmpipe sets
+  // up and bins (the lens projection keeps the winding: it is orientation-preserving).
+  static void setCulling(bool on) {
+    if (on) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
+  }
+
+  // The own robot's visuals as its Pixy can see them through `lens` (see own_views).
+  const std::vector<DrawItem>& ownView(const Lens& lens, int scale, double max_angle) {
+    const LensKey key = keyOf(lens.def(), scale);
+    auto it = own_views.find(key);
+    if (it != own_views.end()) return it->second;
+    std::vector<DrawItem> items;
+    const Iso3 camera_from_robot = pixy_in_robot.inverse();
+    for (const desc::Visual& v : robot_body.visuals) {
+      if (v.mesh.indices.empty()) continue;
+      const Iso3 camera_from_mesh = camera_from_robot * v.pose;
+      const desc::Mesh seen = refineForFixedCamera(v.mesh, camera_from_mesh, max_angle,
+                                                   opt.lod_angle, 0.5 * opt.near_clip);
+      if (seen.indices.empty()) continue;
+      DrawItem d;
+      d.mesh = uploadMesh(seen);
+      d.visual_pose = v.pose.matrix();
+      d.rgba = v.rgba;
+      d.marker = v.link == "marker";
+      if (v.rgba[3] < 1.0f) d.shading = Shading::Transparent;
+      d.cull = d.shading != Shading::Transparent && windsOutward(v.mesh);
+      items.push_back(std::move(d));
+    }
+    return own_views.emplace(key, std::move(items)).first->second;
+  }
+
+  // Whether the camera of this pass is robot `body`'s own Pixy.
+  bool isOwnCamera(const Pass& pass, const Iso3& body) const {
+    return has_pixy && ((body.inverse() * pass.camera).matrix() - pixy_in_robot.matrix())
+                               .cwiseAbs()
+                               .maxCoeff() < 1e-9;
+  }
+
+  void drawOwnRobot(const Pass& pass, const Eigen::Matrix4d& view, const Iso3& body,
+                    double max_angle, bool transparent, int index) {
+    const Program& p = pass.labels ? lens_flat : lens_lit;
+    for (const DrawItem& d : ownView(*pass.direct, pass.scale, max_angle)) {
+      if ((d.shading == Shading::Transparent) != transparent) continue;
+      const Eigen::Matrix4d model = body.matrix() * d.visual_pose;
+      const Mat4f mv = (view * model).cast<float>(), modelf = model.cast<float>();
+      use(p);
+      setCulling(d.cull);
+      glUniformMatrix4fv(p.model_view, 1, GL_FALSE, mv.data());
+      glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
+      if (pass.labels)
+        setLabel(p, labelOf(BodyKind::Robot, index, d.marker));
+      else
+        glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+      glBindVertexArray(d.mesh.vao);
+      glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  // Same order as drawScene; the plane z = 0 (screen and bezel) last among the opaque parts.
+  void drawDirectScene(const SceneState& s, const Pass& pass, bool transparent) {
+    const Eigen::Matrix4d view = pass.camera.inverse().matrix();
+    // One pixel beyond the image corners, so that no chunk reaching a pixel is dropped.
+    const double max_angle = pass.direct->maxFieldAngle() + 1.0 / pass.direct->fx();
+    auto draw = [&](std::vector<LodItem>& items, const Sphere& sphere, const Eigen::Matrix4d& body,
+                    BodyKind kind, int index) {
+      const Vec3 c = (view * body * sphere.centre.homogeneous()).head<3>();
+      if (outsideCone(c, sphere.radius, max_angle)) return;
+      for (LodItem& d : items)
+        if ((d.shading == Shading::Transparent) == transparent)
+          drawLod(d, body, view, pass, max_angle, labelOf(kind, index, d.marker));
+    };
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      if (static_cast<int>(i) == pass.skip_robot) continue;
+      if (isOwnCamera(pass, s.robots[i]))
+        drawOwnRobot(pass, view, s.robots[i], max_angle, transparent, static_cast<int>(i));
+      else
+        draw(robot_lod, robot_sphere, s.robots[i].matrix(), BodyKind::Robot, static_cast<int>(i));
+    }
+    for (std::size_t i = 0; i < s.pucks.size(); ++i)
+      draw(puck_lod, puck_sphere, s.pucks[i].matrix(), BodyKind::Puck, static_cast<int>(i));
+    for (LodItem& d : arena_lod)
+      if ((d.shading == Shading::Transparent) == transparent)
+        drawLod(d, Eigen::Matrix4d::Identity(), view, pass, max_angle, kLabelArena);
+    setCulling(false);
+    if (transparent) return;
+    use(plane);
+    const GpuMesh& grid = rayGrid(*pass.direct, pass.scale);
+    glEnable(GL_CLIP_DISTANCE2);
+    glEnable(GL_CLIP_DISTANCE3);
+    glBindVertexArray(grid.vao);
+    glDrawElements(GL_TRIANGLES, grid.index_count, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CLIP_DISTANCE2);
+    glDisable(GL_CLIP_DISTANCE3);
+  }
+
+  Pass directPass(const Iso3& camera_in_arena, const Lens& lens, int scale, bool labels,
+                  int skip_robot) const {
+    Pass p;
+    p.view_proj = Eigen::Matrix4d::Identity();
+    p.width = lens.def().width * scale;
+    p.height = lens.def().height * scale;
+    p.labels = labels;
+    p.skip_robot = skip_robot;
+    p.direct = &lens;
+    p.camera = camera_in_arena;
+    p.scale = scale;
+    return p;
+  }
+
   // One pass into a w x h framebuffer; returns the pixels top row first.
   const std::vector<std::uint8_t>& renderPass(const SceneState& s, const Pass& pass) {
     makeCurrent();
@@ -537,19 +859,25 @@ struct Renderer::Impl {
     else
       glClearColor(L.background.r / 255.0f, L.background.g / 255.0f, L.background.b / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    setPassUniforms();
+    setPassUniforms(pass);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, field_texture);
-    drawScene(s, pass, false);
+    if (pass.direct != nullptr) {
+      glEnable(GL_CLIP_DISTANCE0);
+      glEnable(GL_CLIP_DISTANCE1);
+    }
+    drawAny(s, pass, false);
     if (!pass.labels) {
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
-      drawScene(s, pass, true);
+      drawAny(s, pass, true);
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);
     }
     glBindVertexArray(0);
+    glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_CLIP_DISTANCE1);
     const std::size_t row = static_cast<std::size_t>(pass.width) * 4;
     readback.resize(row * static_cast<std::size_t>(pass.height));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -595,6 +923,28 @@ ImageRgba8 Renderer::renderCamera(const SceneState& s, const Iso3& camera_in_are
   const Lens lens(lens_def);
   const int ss = options_.supersample;
   const bool warped = lens_def.model == LensModel::Equidistant;
+  if (warped && options_.fisheye == FisheyeMethod::Direct) {
+    const std::string why = Lens::renderable(lens_def);
+    if (!why.empty()) throw std::invalid_argument("render: lens: " + why);
+    ImageRgba8 fine;
+    fine.width = lens_def.width * ss;
+    fine.height = lens_def.height * ss;
+    fine.rgba =
+        impl_->renderPass(s, impl_->directPass(camera_in_arena, lens, ss, false, skip_robot));
+    ImageRgba8 out = averageDown(fine, ss);
+    if (labels != nullptr) {
+      const auto& ids_rgba =
+          impl_->renderPass(s, impl_->directPass(camera_in_arena, lens, 1, true, skip_robot));
+      labels->width = lens_def.width;
+      labels->height = lens_def.height;
+      labels->ids.resize(ids_rgba.size() / 4);
+      for (std::size_t i = 0; i < labels->ids.size(); ++i)
+        labels->ids[i] = std::uint32_t{ids_rgba[i * 4]} |
+                         (std::uint32_t{ids_rgba[i * 4 + 1]} << 8) |
+                         (std::uint32_t{ids_rgba[i * 4 + 2]} << 16);
+    }
+    return out;
+  }
 
   const Impl::Warp& colour_warp = impl_->warpFor(lens, ss);
   const auto& pixels = impl_->renderPass(

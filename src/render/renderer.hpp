@@ -67,17 +67,35 @@ struct Lighting {
   Rgba8 background{40, 40, 40, 255};  // what is seen beyond the arena (the room), sRGB
 };
 
+// How an equidistant (fisheye) lens is rendered.
+enum class FisheyeMethod {
+  // Each vertex projected through the lens into the lens image (meshes drawn at a level of detail
+  // whose edges stay short enough, render/lod.hpp), the TV plane as a grid of exact lens rays:
+  // every pixel rendered once.
+  Direct,
+  // One pinhole image holding every ray of the lens, at the lens's centre density, resampled
+  // bilinearly (render/lens_warp.hpp): straight edges exact, 3.6x the pixels; the reference
+  // Direct is tested against.
+  Warp,
+};
+
 struct RenderOptions {
   // Camera images are rendered at supersample x the lens resolution and averaged in
-  // supersample x supersample squares. 1 (default) = 320 x 200 directly: the fisheye is then
-  // resampled bilinearly from its pinhole render, which already mixes colours over about one
-  // pixel at edges, and costs ~4x less than 2. 2 = the Pixy's 640 x 400 sensor mode, whose 2 x 2
-  // Bayer quads make one block-space pixel (hardware.md, Pixy): the closer model of a pixel's
-  // footprint, ~22 ms of CPU per fisheye frame here against ~5.5 ms (zumotwin render-bench).
+  // supersample x supersample squares. 1 (default) = 320 x 200 directly. 2 = the Pixy's
+  // 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel (hardware.md,
+  // Pixy): the closer model of a pixel's footprint, at ~1.8x the cost per fisheye frame
+  // (zumotwin render-bench: 3.7 against 2.1 ms; the warped pinhole took 3.7 ms at 1).
   int supersample = 1;
   Lighting lighting;
   double near_clip = 0.003;  // m, closest visible distance (own plate edge is ~3 cm away)
   double far_clip = 4.0;     // m, beyond the arena's diagonal
+  FisheyeMethod fisheye = FisheyeMethod::Direct;
+  // rad, Direct only: longest angle a drawn edge may subtend from the camera (render/lod.hpp).
+  // By the curvature bound a chord of 0.3 rad strays up to ~1 px from the lens's curve in the
+  // image corners (less toward the centre); measured against Warp, the label images agree in
+  // 99.5 % of pixels at 0.3 rad as at 0.1 rad (Warp's own resampling is the larger difference),
+  // while 0.1 rad draws 2-3x the triangles.
+  double lod_angle = 0.3;
 };
 
 class Renderer {
@@ -89,7 +107,8 @@ class Renderer {
 
   // What a camera with this lens sees from `camera_in_arena` (the pixy_optical frame: z forward,
   // x image right, y image down; OpenCV convention), at lens.width x lens.height (320x200
-  // default). `labels`, when given, receives the object id seen through each pixel centre.
+  // default). `labels`, when given, receives the object id seen through each pixel centre
+  // (a label pass at the lens resolution, not supersampled).
   // skip_robot >= 0 leaves that robot out entirely (tests only: a real camera sees its own
   // skirt and plate in the lower image). Throws std::invalid_argument for a lens whose field
   // this renderer cannot cover (an equidistant lens seeing more than 75 deg off axis).

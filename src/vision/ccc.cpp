@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -35,22 +37,85 @@ class PixelClassifier {
       }
       slot = runtimeBox(s);
     }
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+      if (boxes_[i]) {
+        used_.push_back(i);
+        bounds_[i] = integerBounds(*boxes_[i]);
+      }
   }
 
-  // 0 for no hit, else the lowest id whose box holds the pixel's chroma.
+  // 0 for no hit, else the lowest id whose box holds the pixel's chroma: what
+  // chromaOf + containsStrictly give, from integer compares (see integerBounds).
   int classify(Rgba8 p) const {
-    if (brightnessOf(p) < min_c_) return 0;
-    const Chroma c = chromaOf(p);
-    for (std::size_t i = 0; i < boxes_.size(); ++i) {
-      if (boxes_[i] && boxes_[i]->containsStrictly(c)) return static_cast<int>(i) + 1;
+    const int c = brightnessOf(p);
+    if (c < min_c_) return 0;
+    const int du = int{p.r} - int{p.g}, dv = int{p.b} - int{p.g};
+    for (std::size_t i : used_) {
+      const Bounds& b = bounds_[i][static_cast<std::size_t>(c)];
+      if (b[0] <= du && du <= b[1] && b[2] <= dv && dv <= b[3]) return static_cast<int>(i) + 1;
     }
     return 0;
   }
 
  private:
+  // Per brightness c = R + G + B (0..765): the integer R - G (and B - G) values whose chroma
+  // float(R - G) / float(c) lies strictly inside the box's u (and v) range: [lo_u, hi_u, lo_v,
+  // hi_v]. Division by a fixed c is monotonic in the numerator, so the integer test gives
+  // exactly the firmware's float test without a division per pixel.
+  using Bounds = std::array<int, 4>;
+  static std::array<Bounds, 766> integerBounds(const ChromaBox& box) {
+    std::array<Bounds, 766> t{};
+    for (int c = 1; c <= 765; ++c) {
+      const float fc = static_cast<float>(c);
+      auto chroma = [fc](int d) { return static_cast<float>(d) / fc; };
+      auto lowest = [&](float above) {  // smallest d in -255..256 with chroma(d) > above
+        int d = std::clamp(static_cast<int>(std::floor(double(above) * c)) - 2, -255, 256);
+        while (d <= 255 && chroma(d) <= above) ++d;
+        return d;
+      };
+      auto highest = [&](float below) {  // largest d in -256..255 with chroma(d) < below
+        int d = std::clamp(static_cast<int>(std::ceil(double(below) * c)) + 2, -256, 255);
+        while (d >= -255 && chroma(d) >= below) --d;
+        return d;
+      };
+      t[static_cast<std::size_t>(c)] = {lowest(box.u_min), highest(box.u_max), lowest(box.v_min),
+                                        highest(box.v_max)};
+    }
+    return t;
+  }
+
   int min_c_;
   std::array<std::optional<ChromaBox>, kNumSignatures> boxes_;
+  std::vector<std::size_t> used_;  // slots with a box, in id order
+  std::array<std::array<Bounds, 766>, kNumSignatures> bounds_{};
 };
+
+bool sameSignatures(const std::vector<Signature>& a, const std::vector<Signature>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const Signature& x, const Signature& y) {
+                      return x.id == y.id && x.u_min == y.u_min && x.u_max == y.u_max &&
+                             x.v_min == y.v_min && x.v_max == y.v_max && x.range == y.range;
+                    });
+}
+
+// The classifier of the last signature set this thread used: a camera asks with the same set
+// every frame, and building the bounds costs ~20k float divisions.
+const PixelClassifier& classifierFor(const std::vector<Signature>& signatures,
+                                     float min_brightness) {
+  struct Cache {
+    std::vector<Signature> signatures;
+    float min_brightness = 0.0f;
+    std::unique_ptr<PixelClassifier> classifier;
+  };
+  thread_local Cache cache;
+  if (!cache.classifier || cache.min_brightness != min_brightness ||
+      !sameSignatures(cache.signatures, signatures)) {
+    cache.classifier = std::make_unique<PixelClassifier>(signatures, min_brightness);
+    cache.signatures = signatures;
+    cache.min_brightness = min_brightness;
+  }
+  return *cache.classifier;
+}
 
 using Assemblers = std::vector<BlobAssembler>;  // by signature slot, id - 1
 
@@ -180,14 +245,24 @@ std::vector<Block> detectBlocks(const ImageRgba8& img, const std::vector<Signatu
   if (!img.valid()) {
     throw std::invalid_argument("detectBlocks: image buffer does not hold width x height pixels");
   }
-  const PixelClassifier classifier(signatures, params.min_brightness);
-  Assemblers assemblers(kNumSignatures, BlobAssembler(params.drop_one_line_blobs));
-  for (int y = 0; y < img.height; ++y) {
-    assembleRow(
-        img.width, y, [&](int x) { return classifier.classify(img.at(x, y)); },
-        params.run_merge_gap, assemblers);
+  // Classified first, then step 2 on as for any hits (one scan of the buffer per row).
+  return detectBlocksInHits(classifyPixels(img, signatures, params.min_brightness), params);
+}
+
+SignatureHits classifyPixels(const ImageRgba8& img, const std::vector<Signature>& signatures,
+                             float min_brightness) {
+  if (!img.valid()) {
+    throw std::invalid_argument("classifyPixels: image buffer does not hold width x height pixels");
   }
-  return blocksFrom(assemblers, params);
+  const PixelClassifier& classifier = classifierFor(signatures, min_brightness);
+  SignatureHits hits;
+  hits.width = img.width;
+  hits.height = img.height;
+  hits.sig.resize(img.rgba.size() / 4);
+  const std::uint8_t* px = img.rgba.data();
+  for (std::size_t i = 0; i < hits.sig.size(); ++i, px += 4)
+    hits.sig[i] = static_cast<std::uint8_t>(classifier.classify(Rgba8{px[0], px[1], px[2], px[3]}));
+  return hits;
 }
 
 std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams& params) {

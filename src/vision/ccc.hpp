@@ -89,6 +89,13 @@ struct SignatureHits {
   std::vector<Span> row_spans = {};
 };
 
+// Step 1 alone: each pixel's signature (0 = none; the lowest id whose runtime box holds its
+// chroma strictly, if R + G + B reaches the brightness threshold), as detectBlocks classifies.
+// The chroma test is made on integers, exactly equal to the firmware's float division (see
+// ccc.cpp); the classifier of the last signature set is kept per thread.
+SignatureHits classifyPixels(const ImageRgba8& img, const std::vector<Signature>& signatures,
+                             float min_brightness);
+
 // detectBlocks from step 2 on (runs, blobs, filters, merging, order) for pre-classified pixels.
 // Throws std::invalid_argument for a buffer that does not match its size or a value above 7.
 std::vector<Block> detectBlocksInHits(const SignatureHits& hits, const CccParams& params = {});

@@ -291,3 +291,48 @@ TEST(DetectBlocksInHits, RejectsABufferOfTheWrongSizeOrSignature) {
 
 }  // namespace
 }  // namespace zt::vision
+
+namespace zt::vision {
+namespace {
+
+// The integer chroma test against the firmware's float one, for every one of the 2^24 colours,
+// with the shipped signatures, narrow and wide ranges and a box that straddles zero.
+TEST(ClassifyPixels, GivesTheFloatChromaTestsAnswerForEveryColour) {
+  ImageRgba8 img;
+  img.width = 4096;
+  img.height = 4096;
+  img.rgba.resize(std::size_t{4096} * 4096 * 4);
+  for (std::size_t i = 0; i < std::size_t{1} << 24; ++i) {
+    img.rgba[4 * i] = static_cast<std::uint8_t>(i >> 16);
+    img.rgba[4 * i + 1] = static_cast<std::uint8_t>(i >> 8);
+    img.rgba[4 * i + 2] = static_cast<std::uint8_t>(i);
+    img.rgba[4 * i + 3] = 255;
+  }
+  std::vector<Signature> sigs = {
+      {1, 0.446601927f, 0.471698105f, -0.00952380989f, 0.00956937764f, 3.0f},
+      {2, -0.357512951f, -0.329787225f, -0.357575744f, -0.330097079f, 3.0f},
+      {4, -0.05f, 0.1f, 0.2f, 0.2000001f, 11.0f},
+      {7, 0.1f, 0.3f, -0.3f, -0.1f, 0.5f}};
+  const SignatureHits hits = classifyPixels(img, sigs, 0.1f);
+  const int min_c = brightnessThreshold(0.1f);
+  std::size_t mismatches = 0, hit_count = 0;
+  for (std::size_t i = 0; i < hits.sig.size(); ++i) {
+    const Rgba8 p{img.rgba[4 * i], img.rgba[4 * i + 1], img.rgba[4 * i + 2], 255};
+    int expected = 0;
+    if (brightnessOf(p) >= min_c) {
+      const Chroma c = chromaOf(p);
+      for (const Signature& s : sigs)  // in id order: the lowest id wins
+        if (runtimeBox(s).containsStrictly(c)) {
+          expected = s.id;
+          break;
+        }
+    }
+    mismatches += hits.sig[i] != expected;
+    hit_count += expected != 0;
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(hit_count, 100000u);  // every signature's box holds many colours
+}
+
+}  // namespace
+}  // namespace zt::vision
