@@ -138,7 +138,7 @@ int runRenderCommand(RenderArgs a) {
   fs::create_directories(out);
 
   sim::World world(w);
-  render::Renderer renderer(w);
+  render::Renderer renderer(w, render::cameraRenderOptions(w));
   const double rate = w.physics.rate;
   auto stepOf = [&](double t) { return static_cast<std::int64_t>(std::llround(t * rate)); };
   std::unique_ptr<VideoWriter> video;

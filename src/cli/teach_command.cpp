@@ -39,7 +39,11 @@ int runTeachCommand(const TeachArgs& a) {
   std::vector<desc::Override> overrides;
   for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
   const desc::WorldDescription w = desc::loadWorld(a.world, overrides);
-  const render::TeachResult r = render::teachSignatures(w);
+  // Taught through the world's own lens and image formation, as its rendered camera will see.
+  render::TeachOptions o;
+  o.lens = w.camera.lens;
+  o.render = render::cameraRenderOptions(w);
+  const render::TeachResult r = render::teachSignatures(w, o);
   if (!fs::path(a.out).parent_path().empty()) fs::create_directories(fs::path(a.out).parent_path());
   desc::saveSignatures(a.out, r.signatures);
   if (!a.frames.empty()) {

@@ -1029,6 +1029,25 @@ std::vector<KeySpec> buildTable() {
       "Blocks the robot reads per frame (I2C at 100 kHz: about 8-10 per 20 ms frame); the rest "
       "of the frame's list, pucks first then robots, is lost",
       ZT_FIELD(camera.max_blocks_sent), atLeast(0)));
+  t.push_back(numberKey(
+      "camera.render.supersample", "-",
+      "Rendered camera: render at N x 320 x 200 and average N x N squares (2 = the Pixy's "
+      "640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel; ~1.5-1.8x the "
+      "cost per frame)",
+      ZT_FIELD(camera.render.supersample), closed(1, 4)));
+  t.push_back(choiceKey(
+      "camera.render.fisheye",
+      "Rendered camera, wide-angle lens: direct (each vertex projected through the lens, meshes "
+      "at a level of detail by camera.render.lod_angle; the default) or warp (one pinhole render "
+      "resampled into the lens: the slower reference, src/render/README.md)",
+      ZT_FIELD(camera.render.fisheye),
+      std::vector<std::pair<std::string, FisheyeRendering>>{{"direct", FisheyeRendering::Direct},
+                                                            {"warp", FisheyeRendering::Warp}}));
+  t.push_back(numberKey(
+      "camera.render.lod_angle", "rad",
+      "Rendered camera, direct fisheye: longest angle a drawn edge may subtend from the camera "
+      "(0.3 rad: edges within ~1 px of the lens's curves in the image corners)",
+      ZT_FIELD(camera.render.lod_angle), closed(0.01, 1.0)));
   return t;
 }
 

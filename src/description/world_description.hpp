@@ -154,6 +154,22 @@ enum class CameraMode {
 // The Pixy CMUcam5 on every robot (hardware.md 8-10, "defaults"): lens, colour connected
 // components, block transfer, range limit and latency. The camera sits at the robot URDF's
 // `pixy_optical` frame.
+// How the rendered camera draws the wide-angle lens (render::FisheyeMethod, render/README.md).
+enum class FisheyeRendering { Direct, Warp };
+
+// Image formation of the rendered camera (camera.mode: rendered) and of the render command's
+// robot views; render::RenderOptions holds the rest (room light, clip distances).
+struct CameraRenderDef {
+  // Rendered at supersample x 320 x 200 and averaged in supersample x supersample squares. 1 =
+  // block space directly; 2 = the Pixy's 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one
+  // block-space pixel (hardware.md, Pixy): the closer model of a pixel's footprint, ~1.5-1.8x
+  // the cost per frame (zumotwin render-bench).
+  int supersample = 1;
+  FisheyeRendering fisheye = FisheyeRendering::Direct;
+  // rad, Direct only: longest angle a drawn edge may subtend from the camera (render/lod.hpp).
+  double lod_angle = 0.3;
+};
+
 struct CameraDef {
   // Geometric by default: it is the fast path (>= 50x real time is the target) and the
   // rendered path needs the taught signature file; camera-check holds the two against each other.
@@ -184,6 +200,7 @@ struct CameraDef {
   double latency = 0.03;
   vision::CccParams ccc;    // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
   int max_blocks_sent = 8;  // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
+  CameraRenderDef render;
 };
 
 struct WorldDescription {

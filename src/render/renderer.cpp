@@ -907,6 +907,16 @@ struct Renderer::Impl {
   }
 };
 
+RenderOptions cameraRenderOptions(const desc::WorldDescription& world) {
+  const desc::CameraRenderDef& c = world.camera.render;
+  RenderOptions o;
+  o.supersample = c.supersample;
+  o.fisheye =
+      c.fisheye == desc::FisheyeRendering::Warp ? FisheyeMethod::Warp : FisheyeMethod::Direct;
+  o.lod_angle = c.lod_angle;
+  return o;
+}
+
 Renderer::Renderer(const desc::WorldDescription& world, const RenderOptions& options)
     : options_(options) {
   if (options_.supersample < 1 || options_.supersample > 4)

@@ -84,7 +84,8 @@ struct RenderOptions {
   // supersample x supersample squares. 1 (default) = 320 x 200 directly. 2 = the Pixy's
   // 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel (hardware.md,
   // Pixy): the closer model of a pixel's footprint, at ~1.8x the cost per fisheye frame
-  // (zumotwin render-bench: 3.7 against 2.1 ms; the warped pinhole took 3.7 ms at 1).
+  // (zumotwin render-bench: 3.0-4.5 against 1.8-2.0 ms; the warped pinhole took 3.2-4.0 ms at
+  // 1). A world chooses it with camera.render.supersample (cameraRenderOptions).
   int supersample = 1;
   Lighting lighting;
   double near_clip = 0.003;  // m, closest visible distance (own plate edge is ~3 cm away)
@@ -97,6 +98,10 @@ struct RenderOptions {
   // while 0.1 rad draws 2-3x the triangles.
   double lod_angle = 0.3;
 };
+
+// The options a world's camera.render keys choose (supersample, fisheye method, lod_angle), the
+// rest at their defaults: what the rendered Pixy and the render command draw with.
+RenderOptions cameraRenderOptions(const desc::WorldDescription& world);
 
 class Renderer {
  public:

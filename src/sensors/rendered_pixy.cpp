@@ -43,7 +43,7 @@ struct RenderedPixy::Impl {
 
   explicit Impl(const desc::WorldDescription& w)
       : world(w),
-        renderer(w),
+        renderer(w, render::cameraRenderOptions(w)),
         lens(w.camera.lens),
         robot_radius(visualRadius(w.robots.body)),
         puck_radius(visualRadius(w.pucks.body)) {}

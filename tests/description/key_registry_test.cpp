@@ -137,7 +137,10 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "camera.ccc.max_blocks",
                         "camera.ccc.max_blocks_per_signature",
                         "camera.ccc.drop_one_line_blobs",
-                        "camera.max_blocks_sent"}) {
+                        "camera.max_blocks_sent",
+                        "camera.render.supersample",
+                        "camera.render.fisheye",
+                        "camera.render.lod_angle"}) {
     EXPECT_TRUE(keys.erase(k)) << "missing " << k;
   }
   EXPECT_TRUE(keys.empty()) << "unexpected " << *keys.begin();

@@ -45,6 +45,31 @@ TEST(RenderedPixy, PuckAheadLeftGivesALeftPuckBlockLikeTheGeometricCamera) {
   EXPECT_NEAR(r[0].height, g[0].height, 4);
 }
 
+// camera.render chooses the image formation: the Pixy's 640 x 400 sensor mode and the warped
+// pinhole reference see the puck where the default does, to a pixel or two.
+TEST(RenderedPixy, SupersampledAndWarpedRendersGiveThePuckBlockOfTheDefault) {
+  Scene s;
+  s.physics.addPuck(s.world.pucks.body, Pose2{0.8, 0.53, 0.0});
+  RenderedPixy plain(s.world);
+  const auto p = s.of(plain, s.world.camera.puck_signature);
+  ASSERT_EQ(p.size(), 1u);
+  for (const auto& [key, value] :
+       {std::pair{"camera.render.supersample", "2"}, std::pair{"camera.render.fisheye", "warp"}}) {
+    Scene other;
+    other.world = desc::loadWorld(
+        "worlds/line.yaml",
+        {{"robots.count", "0"}, {"pucks.count", "0"}, {"camera.mode", "rendered"}, {key, value}});
+    other.physics.addPuck(other.world.pucks.body, Pose2{0.8, 0.53, 0.0});
+    RenderedPixy cam(other.world);
+    const auto q = other.of(cam, other.world.camera.puck_signature);
+    ASSERT_EQ(q.size(), 1u) << key;
+    EXPECT_NEAR(q[0].x, p[0].x, 2) << key;
+    EXPECT_NEAR(q[0].y, p[0].y, 2) << key;
+    EXPECT_NEAR(q[0].width, p[0].width, 3) << key;
+    EXPECT_NEAR(q[0].height, p[0].height, 3) << key;
+  }
+}
+
 TEST(RenderedPixy, AnotherRobotsMarkerAheadGivesARobotBlock) {
   Scene s;
   s.physics.addRobot(s.world.robots.body, s.world.robots.drive, Pose2{0.9, 0.46, 0.0});
