@@ -105,9 +105,10 @@ void checkShader(GLuint shader, const char* what) {
   throw std::runtime_error(std::string("render: ") + what + " shader: " + log.data());
 }
 
-GLuint compile(GLenum type, const char* source, const char* what) {
+// A shader from its source parts, in order (the first holds the #version line).
+GLuint compile(GLenum type, const std::vector<const char*>& parts, const char* what) {
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
+  glShaderSource(s, static_cast<GLsizei>(parts.size()), parts.data(), nullptr);
   glCompileShader(s);
   checkShader(s, what);
   return s;
@@ -334,9 +335,10 @@ struct Renderer::Impl {
       throw std::runtime_error("render: OSMesaMakeCurrent failed");
   }
 
-  static Program link(const char* vertex_source, const char* fragment_source, const char* what) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, "vertex");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, what);
+  static Program link(const std::vector<const char*>& vertex_parts, const char* fragment_source,
+                      const char* what) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_parts, "vertex");
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, {fragment_source}, what);
     Program p;
     p.id = glCreateProgram();
     glAttachShader(p.id, vs);
@@ -374,13 +376,13 @@ struct Renderer::Impl {
   }
 
   void buildProgram() {
-    lit = link(kVertexShader, kLitFragment, "lit");
-    screen = link(kVertexShader, kScreenFragment, "screen");
-    flat = link(kVertexShader, kFlatFragment, "label");
+    lit = link({kMeshVertexCommon, kVertexShader}, kLitFragment, "lit");
+    screen = link({kMeshVertexCommon, kVertexShader}, kScreenFragment, "screen");
+    flat = link({kMeshVertexCommon, kVertexShader}, kFlatFragment, "label");
     if (opt.fisheye != FisheyeMethod::Direct) return;
-    lens_lit = link(kLensVertexShader, kLitFragment, "lens lit");
-    lens_flat = link(kLensVertexShader, kFlatFragment, "lens label");
-    plane = link(kPlaneVertexShader, kPlaneFragment, "plane");
+    lens_lit = link({kMeshVertexCommon, kLensVertexShader}, kLitFragment, "lens lit");
+    lens_flat = link({kMeshVertexCommon, kLensVertexShader}, kFlatFragment, "lens label");
+    plane = link({kPlaneVertexShader}, kPlaneFragment, "plane");
   }
 
   // Per-pass uniforms of every program (unused ones have location -1, which GL ignores).
@@ -455,6 +457,20 @@ struct Renderer::Impl {
         m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
       }
     return ray_grids.emplace(key, uploadMesh(m)).first->second;
+  }
+
+  // One item's uniforms: `transform` into `transform_loc` (u_mvp of the pinhole programs,
+  // u_model_view of the lens ones), the model matrix for the light, and its label id or colour.
+  static void setItemUniforms(const Program& p, GLint transform_loc,
+                              const Eigen::Matrix4d& transform, const Eigen::Matrix4d& model,
+                              bool labels, std::uint32_t label, const std::array<float, 4>& rgba) {
+    const Mat4f t = transform.cast<float>(), m = model.cast<float>();
+    glUniformMatrix4fv(transform_loc, 1, GL_FALSE, t.data());
+    glUniformMatrix4fv(p.model, 1, GL_FALSE, m.data());
+    if (labels)
+      setLabel(p, label);
+    else
+      glUniform4f(p.rgba, rgba[0], rgba[1], rgba[2], rgba[3]);
   }
 
   static void setLabel(const Program& p, std::uint32_t label) {
@@ -626,16 +642,9 @@ struct Renderer::Impl {
   void drawItem(const DrawItem& d, const Eigen::Matrix4d& body, const Pass& pass,
                 std::uint32_t label) {
     const Eigen::Matrix4d model = body * d.visual_pose;
-    const Mat4f mvp = (pass.view_proj * model).cast<float>();
-    const Mat4f modelf = model.cast<float>();
     const Program& p = pass.labels ? flat : d.shading == Shading::Screen ? screen : lit;
     use(p);
-    glUniformMatrix4fv(p.mvp, 1, GL_FALSE, mvp.data());
-    glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
-    if (pass.labels)
-      setLabel(p, label);
-    else
-      glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+    setItemUniforms(p, p.mvp, pass.view_proj * model, model, pass.labels, label, d.rgba);
     glBindVertexArray(d.mesh.vao);
     glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -711,13 +720,7 @@ struct Renderer::Impl {
       if (!uniforms_set) {
         use(p);
         setCulling(d.cull);
-        const Mat4f mv = model_view.cast<float>(), modelf = model.cast<float>();
-        glUniformMatrix4fv(p.model_view, 1, GL_FALSE, mv.data());
-        glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
-        if (pass.labels)
-          setLabel(p, label);
-        else
-          glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+        setItemUniforms(p, p.model_view, model_view, model, pass.labels, label, d.rgba);
         uniforms_set = true;
       }
       const GpuMesh& g = d.gpu[level][k];
@@ -775,15 +778,10 @@ struct Renderer::Impl {
     for (const DrawItem& d : ownView(*pass.direct, pass.scale, max_angle)) {
       if ((d.shading == Shading::Transparent) != transparent) continue;
       const Eigen::Matrix4d model = body.matrix() * d.visual_pose;
-      const Mat4f mv = (view * model).cast<float>(), modelf = model.cast<float>();
       use(p);
       setCulling(d.cull);
-      glUniformMatrix4fv(p.model_view, 1, GL_FALSE, mv.data());
-      glUniformMatrix4fv(p.model, 1, GL_FALSE, modelf.data());
-      if (pass.labels)
-        setLabel(p, labelOf(BodyKind::Robot, index, d.marker));
-      else
-        glUniform4f(p.rgba, d.rgba[0], d.rgba[1], d.rgba[2], d.rgba[3]);
+      setItemUniforms(p, p.model_view, view * model, model, pass.labels,
+                      labelOf(BodyKind::Robot, index, d.marker), d.rgba);
       glBindVertexArray(d.mesh.vao);
       glDrawElements(GL_TRIANGLES, d.mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }

@@ -1,18 +1,19 @@
 #pragma once
 // GLSL 3.30 core sources of the renderer's programs (render/renderer.cpp; internal to render/).
-// Pinhole and overhead passes: kVertexShader with kLitFragment, kScreenFragment (the TV) or
-// kFlatFragment (labels). Direct fisheye passes: kLensVertexShader with kLitFragment or
-// kFlatFragment, and kPlaneVertexShader with kPlaneFragment for the TV's plane.
+// Pinhole and overhead passes: kMeshVertexCommon + kVertexShader with kLitFragment,
+// kScreenFragment (the TV) or kFlatFragment (labels). Direct fisheye passes: kMeshVertexCommon +
+// kLensVertexShader with kLitFragment or kFlatFragment, and kPlaneVertexShader with
+// kPlaneFragment for the TV's plane.
 
 namespace zt::render {
 
-// The vertex shader of pinhole and overhead passes. Room lighting is evaluated per vertex
-// (Gouraud): the meshes have per-face normals on their flat faces, so flat faces come out exactly
-// uniform, and llvmpipe's per-fragment pow() would cost more than the rest of the frame.
-constexpr const char* kVertexShader = R"(#version 330 core
+// The first part of both mesh vertex shaders: inputs, room-light uniforms, outputs and the
+// lighting. Room light is evaluated per vertex (Gouraud): the meshes have per-face normals on
+// their flat faces, so flat faces come out exactly uniform, and llvmpipe's per-fragment pow()
+// would cost more than the rest of the frame.
+constexpr const char* kMeshVertexCommon = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_nrm;
-uniform mat4 u_mvp;
 uniform mat4 u_model;
 uniform vec4 u_rgba;
 uniform vec3 u_to_light;
@@ -21,41 +22,36 @@ uniform float u_directional;
 uniform float u_inv_gamma;
 out vec4 v_colour;
 out vec2 v_arena;
-void main() {
+void lightVertex() {
   v_arena = (u_model * vec4(a_pos, 1.0)).xy;
   float lambert = max(dot(normalize(mat3(u_model) * a_nrm), u_to_light), 0.0);
   vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
   v_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
+}
+)";
+
+// After kMeshVertexCommon: the pinhole and overhead passes' projection.
+constexpr const char* kVertexShader = R"(
+uniform mat4 u_mvp;
+void main() {
+  lightVertex();
   gl_Position = u_mvp * vec4(a_pos, 1.0);
 }
 )";
 
-// The same, but each vertex projected through an equidistant fisheye (r = f theta) straight into
-// the lens image (render/lod.hpp bounds the error of the straight edges drawn between them).
-// Depth is the distance from the lens, linear between near and far; clip plane 0 drops what lies
-// beyond u_cos_clip off axis (where the projection wraps round behind the camera), plane 1 what is
-// nearer than near.
-constexpr const char* kLensVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_nrm;
-uniform mat4 u_model;
+// After kMeshVertexCommon: each vertex projected through an equidistant fisheye (r = f theta)
+// straight into the lens image (render/lod.hpp bounds the error of the straight edges drawn
+// between them). Depth is the distance from the lens, linear between near and far; clip plane 0
+// drops what lies beyond u_cos_clip off axis (where the projection wraps round behind the
+// camera), plane 1 what is nearer than near.
+constexpr const char* kLensVertexShader = R"(
 uniform mat4 u_model_view;
 uniform vec4 u_lens;
 uniform vec4 u_viewport;
 uniform float u_cos_clip;
-uniform vec4 u_rgba;
-uniform vec3 u_to_light;
-uniform float u_ambient;
-uniform float u_directional;
-uniform float u_inv_gamma;
-out vec4 v_colour;
-out vec2 v_arena;
 out float gl_ClipDistance[2];
 void main() {
-  v_arena = (u_model * vec4(a_pos, 1.0)).xy;
-  float lambert = max(dot(normalize(mat3(u_model) * a_nrm), u_to_light), 0.0);
-  vec3 lin = clamp(u_rgba.rgb * (u_ambient + u_directional * lambert), 0.0, 1.0);
-  v_colour = vec4(pow(lin, vec3(u_inv_gamma)), u_rgba.a);
+  lightVertex();
   vec3 c = (u_model_view * vec4(a_pos, 1.0)).xyz;
   float d = length(c);
   float rho = length(c.xy);
