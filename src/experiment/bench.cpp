@@ -18,6 +18,30 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The world's own camera, timed: frames and wall seconds spent in them.
+class TimedCamera final : public sensors::PixyCamera {
+ public:
+  explicit TimedCamera(std::unique_ptr<sensors::PixyCamera> inner) : inner_(std::move(inner)) {}
+  std::vector<vision::Block> frame(const sensors::WorldView& view, int robot) override {
+    const auto t0 = Clock::now();
+    std::vector<vision::Block> blocks = inner_->frame(view, robot);
+    seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++frames_;
+    if (auto* g = dynamic_cast<sensors::GeometricPixy*>(inner_.get())) rays_ += g->lastRayCount();
+    return blocks;
+  }
+  double seconds() const { return seconds_; }
+  long frames() const { return frames_; }
+  long rays() const { return rays_; }
+  const sensors::PixyCamera& inner() const { return *inner_; }
+
+ private:
+  std::unique_ptr<sensors::PixyCamera> inner_;
+  double seconds_ = 0.0;  // s, wall
+  long frames_ = 0;
+  long rays_ = 0;
+};
+
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -97,31 +121,27 @@ CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool 
   const desc::WorldDescription world =
       benchWorld(world_file, BenchCase{}, sim_seconds, extra, rendered);
   sim::World trial(world);
-  std::unique_ptr<sensors::PixyCamera> camera = sensors::makePixyCamera(world);
-  const auto steps_per_frame =
-      std::max<std::int64_t>(1, std::llround(world.physics.rate / world.camera.frame_rate));
-  double trial_s = 0.0, camera_s = 0.0;
-  long frames = 0, rays = 0;
+  // The trial's own camera, timed where the robots call it (a second camera beside it would
+  // render every frame twice, in two GL contexts that slow each other down).
+  auto timed_owner = std::make_unique<TimedCamera>(trial.releaseCamera());
+  TimedCamera& timed = *timed_owner;
+  trial.replaceCamera(std::move(timed_owner));
+  double trial_s = 0.0;
   for (std::int64_t s = 0; s < trial.totalSteps(); ++s) {
     const auto t0 = Clock::now();
     trial.step();
     trial_s += seconds(t0, Clock::now());
-    if (s % steps_per_frame != 0) continue;
-    for (int i = 0; i < trial.robotCount(); ++i) {
-      const auto t1 = Clock::now();
-      camera->frame(sensors::WorldView{trial.physics(), world}, i);
-      camera_s += seconds(t1, Clock::now());
-      ++frames;
-      if (auto* g = dynamic_cast<sensors::GeometricPixy*>(camera.get())) rays += g->lastRayCount();
-    }
   }
+  const double camera_s = timed.seconds();
+  const long frames = timed.frames(), rays = timed.rays();
+  const sensors::PixyCamera* camera = &timed.inner();
   CameraBenchRow row;
   row.mode = rendered ? "rendered" : "geometric";
   row.sim_seconds = trial.time();
   row.rtf = row.sim_seconds / trial_s;
   row.us_per_frame = frames ? 1e6 * camera_s / static_cast<double>(frames) : 0.0;
   row.rays_per_frame = frames ? static_cast<double>(rays) / static_cast<double>(frames) : 0.0;
-  if (auto* r = dynamic_cast<sensors::RenderedPixy*>(camera.get()))
+  if (auto* r = dynamic_cast<const sensors::RenderedPixy*>(camera))
     row.render_share = r->frames() ? static_cast<double>(r->renders()) / r->frames() : 0.0;
   return row;
 }

@@ -125,6 +125,13 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
 
 World::~World() = default;
 
+void World::replaceCamera(std::unique_ptr<sensors::PixyCamera> camera) {
+  camera_ = std::move(camera);
+}
+std::unique_ptr<sensors::PixyCamera> World::releaseCamera() {
+  return std::move(camera_);
+}
+
 // What robot i's firmware would read at this tick: encoders, front proximity, field sensors.
 ctl::Readings World::sense(int i, double control_dt) {
   Robot& r = *robots_[static_cast<std::size_t>(i)];

@@ -76,6 +76,10 @@ class World {
   ~World();
 
   void step();  // one physics step
+  // The camera the robots' Pixies see through from now on (the world's camera.mode makes the
+  // first): `zumotwin bench` wraps that one to time it without a second camera beside it.
+  void replaceCamera(std::unique_ptr<sensors::PixyCamera> camera);
+  std::unique_ptr<sensors::PixyCamera> releaseCamera();
   bool failed() const { return health_.nan_count > 0; }
   double time() const;  // s, steps * dt
   std::int64_t stepCount() const;
