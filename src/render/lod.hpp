@@ -8,8 +8,9 @@
 // by f^2 a^2 x 0.0035 / 8 px from the curve: 0.12 px at a = 0.1 rad. Each mesh is therefore kept at
 // several refinements (every edge at most 64 mm, 45 mm, 32 mm, ... 4 mm: steps of sqrt 2) and the
 // renderer draws, per frame, the coarsest one whose edges subtend at most its angle from the
-// camera. Refined levels are split into cubic cells so that cells outside the lens's cone are not
-// drawn.
+// camera (RenderOptions::lod_angle, 0.3 rad by default: ~1 px in the corners by this bound,
+// measured as close to the warped reference as 0.1 rad). Refined levels are split into cubic cells
+// so that cells outside the lens's cone are not drawn.
 #include <cstddef>
 #include <vector>
 
@@ -18,10 +19,12 @@
 
 namespace zt::render {
 
-// Splits every triangle edge longer than max_edge (m) at its midpoint until none is left
-// (conforming red-green refinement: the decision is made per edge, from its length alone, so two
-// triangles sharing an edge, even through separate vertices at equal positions, split it alike
-// and the mesh stays watertight). Winding, normals (renormalised mean) and texcoords are kept.
+// Bisects triangles at their longest edge until no edge is longer than max_edge (m): conforming
+// longest-edge bisection (Rivara). Edges are known by their end positions, so two triangles that
+// share one, even through separate vertices at equal positions (flat-shaded faces), split it at
+// the same midpoint and the mesh stays watertight; bisecting at the longest edge keeps thin
+// triangles from splitting into ever thinner slivers. Winding, normals (renormalised mean) and
+// texcoords are kept.
 desc::Mesh refineMesh(const desc::Mesh& mesh, float max_edge);
 
 // For a camera fixed to the mesh (a robot seen by its own Pixy): the mesh refined (conforming
