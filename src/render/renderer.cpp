@@ -227,8 +227,8 @@ struct Renderer::Impl {
   Program lit, screen, flat, lens_lit, lens_flat, plane;
   std::vector<LodItem> arena_lod, robot_lod, puck_lod;  // direct fisheye path
   // The robot seen by its own Pixy is fixed in that camera's frame, so what of it the lens can
-  // see is found once per lens: per visual, the level of detail its nearest point needs, only
-  // the triangles within reach of the image.
+  // see is found once per lens: each visual refined until its triangles subtend at most
+  // lod_angle from the lens (refineForFixedCamera), only those within reach of the image kept.
   const desc::BodyDescription& robot_body;
   Iso3 pixy_in_robot = Iso3::Identity();
   bool has_pixy = false;
