@@ -41,13 +41,17 @@ struct GpuMesh {
   GLsizei index_count = 0;
 };
 
-struct DrawItem {
-  GpuMesh mesh;
+// How a visual is drawn, whatever mesh carries it (lookOf).
+struct VisualLook {
   Eigen::Matrix4d visual_pose;  // visual frame in the body frame
   std::array<float, 4> rgba{};
   Shading shading = Shading::Lit;
   bool marker = false;  // the robot's "marker" link: its own label id
   bool cull = false;    // back faces culled (direct fisheye path, opaque, consistent winding)
+};
+
+struct DrawItem : VisualLook {
+  GpuMesh mesh;
 };
 
 enum class BodyKind { Arena, Robot, Puck };
@@ -69,6 +73,21 @@ bool windsOutward(const desc::Mesh& m) {
   return true;
 }
 
+// A visual's pose, colour, shading (the arena's screen is the emissive TV; alpha < 1 is blended),
+// marker id and whether its back faces may be culled.
+VisualLook lookOf(const desc::Visual& v, bool is_arena) {
+  VisualLook l;
+  l.visual_pose = v.pose.matrix();
+  l.rgba = v.rgba;
+  l.marker = !is_arena && v.link == "marker";
+  if (is_arena && v.link == "screen")
+    l.shading = Shading::Screen;
+  else if (v.rgba[3] < 1.0f)
+    l.shading = Shading::Transparent;
+  l.cull = l.shading != Shading::Transparent && windsOutward(v.mesh);
+  return l;
+}
+
 struct Fbo {
   GLuint fbo = 0, colour = 0, depth = 0;
 };
@@ -85,15 +104,10 @@ struct Pass {
 };
 
 // A visual for the direct fisheye path: its levels of detail on the GPU, chunk by chunk.
-struct LodItem {
+struct LodItem : VisualLook {
   LodMesh lod;                            // levels built on first use; their chunk meshes are
                                           // emptied once on the GPU (spheres kept)
   std::vector<std::vector<GpuMesh>> gpu;  // [level][chunk], uploaded on first use
-  Eigen::Matrix4d visual_pose;            // visual frame in the body frame
-  std::array<float, 4> rgba{};
-  Shading shading = Shading::Lit;
-  bool marker = false;
-  bool cull = false;  // see DrawItem::cull
 };
 
 void checkShader(GLuint shader, const char* what) {
@@ -521,14 +535,8 @@ struct Renderer::Impl {
     for (const desc::Visual& v : body.visuals) {
       if (v.mesh.indices.empty()) continue;
       DrawItem d;
+      static_cast<VisualLook&>(d) = lookOf(v, is_arena);
       d.mesh = uploadMesh(v.mesh);
-      d.visual_pose = v.pose.matrix();
-      d.rgba = v.rgba;
-      d.marker = !is_arena && v.link == "marker";
-      if (is_arena && v.link == "screen")
-        d.shading = Shading::Screen;
-      else if (v.rgba[3] < 1.0f)
-        d.shading = Shading::Transparent;
       items.push_back(d);
     }
     return items;
@@ -544,13 +552,9 @@ struct Renderer::Impl {
       if (v.mesh.indices.empty()) continue;
       if (is_arena && (v.link == "screen" || v.link == "panel")) continue;
       LodItem d;
+      static_cast<VisualLook&>(d) = lookOf(v, is_arena);
       d.lod = LodMesh(v.mesh);
       d.gpu.resize(d.lod.levelCount());
-      d.visual_pose = v.pose.matrix();
-      d.rgba = v.rgba;
-      d.marker = !is_arena && v.link == "marker";
-      if (v.rgba[3] < 1.0f) d.shading = Shading::Transparent;
-      d.cull = d.shading != Shading::Transparent && windsOutward(v.mesh);
       items.push_back(std::move(d));
     }
     return items;
@@ -754,12 +758,8 @@ struct Renderer::Impl {
                                                    opt.lod_angle, 0.5 * opt.near_clip);
       if (seen.indices.empty()) continue;
       DrawItem d;
+      static_cast<VisualLook&>(d) = lookOf(v, false);
       d.mesh = uploadMesh(seen);
-      d.visual_pose = v.pose.matrix();
-      d.rgba = v.rgba;
-      d.marker = v.link == "marker";
-      if (v.rgba[3] < 1.0f) d.shading = Shading::Transparent;
-      d.cull = d.shading != Shading::Transparent && windsOutward(v.mesh);
       items.push_back(std::move(d));
     }
     return own_views.emplace(key, std::move(items)).first->second;
