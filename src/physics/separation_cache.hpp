@@ -5,6 +5,8 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 
+#include "physics/polyhedral_sat.hpp"
+
 namespace zt::phys {
 
 // Bullet's convex-convex algorithm with one addition: it remembers an axis that separated the
@@ -13,8 +15,8 @@ namespace zt::phys {
 // Any separating axis proves separation, and Bullet's SAT then adds nothing either, so contacts
 // are unchanged (same state hashes). Why: 92 % of the SAT calls of an OC2 trial were pairs that
 // do not touch (the skirt prism 2 mm above the screen slab, pucks beside a skirt). Skipping them
-// saves 4-5 % of a trial's instructions (callgrind); the SAT of touching pairs (~65 k
-// instructions a call against the 64-point prism) is most of what remains.
+// saves 4-5 % of a trial's instructions (callgrind). For the pairs it does test, the SAT is
+// polyhedral_sat.hpp's, which gives Bullet's answer from vertices carried to the world once.
 class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
  public:
   using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
@@ -23,14 +25,25 @@ class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
                         const btCollisionObjectWrapper* body1, const btDispatcherInfo& info,
                         btManifoldResult* out) override;
 
+  // Buffers shared by every pair of one dispatcher (Bullet collides its pairs one at a time).
+  struct Scratch {
+    PlacedHull a, b;
+    btAlignedObjectArray<btVector3> clip_in, clip_out;
+  };
+
   struct CreateFunc : btCollisionAlgorithmCreateFunc {
     btGjkEpaPenetrationDepthSolver depth_solver;
+    Scratch scratch;
     btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                    const btCollisionObjectWrapper* body0,
                                                    const btCollisionObjectWrapper* body1) override;
   };
 
  private:
+  // Bullet's SAT-and-clip step on the hulls placed in scratch_.
+  void satAndClip(btPersistentManifold& manifold, btManifoldResult* out);
+
+  Scratch* scratch_ = nullptr;
   bool has_axis_ = false;
   btVector3 axis_{0, 0, 0};  // world frame, unit
   btManifoldArray owned_;    // reused: getAllContactManifolds() would allocate on every call
