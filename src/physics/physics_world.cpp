@@ -228,7 +228,7 @@ struct PhysicsWorld::Impl {
     // s a body must stay below its sleeping thresholds before it sleeps; Bullet's 2 s kept about
     // 15 of 40 pucks awake in an OC2 trial. At 0.5 s a released puck (< 5 mm/s) moves < 2.5 mm
     // more before it sleeps; -24 % instructions in a 4-robot trial's first 6 s, ~5-15 % over
-    // 240 s, tests and health figures unchanged or better (README Benchmark).
+    // 240 s, tests and health figures unchanged or better (docs/benchmark-history.md).
     gDeactivationTime = btScalar(0.5);
     // Absolute, not relative, contact threshold: the relative one (angular-motion disc x 2 mm,
     // about 40 um for a puck) drops a contact point as soon as the bodies part by a hair, so
