@@ -54,9 +54,11 @@ btTransform randomPose(std::mt19937& rng, double reach, double tilt) {
       q, btVector3(btScalar(u(rng) * reach), btScalar(u(rng) * reach), btScalar(u(rng) * 0.02)));
 }
 
-// Runs both tests on `pairs` random poses of `b` around `a`; counts the verdicts.
-void expectSameAnswers(const btConvexPolyhedron& a, const btConvexPolyhedron& b, double reach,
-                       int pairs, int& overlapping, int& with_edge_contact) {
+// Runs both tests on 4000 random poses of `b` around `a`, which must reach both verdicts and the
+// edge-edge branch, so that every path was compared.
+void expectSameAnswers(const btConvexPolyhedron& a, const btConvexPolyhedron& b, double reach) {
+  const int pairs = 4000;
+  int overlapping = 0, with_edge_contact = 0;
   std::mt19937 rng(7);
   const btTransform ta = randomPose(rng, 0.005, 0.05);
   for (int k = 0; k < pairs; ++k) {
@@ -76,6 +78,9 @@ void expectSameAnswers(const btConvexPolyhedron& a, const btConvexPolyhedron& b,
     if (!out_bullet.values.empty()) ++with_edge_contact;
     ASSERT_TRUE(sameBits(components(sep_bullet), components(sep_ours))) << "pair " << k;
   }
+  EXPECT_GT(overlapping, pairs / 20);
+  EXPECT_LT(overlapping, pairs - pairs / 20);
+  EXPECT_GT(with_edge_contact, 10);
 }
 
 TEST(PolyhedralSat, GivesBulletsVerdictAxisAndEdgeContactForAPrismAgainstABrick) {
@@ -83,13 +88,7 @@ TEST(PolyhedralSat, GivesBulletsVerdictAxisAndEdgeContactForAPrismAgainstABrick)
   prismPoints(prism, 32, 0.0697, 0.0125);
   btBoxShape brick(btVector3(0.0159f, 0.0159f, 0.0048f));
   brick.initializePolyhedralFeatures();
-  int overlapping = 0, edge = 0;
-  expectSameAnswers(*prism.getConvexPolyhedron(), *brick.getConvexPolyhedron(), 0.09, 4000,
-                    overlapping, edge);
-  // The poses reach both verdicts and the edge-edge branch, so every path was compared.
-  EXPECT_GT(overlapping, 200);
-  EXPECT_LT(overlapping, 3800);
-  EXPECT_GT(edge, 10);
+  expectSameAnswers(*prism.getConvexPolyhedron(), *brick.getConvexPolyhedron(), 0.09);
 }
 
 TEST(PolyhedralSat, GivesBulletsVerdictAxisAndEdgeContactForTwoHulls) {
@@ -101,12 +100,7 @@ TEST(PolyhedralSat, GivesBulletsVerdictAxisAndEdgeContactForTwoHulls) {
     wedge.addPoint(p, false);
   wedge.recalcLocalAabb();
   wedge.initializePolyhedralFeatures();
-  int overlapping = 0, edge = 0;
-  expectSameAnswers(*prism.getConvexPolyhedron(), *wedge.getConvexPolyhedron(), 0.12, 4000,
-                    overlapping, edge);
-  EXPECT_GT(overlapping, 200);
-  EXPECT_LT(overlapping, 3800);
-  EXPECT_GT(edge, 10);
+  expectSameAnswers(*prism.getConvexPolyhedron(), *wedge.getConvexPolyhedron(), 0.12);
 }
 
 }  // namespace
