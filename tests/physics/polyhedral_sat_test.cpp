@@ -27,7 +27,8 @@ struct Recorded : btDiscreteCollisionDetectorInterface::Result {
 };
 
 bool sameBits(const std::vector<btScalar>& a, const std::vector<btScalar>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(btScalar)) == 0;
+  if (a.size() != b.size()) return false;
+  return a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(btScalar)) == 0;
 }
 
 std::vector<btScalar> components(const btVector3& v) {
