@@ -6,7 +6,6 @@
 #include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPolyhedralContactClipping.h>
 
-#include <cfloat>
 #include <new>
 
 namespace zt::phys {
@@ -18,34 +17,15 @@ const btConvexPolyhedron* polyhedronOf(const btCollisionObjectWrapper* w) {
   return static_cast<const btPolyhedralConvexShape*>(s)->getConvexPolyhedron();
 }
 
-// The span of a hull along a world axis, from its own-frame vertices: the axis is turned into the
-// hull's frame once, so no vertex is carried into the world.
-void span(const btConvexPolyhedron& h, const btTransform& t, const btVector3& axis, btScalar& lo,
-          btScalar& hi) {
-  const btVector3 local = axis * t.getBasis();
-  lo = FLT_MAX;
-  hi = -FLT_MAX;
-  for (int i = 0; i < h.m_vertices.size(); ++i) {
-    const btScalar d = h.m_vertices[i].dot(local);
-    lo = d < lo ? d : lo;
-    hi = d > hi ? d : hi;
-  }
-  const btScalar offset = t.getOrigin().dot(axis);
-  lo += offset;
-  hi += offset;
-}
-
-// True when `axis` separates the hulls by more than 10 um. The spans differ from Bullet's
-// world-frame projections by rounding only (well under 1 um at arena scale), so the hulls are
-// then apart by more than Bullet's SAT could miss: it finds them separated too, and adds no
-// contact. Closer pairs take the full SAT, whose answer is Bullet's.
-bool clearlySeparates(const btConvexPolyhedron& a, const btTransform& ta,
-                      const btConvexPolyhedron& b, const btTransform& tb, const btVector3& axis) {
-  constexpr btScalar kGuard = 1e-5f;  // m
+// Bullet's own separation test (btPolyhedralContactClipping's TestSepAxis): the two projections
+// on `axis` do not overlap.
+bool separates(const btConvexPolyhedron& a, const btTransform& ta, const btConvexPolyhedron& b,
+               const btTransform& tb, const btVector3& axis) {
   btScalar min_a, max_a, min_b, max_b;
-  span(a, ta, axis, min_a, max_a);
-  span(b, tb, axis, min_b, max_b);
-  return max_a + kGuard < min_b || max_b + kGuard < min_a;
+  btVector3 w0, w1;
+  a.project(ta, axis, min_a, max_a, w0, w1);
+  b.project(tb, axis, min_b, max_b, w0, w1);
+  return max_a < min_b || max_b < min_a;
 }
 
 bool separates(const PlacedHull& a, const PlacedHull& b, const btVector3& axis) {
@@ -93,7 +73,7 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
   }
   const btTransform& ta = body0->getWorldTransform();
   const btTransform& tb = body1->getWorldTransform();
-  if (has_axis_ && clearlySeparates(*a, ta, *b, tb, axis_)) {
+  if (has_axis_ && separates(*a, ta, *b, tb, axis_)) {
     owned_.resize(0);
     getAllContactManifolds(owned_);  // Bullet refreshes only a manifold it owns
     if (owned_.size() == 1) {

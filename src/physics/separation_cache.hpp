@@ -10,14 +10,13 @@
 namespace zt::phys {
 
 // Bullet's convex-convex algorithm with one addition: it remembers an axis that separated the
-// pair's two polyhedra and, while that axis still separates them by more than 10 um, skips the
-// SAT and does what Bullet does when its SAT finds a separation (refresh the manifold's old
-// points, add none). Any separating axis proves separation, and with that margin over rounding
-// Bullet's SAT finds it too and adds nothing, so contacts are unchanged (same state hashes). Why:
-// 92 % of the SAT calls of an OC2 trial were pairs that do not touch (the skirt prism 2 mm above
-// the screen slab, pucks beside a skirt). Skipping them saves 4-5 % of a trial's instructions
-// (callgrind). For the pairs it does test, the SAT is polyhedral_sat.hpp's, which gives Bullet's
-// answer from vertices carried to the world once.
+// pair's two polyhedra and, while that axis still separates them, skips the SAT and does what
+// Bullet does when its SAT finds a separation (refresh the manifold's old points, add none).
+// Any separating axis proves separation, and Bullet's SAT then adds nothing either, so contacts
+// are unchanged (same state hashes). Why: 92 % of the SAT calls of an OC2 trial were pairs that
+// do not touch (the skirt prism 2 mm above the screen slab, pucks beside a skirt). Skipping them
+// saves 4-5 % of a trial's instructions (callgrind). For the pairs it does test, the SAT is
+// polyhedral_sat.hpp's, which gives Bullet's answer from vertices carried to the world once.
 class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
  public:
   using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
