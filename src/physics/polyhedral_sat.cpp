@@ -149,19 +149,22 @@ void PlacedHull::place(const btConvexPolyhedron& hull, const btTransform& frame)
   frame_ = &frame;
   const int n = hull.m_vertices.size();
   const int padded = (n + 3) / 4 * 4;
-  points_.resize(n);
+  xs_.resize(padded);
+  ys_.resize(padded);
+  zs_.resize(padded);
+  for (int i = 0; i < n; ++i) {
+    const btVector3 p = frame * hull.m_vertices[i];
+    xs_[i] = p.x();
+    ys_[i] = p.y();
+    zs_[i] = p.z();
+  }
   // NaN in the padding: every comparison with it is false, so project() never picks it.
   const btScalar nan = std::numeric_limits<btScalar>::quiet_NaN();
-  xs_.resize(padded, nan);
-  ys_.resize(padded, nan);
-  zs_.resize(padded, nan);
-  for (int i = 0; i < n; ++i) {
-    points_[i] = frame * hull.m_vertices[i];
-    xs_[i] = points_[i].x();
-    ys_[i] = points_[i].y();
-    zs_[i] = points_[i].z();
-  }
   for (int i = n; i < padded; ++i) xs_[i] = ys_[i] = zs_[i] = nan;
+}
+
+btVector3 PlacedHull::point(int i) const {
+  return btVector3(xs_[i], ys_[i], zs_[i]);
 }
 
 namespace {
@@ -220,11 +223,11 @@ void PlacedHull::project(const btVector3& axis, btScalar& lo, btScalar& hi, btVe
   hi = -FLT_MAX;
   if (k_lo >= 0) {
     lo = lows[k_lo];
-    at_lo = points_[static_cast<int>(lows_at[k_lo])];
+    at_lo = point(static_cast<int>(lows_at[k_lo]));
   }
   if (k_hi >= 0) {
     hi = highs[k_hi];
-    at_hi = points_[static_cast<int>(highs_at[k_hi])];
+    at_hi = point(static_cast<int>(highs_at[k_hi]));
   }
   if (lo > hi) {
     btSwap(lo, hi);

@@ -24,8 +24,10 @@ class PlacedHull {
  private:
   const btConvexPolyhedron* hull_ = nullptr;
   const btTransform* frame_ = nullptr;
-  btAlignedObjectArray<btVector3> points_;  // m, world frame
-  // The same points as columns, so that the products of project() vectorise.
+  btVector3 point(int i) const;  // vertex i, m, world frame
+
+  // The vertices in the world frame as columns, so that the products of project() vectorise;
+  // padded with NaN to a multiple of 4.
   btAlignedObjectArray<btScalar> xs_, ys_, zs_;  // m
 };
 

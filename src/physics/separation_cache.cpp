@@ -19,15 +19,6 @@ const btConvexPolyhedron* polyhedronOf(const btCollisionObjectWrapper* w) {
 
 // Bullet's own separation test (btPolyhedralContactClipping's TestSepAxis): the two projections
 // on `axis` do not overlap.
-bool separates(const btConvexPolyhedron& a, const btTransform& ta, const btConvexPolyhedron& b,
-               const btTransform& tb, const btVector3& axis) {
-  btScalar min_a, max_a, min_b, max_b;
-  btVector3 w0, w1;
-  a.project(ta, axis, min_a, max_a, w0, w1);
-  b.project(tb, axis, min_b, max_b, w0, w1);
-  return max_a < min_b || max_b < min_a;
-}
-
 bool separates(const PlacedHull& a, const PlacedHull& b, const btVector3& axis) {
   btScalar min_a, max_a, min_b, max_b;
   btVector3 w0, w1;
@@ -73,7 +64,9 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
   }
   const btTransform& ta = body0->getWorldTransform();
   const btTransform& tb = body1->getWorldTransform();
-  if (has_axis_ && separates(*a, ta, *b, tb, axis_)) {
+  scratch_->a.place(*a, ta);
+  scratch_->b.place(*b, tb);
+  if (has_axis_ && separates(scratch_->a, scratch_->b, axis_)) {
     owned_.resize(0);
     getAllContactManifolds(owned_);  // Bullet refreshes only a manifold it owns
     if (owned_.size() == 1) {
@@ -83,8 +76,6 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
     }
   }
   has_axis_ = false;
-  scratch_->a.place(*a, ta);
-  scratch_->b.place(*b, tb);
   owned_.resize(0);
   getAllContactManifolds(owned_);
   if (owned_.size() == 1) {
