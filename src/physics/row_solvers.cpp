@@ -27,8 +27,11 @@ struct RowVelocity {
   float a;
   float b;
 };
-RowVelocity rowVelocity(const btSolverConstraint& c, const btVector3& lin_a, const btVector3& ang_a,
-                        const btVector3& lin_b, const btVector3& ang_b) {
+[[gnu::always_inline]] inline RowVelocity rowVelocity(const btSolverConstraint& c,
+                                                      const btVector3& lin_a,
+                                                      const btVector3& ang_a,
+                                                      const btVector3& lin_b,
+                                                      const btVector3& ang_b) {
   __m128 p0 = _mm_mul_ps(load(c.m_contactNormal1), load(lin_a));
   __m128 p1 = _mm_mul_ps(load(c.m_relpos1CrossNormal), load(ang_a));
   __m128 p2 = _mm_mul_ps(load(c.m_contactNormal2), load(lin_b));
@@ -43,8 +46,9 @@ RowVelocity rowVelocity(const btSolverConstraint& c, const btVector3& lin_a, con
 // lin += normal * inv_mass * impulse * linear_factor; ang += angular * (impulse * angular_factor):
 // Bullet's btSolverBody::internalApplyImpulse, on the given velocity pair. Static bodies (no
 // original body) are left alone, as in Bullet.
-void applyImpulse(const btSolverBody& body, btVector3& lin, btVector3& ang, const btVector3& normal,
-                  const btVector3& angular, float impulse) {
+[[gnu::always_inline]] inline void applyImpulse(const btSolverBody& body, btVector3& lin,
+                                                btVector3& ang, const btVector3& normal,
+                                                const btVector3& angular, float impulse) {
   if (body.m_originalBody == nullptr) return;
   const __m128 mask = xyzMask();
   const __m128 j = _mm_set1_ps(impulse);
@@ -58,9 +62,11 @@ void applyImpulse(const btSolverBody& body, btVector3& lin, btVector3& ang, cons
 // One projected Gauss-Seidel step of a row on the velocity pairs: the impulse change that drives
 // the row's velocity to its target, clamped so the accumulated impulse stays in [lower, upper].
 // Returns the row's residual, as Bullet's rows do (its early exit needs exactly zero for none).
-float solveRow(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c, float target,
-               btSimdScalar& accumulated, float lower, float upper, btVector3& lin_a,
-               btVector3& ang_a, btVector3& lin_b, btVector3& ang_b) {
+[[gnu::always_inline]] inline float solveRow(btSolverBody& a, btSolverBody& b,
+                                             const btSolverConstraint& c, float target,
+                                             btSimdScalar& accumulated, float lower, float upper,
+                                             btVector3& lin_a, btVector3& ang_a, btVector3& lin_b,
+                                             btVector3& ang_b) {
   const RowVelocity v = rowVelocity(c, lin_a, ang_a, lin_b, ang_b);
   float delta = target - accumulated * c.m_cfm;
   delta -= v.a * c.m_jacDiagABInv;
@@ -80,26 +86,47 @@ float solveRow(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c, fl
   return static_cast<float>(delta * (1.0 / c.m_jacDiagABInv));  // in double, as Bullet's rows
 }
 
-}  // namespace
-
-btScalar sse2RowGeneric(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+[[gnu::always_inline]] inline float genericRow(btSolverBody& a, btSolverBody& b,
+                                               const btSolverConstraint& c) {
   return solveRow(a, b, c, c.m_rhs, c.m_appliedImpulse, c.m_lowerLimit, c.m_upperLimit,
                   a.m_deltaLinearVelocity, a.m_deltaAngularVelocity, b.m_deltaLinearVelocity,
                   b.m_deltaAngularVelocity);
 }
 
-btScalar sse2RowLowerLimit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+[[gnu::always_inline]] inline float lowerLimitRow(btSolverBody& a, btSolverBody& b,
+                                                  const btSolverConstraint& c) {
   return solveRow(a, b, c, c.m_rhs, c.m_appliedImpulse, c.m_lowerLimit,
                   std::numeric_limits<float>::infinity(), a.m_deltaLinearVelocity,
                   a.m_deltaAngularVelocity, b.m_deltaLinearVelocity, b.m_deltaAngularVelocity);
 }
 
 // Split impulse: the same row on the pseudo velocities that only correct penetration.
-btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+[[gnu::always_inline]] inline float splitPenetrationRow(btSolverBody& a, btSolverBody& b,
+                                                        const btSolverConstraint& c) {
   if (c.m_rhsPenetration == 0) return 0;
   return solveRow(a, b, c, c.m_rhsPenetration, c.m_appliedPushImpulse, c.m_lowerLimit,
                   std::numeric_limits<float>::infinity(), a.m_pushVelocity, a.m_turnVelocity,
                   b.m_pushVelocity, b.m_turnVelocity);
+}
+
+// btMax(residual_sq, r * r), as Bullet's sweeps accumulate it (a NaN on the right is kept).
+float maxSquare(float residual_sq, float r) {
+  const float sq = r * r;
+  return residual_sq > sq ? residual_sq : sq;
+}
+
+}  // namespace
+
+btScalar sse2RowGeneric(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  return genericRow(a, b, c);
+}
+
+btScalar sse2RowLowerLimit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  return lowerLimitRow(a, b, c);
+}
+
+btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolverConstraint& c) {
+  return splitPenetrationRow(a, b, c);
 }
 
 btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
@@ -113,6 +140,85 @@ btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
   m_resolveSingleConstraintRowLowerLimit = sse2RowLowerLimit;
   m_resolveSplitPenetrationImpulse = sse2RowSplitPenetration;
   return r;
+}
+
+namespace {
+// The sweeps below are Bullet's only for contact and friction rows in Bullet's own order.
+bool plainContactRows(const btContactSolverInfo& info, int num_constraints, int non_contact_rows,
+                      int rolling_friction_rows) {
+  return num_constraints == 0 && non_contact_rows == 0 && rolling_friction_rows == 0 &&
+         (info.m_solverMode &
+          (SOLVER_RANDMIZE_ORDER | SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS)) == 0;
+}
+}  // namespace
+
+// Bullet's solveSingleIteration for contact-only islands: every contact row in order, then every
+// friction row whose contact pushes, its limits set from that push.
+btScalar Sse2ImpulseSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                                 int num_bodies, btPersistentManifold** manifolds,
+                                                 int num_manifolds, btTypedConstraint** constraints,
+                                                 int num_constraints,
+                                                 const btContactSolverInfo& info,
+                                                 btIDebugDraw* debug_drawer) {
+  if (!plainContactRows(info, num_constraints, m_tmpSolverNonContactConstraintPool.size(),
+                        m_tmpSolverContactRollingFrictionConstraintPool.size())) {
+    return btSequentialImpulseConstraintSolver::solveSingleIteration(
+        iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
+        debug_drawer);
+  }
+  float residual_sq = 0.f;
+  const int num_contacts = m_tmpSolverContactConstraintPool.size();
+  // Past the contact iterations only joints are solved; there are none. No contact, no friction.
+  if (iteration >= info.m_numIterations || num_contacts == 0) return residual_sq;
+  btSolverConstraint* contacts = &m_tmpSolverContactConstraintPool[0];
+  btSolverBody* solver_bodies = &m_tmpSolverBodyPool[0];
+  const int* contact_order = &m_orderTmpConstraintPool[0];
+  for (int j = 0; j < num_contacts; ++j) {
+    const btSolverConstraint& c = contacts[contact_order[j]];
+    residual_sq = maxSquare(residual_sq, lowerLimitRow(solver_bodies[c.m_solverBodyIdA],
+                                                       solver_bodies[c.m_solverBodyIdB], c));
+  }
+  const int num_frictions = m_tmpSolverContactFrictionConstraintPool.size();
+  for (int j = 0; j < num_frictions; ++j) {
+    btSolverConstraint& f =
+        m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
+    const btScalar push = contacts[f.m_frictionIndex].m_appliedImpulse;
+    if (!(push > btScalar(0))) continue;
+    f.m_lowerLimit = -(f.m_friction * push);
+    f.m_upperLimit = f.m_friction * push;
+    residual_sq = maxSquare(residual_sq, genericRow(solver_bodies[f.m_solverBodyIdA],
+                                                    solver_bodies[f.m_solverBodyIdB], f));
+  }
+  return residual_sq;
+}
+
+// Bullet's split-impulse sweeps: the contact rows' penetration parts until none moves or the
+// iterations run out.
+void Sse2ImpulseSolver::solveGroupCacheFriendlySplitImpulseIterations(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug_drawer) {
+  if (!plainContactRows(info, num_constraints, m_tmpSolverNonContactConstraintPool.size(),
+                        m_tmpSolverContactRollingFrictionConstraintPool.size())) {
+    btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySplitImpulseIterations(
+        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
+        debug_drawer);
+    return;
+  }
+  if (!info.m_splitImpulse) return;
+  const int num_contacts = m_tmpSolverContactConstraintPool.size();
+  for (int iteration = 0; iteration < info.m_numIterations; ++iteration) {
+    float residual_sq = 0.f;
+    for (int j = 0; j < num_contacts; ++j) {
+      const btSolverConstraint& c = m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]];
+      residual_sq =
+          maxSquare(residual_sq, splitPenetrationRow(m_tmpSolverBodyPool[c.m_solverBodyIdA],
+                                                     m_tmpSolverBodyPool[c.m_solverBodyIdB], c));
+    }
+    if (residual_sq <= info.m_leastSquaresResidualThreshold ||
+        iteration >= info.m_numIterations - 1)
+      break;
+  }
 }
 
 }  // namespace zt::phys

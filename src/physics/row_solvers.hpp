@@ -18,8 +18,24 @@ btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolve
 // Bullet's solver with the three row functions above. Bullet's setup resets the row functions
 // whenever the solver mode differs from the last solve's (always on the first), so they are set
 // again after every setup.
+//
+// For the worlds the twin builds (contacts only: no joints, no rolling friction, Bullet's row
+// order) the two sweeps are ours too: Bullet's loops over the contact and friction rows, in the
+// same order and with the same residual, but with the rows inlined instead of called through
+// Bullet's function pointers, which cost about a third of the rows' own instructions. Anything
+// else (a joint, rolling friction, a randomised or interleaved order) goes to Bullet's sweeps.
 class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
  protected:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                btPersistentManifold** manifolds, int num_manifolds,
+                                btTypedConstraint** constraints, int num_constraints,
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override;
+  void solveGroupCacheFriendlySplitImpulseIterations(
+      btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+      int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+      const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
+
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
                                         btPersistentManifold** manifolds, int num_manifolds,
                                         btTypedConstraint** constraints, int num_constraints,

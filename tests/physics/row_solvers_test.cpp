@@ -1,8 +1,17 @@
 #include "physics/row_solvers.hpp"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/ConstraintSolver/btPoint2PointConstraint.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
 
 namespace zt::phys {
 namespace {
@@ -116,6 +125,114 @@ TEST(Sse2Rows, RowsLeaveThePaddingLaneUntouched) {
   const Outcome sse = solve(sse2RowGeneric, false, -1, 1);
   EXPECT_EQ(sse.a.m_deltaLinearVelocity.m_floats[3],
             solverBody(nullptr, 1).m_deltaLinearVelocity.m_floats[3]);
+}
+
+// A heap of brick-sized boxes dropped onto a static floor, overlapping a little at the start (so
+// split impulses push them apart), one of them thrown sideways (so friction rows clamp), and a
+// sphere rolling into them; with `joint`, two of the boxes are pinned together, which sends the
+// solver down Bullet's own sweeps. Stepped as the twin steps: 250 Hz, 20 iterations, two
+// friction directions with caching.
+class Heap {
+ public:
+  Heap(std::unique_ptr<btSequentialImpulseConstraintSolver> solver, bool joint)
+      : solver_(std::move(solver)) {
+    world_ = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher_, &broadphase_, solver_.get(),
+                                                       &config_);
+    world_->setGravity(btVector3(0, 0, -9.81f));
+    btContactSolverInfo& info = world_->getSolverInfo();
+    info.m_numIterations = 20;
+    info.m_solverMode |=
+        SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
+    info.m_splitImpulsePenetrationThreshold = -0.0001f;  // m, the twin's: split pushes past 0.1 mm
+    add(&floor_, 0.0f, btVector3(0, 0, -0.05f), btVector3(0, 0, 0));
+    for (int i = 0; i < 6; ++i) {
+      const float x = 0.02f * static_cast<float>(i % 3), y = 0.025f * static_cast<float>(i / 3);
+      const float z = 0.0046f + 0.009f * static_cast<float>(i % 2);  // 0.2 mm into the floor
+      btRigidBody* b = add(&brick_, 0.004f, btVector3(x, y, z), btVector3(0, 0, 0));
+      b->getWorldTransform().setRotation(
+          btQuaternion(btVector3(0, 0, 1), 0.3f * static_cast<float>(i)));
+    }
+    bodies_[1]->setLinearVelocity(btVector3(0.4f, 0.1f, 0));
+    add(&ball_, 0.05f, btVector3(-0.05f, 0.01f, 0.0101f), btVector3(0.3f, 0, 0));
+    if (joint) {
+      joint_ = std::make_unique<btPoint2PointConstraint>(
+          *bodies_[3], *bodies_[4], btVector3(0.01f, 0, 0), btVector3(-0.01f, 0, 0));
+      world_->addConstraint(joint_.get());
+    }
+  }
+  ~Heap() {
+    if (joint_) world_->removeConstraint(joint_.get());
+    for (auto& b : bodies_) world_->removeRigidBody(b.get());
+  }
+  Heap(const Heap&) = delete;
+  Heap& operator=(const Heap&) = delete;
+
+  void step(int n) {
+    for (int i = 0; i < n; ++i) world_->stepSimulation(0.004f, 0, 0.004f);
+  }
+  // Every body's pose and velocity as floats, for a bitwise comparison.
+  std::vector<float> state() const {
+    std::vector<float> out;
+    for (const auto& b : bodies_) {
+      const btTransform& t = b->getWorldTransform();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out.push_back(t.getBasis()[r][c]);
+      for (const btVector3& v : {t.getOrigin(), b->getLinearVelocity(), b->getAngularVelocity()})
+        for (int k = 0; k < 3; ++k) out.push_back(v[k]);
+    }
+    return out;
+  }
+
+ private:
+  btRigidBody* add(btCollisionShape* shape, float mass, const btVector3& at, const btVector3& v) {
+    btVector3 inertia(0, 0, 0);
+    if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, shape, inertia);
+    ci.m_startWorldTransform.setOrigin(at);
+    ci.m_friction = 0.5f;
+    bodies_.push_back(std::make_unique<btRigidBody>(ci));
+    btRigidBody* b = bodies_.back().get();
+    b->setLinearVelocity(v);
+    b->setActivationState(DISABLE_DEACTIVATION);
+    world_->addRigidBody(b);
+    return b;
+  }
+
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_{&config_};
+  btDbvtBroadphase broadphase_;
+  btBoxShape floor_{btVector3(0.5f, 0.5f, 0.05f)};
+  btBoxShape brick_{btVector3(0.0159f, 0.0159f, 0.0048f)};
+  btSphereShape ball_{0.01f};
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::unique_ptr<btPoint2PointConstraint> joint_;
+};
+
+std::vector<float> heapAfter(std::unique_ptr<btSequentialImpulseConstraintSolver> solver,
+                             bool joint, int steps = 250) {
+  Heap heap(std::move(solver), joint);
+  heap.step(steps);
+  return heap.state();
+}
+
+void expectBitwiseEqual(const std::vector<float>& ours, const std::vector<float>& bullets) {
+  ASSERT_EQ(ours.size(), bullets.size());
+  for (std::size_t i = 0; i < ours.size(); ++i) EXPECT_EQ(ours[i], bullets[i]) << "value " << i;
+}
+
+TEST(Sse2Sweeps, ContactOnlyHeapEndsWhereBulletsOwnSolverLeavesItBitForBit) {
+  const auto ours = heapAfter(std::make_unique<Sse2ImpulseSolver>(), false);
+  const auto bullets = heapAfter(std::make_unique<btSequentialImpulseConstraintSolver>(), false);
+  expectBitwiseEqual(ours, bullets);
+  // The heap moved: a comparison of two resting states would prove nothing.
+  EXPECT_NE(ours, heapAfter(std::make_unique<Sse2ImpulseSolver>(), false, 0));
+}
+
+TEST(Sse2Sweeps, HeapWithAJointGoesThroughBulletsSweepsAndMatchesThem) {
+  expectBitwiseEqual(heapAfter(std::make_unique<Sse2ImpulseSolver>(), true),
+                     heapAfter(std::make_unique<btSequentialImpulseConstraintSolver>(), true));
 }
 
 }  // namespace
