@@ -163,7 +163,8 @@ struct PhysicsWorld::Impl {
   struct Robot {
     btRigidBody* body = nullptr;
     Iso3 principal_in_body = Iso3::Identity();
-    btVector3 local_forward;  // body-frame +x in the rigid body's principal frame
+    Iso3 body_in_principal = Iso3::Identity();  // its inverse, kept: robotPose() is hot
+    btVector3 local_forward;                    // body-frame +x in the rigid body's principal frame
     double steering_efficiency = 1.0;
     double contact_left = 0.0;  // m/s, belt speeds as applied at the contacts
     double contact_right = 0.0;
@@ -172,6 +173,7 @@ struct PhysicsWorld::Impl {
   struct Puck {
     btRigidBody* body = nullptr;
     Iso3 principal_in_body = Iso3::Identity();
+    Iso3 body_in_principal = Iso3::Identity();  // its inverse, kept: puckPose() is hot
   };
 
   class TrackedWorld : public btDiscreteDynamicsWorld {
@@ -546,6 +548,7 @@ int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveD
   Impl::Robot r;
   r.body = placed.body;
   r.principal_in_body = placed.principal_in_body;
+  r.body_in_principal = placed.principal_in_body.inverse();
   r.local_forward = toBt(Vec3(placed.principal_in_body.linear().transpose() * Vec3::UnitX()));
   r.steering_efficiency = drive.steering_efficiency;
   m.robots.push_back(r);
@@ -561,7 +564,7 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   placed.body->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
   if (!m.def.sleeping) placed.body->setActivationState(DISABLE_DEACTIVATION);
   m.world->addRigidBody(placed.body);
-  m.pucks.push_back({placed.body, placed.principal_in_body});
+  m.pucks.push_back({placed.body, placed.principal_in_body, placed.principal_in_body.inverse()});
   return index;
 }
 
@@ -612,12 +615,12 @@ std::int64_t PhysicsWorld::stepCount() const {
 
 Iso3 PhysicsWorld::robotPose(int robot) const {
   const Impl::Robot& r = impl_->robots.at(static_cast<std::size_t>(robot));
-  return toEigen(r.body->getWorldTransform()) * r.principal_in_body.inverse();
+  return toEigen(r.body->getWorldTransform()) * r.body_in_principal;
 }
 
 Iso3 PhysicsWorld::puckPose(int puck) const {
   const Impl::Puck& p = impl_->pucks.at(static_cast<std::size_t>(puck));
-  return toEigen(p.body->getWorldTransform()) * p.principal_in_body.inverse();
+  return toEigen(p.body->getWorldTransform()) * p.body_in_principal;
 }
 
 Vec3 PhysicsWorld::robotLinearVelocity(int robot) const {
@@ -725,8 +728,20 @@ bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, 
   btTransform from_t = btTransform::getIdentity(), to_t = btTransform::getIdentity();
   from_t.setOrigin(toBt(from));
   to_t.setOrigin(toBt(to));
+  // The segment's box, padded: a body whose box it misses cannot be hit (Bullet's hits lie on the
+  // shapes, inside the body's box), so its ray test is skipped with the same answer.
+  constexpr btScalar kPad = btScalar(1e-5);  // m, far above the float rounding of either box
+  const btVector3 pad(kPad, kPad, kPad);
+  btVector3 seg_lo = from_t.getOrigin(), seg_hi = from_t.getOrigin();
+  seg_lo.setMin(to_t.getOrigin());
+  seg_hi.setMax(to_t.getOrigin());
+  seg_lo -= pad;
+  seg_hi += pad;
   for (int k : bodies) {
     btRigidBody* b = impl_->bodies.at(static_cast<std::size_t>(k)).get();
+    btVector3 body_lo, body_hi;
+    b->getCollisionShape()->getAabb(b->getWorldTransform(), body_lo, body_hi);
+    if (!TestAabbAgainstAabb2(seg_lo, seg_hi, body_lo, body_hi)) continue;
     // What btCollisionWorld::rayTest does with each body whose box the ray crosses.
     SkipBodyRayCallback cb(from_t.getOrigin(), to_t.getOrigin(), nullptr,
                            accuracy == RayAccuracy::Exact);
