@@ -53,13 +53,19 @@ struct AxisOverlap {
   btVector3 witness_a{0, 0, 0}, witness_b{0, 0, 0};
 };
 
+// The extreme vertices of both hulls on the last axis projected in full (-1: none yet).
+struct Extremes {
+  int lo_a = -1, hi_a = -1, lo_b = -1, hi_b = -1;
+};
+
 // False when the projections on `axis` are apart; otherwise their overlap and the vertex of each
 // hull at the overlap's ends.
-bool overlapOn(const PlacedHull& a, const PlacedHull& b, const btVector3& axis, AxisOverlap& o) {
+bool overlapOn(const PlacedHull& a, const PlacedHull& b, const btVector3& axis, AxisOverlap& o,
+               Extremes& ext) {
   btScalar min_a, max_a, min_b, max_b;
   btVector3 lo_a(0, 0, 0), hi_a(0, 0, 0), lo_b(0, 0, 0), hi_b(0, 0, 0);
-  a.project(axis, min_a, max_a, lo_a, hi_a);
-  b.project(axis, min_b, max_b, lo_b, hi_b);
+  a.project(axis, min_a, max_a, lo_a, hi_a, &ext.lo_a, &ext.hi_a);
+  b.project(axis, min_b, max_b, lo_b, hi_b, &ext.lo_b, &ext.hi_b);
   if (max_a < min_b || max_b < min_a) return false;
   const btScalar d0 = max_a - min_b;
   const btScalar d1 = max_b - min_a;
@@ -81,13 +87,31 @@ struct Search {
   btVector3 centres;  // a's centre minus b's, m
   btScalar best = FLT_MAX;
   btVector3& sep;
+  Extremes ext;
+
+  // True when `axis` surely overlaps by more than `best`, from the vertices that were extreme on
+  // the last axis projected in full (the next axes are near it, and so are their extremes). Exact:
+  // those vertices' products are project()'s own floats, so their spread lies inside the full
+  // projections', and float subtraction is monotonic, so the overlap they give is at most the full
+  // one. Such an axis is neither kept (that needs less than `best`) nor separating (`best` >= 0).
+  bool surelyOverlapsMore(const btVector3& axis) const {
+    if (ext.lo_a < 0 || ext.lo_b < 0) return false;
+    const btScalar a0 = a.along(ext.lo_a, axis), a1 = a.along(ext.hi_a, axis);
+    const btScalar b0 = b.along(ext.lo_b, axis), b1 = b.along(ext.hi_b, axis);
+    const btScalar max_a = a0 > a1 ? a0 : a1, min_a = a0 > a1 ? a1 : a0;
+    const btScalar max_b = b0 > b1 ? b0 : b1, min_b = b0 > b1 ? b1 : b0;
+    const btScalar d0 = max_a - min_b;
+    const btScalar d1 = max_b - min_a;
+    return (d0 < d1 ? d0 : d1) > best;
+  }
 
   // False as soon as `axis` separates; otherwise keeps it when it overlaps least so far.
   bool tryAxis(btVector3 axis, AxisOverlap* kept_overlap = nullptr) {
     if (centres.dot(axis) < 0) axis *= -1.f;
     if (!mayOverlapLess(a, b, centres, axis, best)) return true;
+    if (surelyOverlapsMore(axis)) return true;
     AxisOverlap o;
-    if (!overlapOn(a, b, axis, o)) return false;
+    if (!overlapOn(a, b, axis, o, ext)) return false;
     if (o.depth < best) {
       best = o.depth;
       sep = axis;
@@ -190,7 +214,7 @@ int extremeLane(const float value[4], const float index[4], float sign) {
 }  // namespace
 
 void PlacedHull::project(const btVector3& axis, btScalar& lo, btScalar& hi, btVector3& at_lo,
-                         btVector3& at_hi) const {
+                         btVector3& at_hi, int* lo_index, int* hi_index) const {
   // Bullet keeps the first vertex that is strictly lower (higher) than every one before it. Each
   // lane keeps that for its own vertices (every fourth one); the lanes are then compared.
   const __m128 ax = _mm_set1_ps(axis.x()), ay = _mm_set1_ps(axis.y()), az = _mm_set1_ps(axis.z());
@@ -221,24 +245,30 @@ void PlacedHull::project(const btVector3& axis, btScalar& lo, btScalar& hi, btVe
   const int k_hi = extremeLane(highs, highs_at, 1.f);
   lo = FLT_MAX;
   hi = -FLT_MAX;
+  int i_lo = -1, i_hi = -1;
   if (k_lo >= 0) {
     lo = lows[k_lo];
-    at_lo = point(static_cast<int>(lows_at[k_lo]));
+    i_lo = static_cast<int>(lows_at[k_lo]);
+    at_lo = point(i_lo);
   }
   if (k_hi >= 0) {
     hi = highs[k_hi];
-    at_hi = point(static_cast<int>(highs_at[k_hi]));
+    i_hi = static_cast<int>(highs_at[k_hi]);
+    at_hi = point(i_hi);
   }
   if (lo > hi) {
     btSwap(lo, hi);
     btSwap(at_lo, at_hi);
+    btSwap(i_lo, i_hi);
   }
+  if (lo_index != nullptr) *lo_index = i_lo;
+  if (hi_index != nullptr) *hi_index = i_hi;
 }
 
 bool findSeparatingAxis(const PlacedHull& a, const PlacedHull& b, btVector3& sep, Result& out) {
   const btVector3 centre_a = a.frame() * a.hull().m_localCenter;
   const btVector3 centre_b = b.frame() * b.hull().m_localCenter;
-  Search s{a, b, centre_a - centre_b, FLT_MAX, sep};
+  Search s{a, b, centre_a - centre_b, FLT_MAX, sep, Extremes{}};
   if (!s.faceNormalsOf(a) || !s.faceNormalsOf(b)) return false;
 
   const btAlignedObjectArray<btVector3>& edges_a = a.hull().m_uniqueEdges;

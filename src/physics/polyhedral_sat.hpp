@@ -17,9 +17,13 @@ class PlacedHull {
   const btConvexPolyhedron& hull() const { return *hull_; }
   const btTransform& frame() const { return *frame_; }
   // The smallest and largest of point . axis over the vertices, and the first vertex reaching each
-  // (what btConvexPolyhedron::project returns, from the same products).
+  // (what btConvexPolyhedron::project returns, from the same products), with its index if asked.
   void project(const btVector3& axis, btScalar& lo, btScalar& hi, btVector3& at_lo,
-               btVector3& at_hi) const;
+               btVector3& at_hi, int* lo_index = nullptr, int* hi_index = nullptr) const;
+  // Vertex i's point . axis, the very float project() computes for it.
+  btScalar along(int i, const btVector3& axis) const {
+    return (xs_[i] * axis.x() + ys_[i] * axis.y()) + zs_[i] * axis.z();
+  }
 
  private:
   const btConvexPolyhedron* hull_ = nullptr;
