@@ -1,5 +1,6 @@
 #include "experiment/trial.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,22 +19,50 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Writes to NAME.part, renames to NAME on commit(); an abandoned file keeps its .part name.
+// One CSV row built with std::to_chars, whose output is printf's for the same format ("%.6f",
+// "%.9g", "%d") but which skips printf's multi-precision path: the trace's rows were 1 % of a
+// traced trial's instructions with snprintf.
+class CsvRow {
+ public:
+  CsvRow& fixed6(double v) { return put(std::to_chars(at_, end_, v, std::chars_format::fixed, 6)); }
+  CsvRow& general9(double v) {
+    return put(std::to_chars(at_, end_, v, std::chars_format::general, 9));
+  }
+  CsvRow& integer(long long v) { return put(std::to_chars(at_, end_, v)); }
+  CsvRow& text(const char* s) {
+    while (*s != '\0' && at_ < end_) *at_++ = *s++;
+    return *this;
+  }
+  CsvRow& comma() { return text(","); }
+  void writeLine(std::ostream& out) {
+    text("\n");
+    out.write(line_, at_ - line_);
+    at_ = line_;
+  }
+
+ private:
+  CsvRow& put(std::to_chars_result r) {
+    if (r.ec == std::errc()) at_ = r.ptr;
+    return *this;
+  }
+  char line_[200];
+  char* at_ = line_;
+  char* const end_ = line_ + sizeof line_;
+};
+
 void writeTraceRows(std::ostream& out, const sim::World& w) {
-  char line[160];
+  CsvRow row;
   const double t = w.time();
   for (int i = 0; i < w.robotCount(); ++i) {
     const sim::RobotSnapshot r = w.robot(i);
-    std::snprintf(line, sizeof line, "%.6f,robot,%d,%.9g,%.9g,%.9g,%.9g,%lld,%lld\n", t, i,
-                  r.pose.x, r.pose.y, r.z, r.pose.yaw, static_cast<long long>(r.encoder_left),
-                  static_cast<long long>(r.encoder_right));
-    out << line;
+    row.fixed6(t).text(",robot,").integer(i).comma().general9(r.pose.x).comma();
+    row.general9(r.pose.y).comma().general9(r.z).comma().general9(r.pose.yaw).comma();
+    row.integer(r.encoder_left).comma().integer(r.encoder_right).writeLine(out);
   }
   for (int i = 0; i < w.puckCount(); ++i) {
     const Pose2 p = w.puckPose(i);
-    std::snprintf(line, sizeof line, "%.6f,puck,%d,%.9g,%.9g,%.9g,%.9g,,\n", t, i, p.x, p.y,
-                  w.puckPosition(i).z(), p.yaw);
-    out << line;
+    row.fixed6(t).text(",puck,").integer(i).comma().general9(p.x).comma().general9(p.y).comma();
+    row.general9(w.puckPosition(i).z()).comma().general9(p.yaw).text(",,").writeLine(out);
   }
 }
 
