@@ -95,7 +95,7 @@ struct Search {
   // projections', and float subtraction is monotonic, so the overlap they give is at most the full
   // one. Such an axis is neither kept (that needs less than `best`) nor separating (`best` >= 0).
   bool surelyOverlapsMore(const btVector3& axis) const {
-    if (ext.lo_a < 0 || ext.lo_b < 0) return false;
+    if (ext.lo_a < 0 || ext.hi_a < 0 || ext.lo_b < 0 || ext.hi_b < 0) return false;
     const btScalar a0 = a.along(ext.lo_a, axis), a1 = a.along(ext.hi_a, axis);
     const btScalar b0 = b.along(ext.lo_b, axis), b1 = b.along(ext.hi_b, axis);
     const btScalar max_a = a0 > a1 ? a0 : a1, min_a = a0 > a1 ? a1 : a0;

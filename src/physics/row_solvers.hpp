@@ -22,8 +22,9 @@ btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolve
 // For the worlds the twin builds (contacts only: no joints, no rolling friction, Bullet's row
 // order) the two sweeps are ours too: Bullet's loops over the contact and friction rows, in the
 // same order and with the same residual, but with the rows inlined instead of called through
-// Bullet's function pointers, which cost about a third of the rows' own instructions. Anything
-// else (a joint, rolling friction, a randomised or interleaved order) goes to Bullet's sweeps.
+// Bullet's function pointers (12 % fewer instructions in the sweeps; the wall clock gains less,
+// as each row waits on the velocity updates of the rows before it). Anything else (a joint,
+// rolling friction, a randomised or interleaved order) goes to Bullet's sweeps.
 class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
  protected:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
