@@ -3,7 +3,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -19,12 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One CSV row built with std::to_chars, whose output is printf's for the same format ("%.6f",
+// One CSV row built with std::to_chars, whose output is printf's for the same format ("%.*f",
 // "%.9g", "%d") but which skips printf's multi-precision path: the trace's rows were 1 % of a
-// traced trial's instructions with snprintf.
+// traced trial's instructions with snprintf. Every CSV a trial writes is built with it.
 class CsvRow {
  public:
-  CsvRow& fixed6(double v) { return put(std::to_chars(at_, end_, v, std::chars_format::fixed, 6)); }
+  CsvRow& fixed(double v, int digits) {
+    return put(std::to_chars(at_, end_, v, std::chars_format::fixed, digits));
+  }
   CsvRow& general9(double v) {
     return put(std::to_chars(at_, end_, v, std::chars_format::general, 9));
   }
@@ -55,37 +56,35 @@ void writeTraceRows(std::ostream& out, const sim::World& w) {
   const double t = w.time();
   for (int i = 0; i < w.robotCount(); ++i) {
     const sim::RobotSnapshot r = w.robot(i);
-    row.fixed6(t).text(",robot,").integer(i).comma().general9(r.pose.x).comma();
+    row.fixed(t, 6).text(",robot,").integer(i).comma().general9(r.pose.x).comma();
     row.general9(r.pose.y).comma().general9(r.z).comma().general9(r.pose.yaw).comma();
     row.integer(r.encoder_left).comma().integer(r.encoder_right).writeLine(out);
   }
   for (int i = 0; i < w.puckCount(); ++i) {
     const Pose2 p = w.puckPose(i);
-    row.fixed6(t).text(",puck,").integer(i).comma().general9(p.x).comma().general9(p.y).comma();
+    row.fixed(t, 6).text(",puck,").integer(i).comma().general9(p.x).comma().general9(p.y).comma();
     row.general9(w.puckPosition(i).z()).comma().general9(p.yaw).text(",,").writeLine(out);
   }
 }
 
 void writeControlRows(std::ostream& out, const sim::World& w) {
-  char line[200];
+  CsvRow row;
   for (int i = 0; i < w.robotCount(); ++i) {
     const ctl::Readings& in = w.readings(i);
-    const double t = in.time;
     const std::optional<ctl::Oc2Branch> branch = w.oc2Branch(i);
     const ctl::MotorCommand cmd = w.robot(i).command;
-    std::snprintf(line, sizeof line, "%.6f,%d,%.4f,%.4f,%.4f,%d,%d,%d,%s,%d,%d\n", t, i,
-                  static_cast<double>(in.left), static_cast<double>(in.centre),
-                  static_cast<double>(in.right), in.puck_left ? 1 : 0, in.robot_left ? 1 : 0,
-                  in.robot_right ? 1 : 0, branch ? ctl::oc2BranchName(*branch) : "",
-                  static_cast<int>(cmd.left), static_cast<int>(cmd.right));
-    out << line;
+    row.fixed(in.time, 6).comma().integer(i).comma().fixed(in.left, 4).comma();
+    row.fixed(in.centre, 4).comma().fixed(in.right, 4).comma().integer(in.puck_left ? 1 : 0);
+    row.comma().integer(in.robot_left ? 1 : 0).comma().integer(in.robot_right ? 1 : 0).comma();
+    row.text(branch ? ctl::oc2BranchName(*branch) : "").comma().integer(cmd.left).comma();
+    row.integer(cmd.right).writeLine(out);
   }
 }
 
 void writeMetricsRow(std::ostream& out, double t, const sim::GoalCount& g) {
-  char line[120];
-  std::snprintf(line, sizeof line, "%.6f,%d,%d,%.9g\n", t, g.touching, g.wholly, g.proportion());
-  out << line;
+  CsvRow row;
+  row.fixed(t, 6).comma().integer(g.touching).comma().integer(g.wholly).comma();
+  row.general9(g.proportion()).writeLine(out);
 }
 
 nlohmann::json stuckJson(const sim::StuckStats& s) {
