@@ -2,6 +2,7 @@
 
 #include <emmintrin.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace zt::phys {
@@ -129,19 +130,6 @@ btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolve
   return splitPenetrationRow(a, b, c);
 }
 
-btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
-    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
-    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
-    btIDebugDraw* debug_drawer) {
-  const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
-      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
-      debug_drawer);
-  m_resolveSingleConstraintRowGeneric = sse2RowGeneric;
-  m_resolveSingleConstraintRowLowerLimit = sse2RowLowerLimit;
-  m_resolveSplitPenetrationImpulse = sse2RowSplitPenetration;
-  return r;
-}
-
 namespace {
 // The sweeps below are Bullet's only for contact and friction rows in Bullet's own order.
 bool plainContactRows(const btContactSolverInfo& info, int num_constraints, int non_contact_rows,
@@ -152,8 +140,59 @@ bool plainContactRows(const btContactSolverInfo& info, int num_constraints, int 
 }
 }  // namespace
 
-// Bullet's solveSingleIteration for contact-only islands: every contact row in order, then every
-// friction row whose contact pushes, its limits set from that push.
+btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug_drawer) {
+  const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info,
+      debug_drawer);
+  m_resolveSingleConstraintRowGeneric = sse2RowGeneric;
+  m_resolveSingleConstraintRowLowerLimit = sse2RowLowerLimit;
+  m_resolveSplitPenetrationImpulse = sse2RowSplitPenetration;
+  if (plainContactRows(info, num_constraints, m_tmpSolverNonContactConstraintPool.size(),
+                       m_tmpSolverContactRollingFrictionConstraintPool.size())) {
+    orderByLevel(m_tmpSolverContactConstraintPool, m_orderTmpConstraintPool);
+    orderByLevel(m_tmpSolverContactFrictionConstraintPool, m_orderFrictionConstraintPool);
+  }
+  return r;
+}
+
+// A row reads and writes the velocities of the bodies it moves (applyImpulse skips static ones)
+// and nothing of another row, so two rows that move no body in common commute bit for bit, and
+// any order that keeps the rows of each body in Bullet's order gives Bullet's floats. Level
+// order is one: a row's level is one more than the last level of the bodies it moves, and rows
+// go level by level, in Bullet's order within a level. Rows of one level move disjoint bodies,
+// so the CPU can overlap them instead of waiting on each row's velocity update before the next.
+void Sse2ImpulseSolver::orderByLevel(const btConstraintArray& rows,
+                                     btAlignedObjectArray<int>& order) {
+  const int n = rows.size();
+  body_level_.assign(static_cast<std::size_t>(m_tmpSolverBodyPool.size()), 0);
+  row_level_.resize(static_cast<std::size_t>(n));
+  level_start_.assign(1, 0);
+  const auto moves = [this](int body) {
+    return m_tmpSolverBodyPool[body].m_originalBody != nullptr;
+  };
+  for (int j = 0; j < n; ++j) {
+    const int a = rows[j].m_solverBodyIdA, b = rows[j].m_solverBodyIdB;
+    int& level_a = body_level_[static_cast<std::size_t>(a)];
+    int& level_b = body_level_[static_cast<std::size_t>(b)];
+    const int level = 1 + std::max(moves(a) ? level_a : 0, moves(b) ? level_b : 0);
+    if (moves(a)) level_a = level;
+    if (moves(b)) level_b = level;
+    row_level_[static_cast<std::size_t>(j)] = level - 1;
+    if (static_cast<std::size_t>(level) >= level_start_.size()) level_start_.resize(level + 1, 0);
+    ++level_start_[static_cast<std::size_t>(level)];
+  }
+  // Counting sort by level, stable: level_start_[l] becomes the first slot of level l.
+  for (std::size_t l = 1; l < level_start_.size(); ++l) level_start_[l] += level_start_[l - 1];
+  for (int j = 0; j < n; ++j)
+    order[level_start_[static_cast<std::size_t>(row_level_[static_cast<std::size_t>(j)])]++] = j;
+}
+
+// Bullet's solveSingleIteration for contact-only islands: every contact row (in level order,
+// which gives Bullet's floats), then every friction row whose contact pushes, its limits set from
+// that push.
 btScalar Sse2ImpulseSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
                                                  int num_bodies, btPersistentManifold** manifolds,
                                                  int num_manifolds, btTypedConstraint** constraints,

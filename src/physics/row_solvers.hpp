@@ -3,6 +3,8 @@
 
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 
+#include <vector>
+
 namespace zt::phys {
 
 // Debian's Bullet defines BT_USE_SSE only on Apple and Windows, so on Linux its solver runs the
@@ -22,9 +24,11 @@ btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolve
 // For the worlds the twin builds (contacts only: no joints, no rolling friction, Bullet's row
 // order) the two sweeps are ours too: Bullet's loops over the contact and friction rows, in the
 // same order and with the same residual, but with the rows inlined instead of called through
-// Bullet's function pointers (12 % fewer instructions in the sweeps; the wall clock gains less,
-// as each row waits on the velocity updates of the rows before it). Anything else (a joint,
-// rolling friction, a randomised or interleaved order) goes to Bullet's sweeps.
+// Bullet's function pointers (12 % fewer instructions in the sweeps). The rows are visited in
+// level order (orderByLevel), which keeps every body's rows in Bullet's order, so the floats are
+// Bullet's, but lets rows on disjoint bodies overlap in the CPU: in Bullet's order each row
+// mostly waits on the velocity update of the row before it. Anything else (a joint, rolling
+// friction, a randomised or interleaved order) goes to Bullet's sweeps.
 class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
  protected:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
@@ -42,6 +46,12 @@ class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
                                         btTypedConstraint** constraints, int num_constraints,
                                         const btContactSolverInfo& info,
                                         btIDebugDraw* debug_drawer) override;
+
+ private:
+  void orderByLevel(const btConstraintArray& rows, btAlignedObjectArray<int>& order);
+
+  // Scratch of orderByLevel, kept between steps so that a step allocates nothing.
+  std::vector<int> body_level_, row_level_, level_start_;
 };
 
 }  // namespace zt::phys

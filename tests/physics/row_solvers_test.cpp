@@ -130,11 +130,12 @@ TEST(Sse2Rows, RowsLeaveThePaddingLaneUntouched) {
 // A heap of brick-sized boxes dropped onto a static floor, overlapping a little at the start (so
 // split impulses push them apart), one of them thrown sideways (so friction rows clamp), and a
 // sphere rolling into them; with `joint`, two of the boxes are pinned together, which sends the
-// solver down Bullet's own sweeps. Stepped as the twin steps: 250 Hz, 20 iterations, two
-// friction directions with caching.
+// solver down Bullet's own sweeps; `copies` heaps stand 0.3 m apart (separate islands, whose rows
+// Sse2ImpulseSolver's level order interleaves). Stepped as the twin steps: 250 Hz, 20 iterations,
+// two friction directions with caching.
 class Heap {
  public:
-  Heap(std::unique_ptr<btSequentialImpulseConstraintSolver> solver, bool joint)
+  Heap(std::unique_ptr<btSequentialImpulseConstraintSolver> solver, bool joint, int copies = 1)
       : solver_(std::move(solver)) {
     world_ = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher_, &broadphase_, solver_.get(),
                                                        &config_);
@@ -145,15 +146,20 @@ class Heap {
         SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
     info.m_splitImpulsePenetrationThreshold = -0.0001f;  // m, the twin's: split pushes past 0.1 mm
     add(&floor_, 0.0f, btVector3(0, 0, -0.05f), btVector3(0, 0, 0));
-    for (int i = 0; i < 6; ++i) {
-      const float x = 0.02f * static_cast<float>(i % 3), y = 0.025f * static_cast<float>(i / 3);
-      const float z = 0.0046f + 0.009f * static_cast<float>(i % 2);  // 0.2 mm into the floor
-      btRigidBody* b = add(&brick_, 0.004f, btVector3(x, y, z), btVector3(0, 0, 0));
-      b->getWorldTransform().setRotation(
-          btQuaternion(btVector3(0, 0, 1), 0.3f * static_cast<float>(i)));
+    for (int copy = 0; copy < copies; ++copy) {
+      const float x0 = 0.3f * static_cast<float>(copy);  // m
+      const std::size_t first = bodies_.size();
+      for (int i = 0; i < 6; ++i) {
+        const float x = x0 + 0.02f * static_cast<float>(i % 3);
+        const float y = 0.025f * static_cast<float>(i / 3);
+        const float z = 0.0046f + 0.009f * static_cast<float>(i % 2);  // 0.2 mm into the floor
+        btRigidBody* b = add(&brick_, 0.004f, btVector3(x, y, z), btVector3(0, 0, 0));
+        b->getWorldTransform().setRotation(
+            btQuaternion(btVector3(0, 0, 1), 0.3f * static_cast<float>(i + copy)));
+      }
+      bodies_[first]->setLinearVelocity(btVector3(0.4f, 0.1f * static_cast<float>(copy + 1), 0));
+      add(&ball_, 0.05f, btVector3(x0 - 0.05f, 0.01f, 0.0101f), btVector3(0.3f, 0, 0));
     }
-    bodies_[1]->setLinearVelocity(btVector3(0.4f, 0.1f, 0));
-    add(&ball_, 0.05f, btVector3(-0.05f, 0.01f, 0.0101f), btVector3(0.3f, 0, 0));
     if (joint) {
       joint_ = std::make_unique<btPoint2PointConstraint>(
           *bodies_[3], *bodies_[4], btVector3(0.01f, 0, 0), btVector3(-0.01f, 0, 0));
@@ -211,8 +217,8 @@ class Heap {
 };
 
 std::vector<float> heapAfter(std::unique_ptr<btSequentialImpulseConstraintSolver> solver,
-                             bool joint, int steps = 250) {
-  Heap heap(std::move(solver), joint);
+                             bool joint, int steps = 250, int copies = 1) {
+  Heap heap(std::move(solver), joint, copies);
   heap.step(steps);
   return heap.state();
 }
@@ -228,6 +234,13 @@ TEST(Sse2Sweeps, ContactOnlyHeapEndsWhereBulletsOwnSolverLeavesItBitForBit) {
   expectBitwiseEqual(ours, bullets);
   // The heap moved: a comparison of two resting states would prove nothing.
   EXPECT_NE(ours, heapAfter(std::make_unique<Sse2ImpulseSolver>(), false, 0));
+}
+
+TEST(Sse2Sweeps, SeparateHeapsSweptInLevelOrderEndWhereBulletsOwnSolverLeavesThem) {
+  const auto ours = heapAfter(std::make_unique<Sse2ImpulseSolver>(), false, 250, 3);
+  expectBitwiseEqual(
+      ours, heapAfter(std::make_unique<btSequentialImpulseConstraintSolver>(), false, 250, 3));
+  EXPECT_NE(ours, heapAfter(std::make_unique<Sse2ImpulseSolver>(), false, 0, 3));
 }
 
 TEST(Sse2Sweeps, HeapWithAJointGoesThroughBulletsSweepsAndMatchesThem) {
