@@ -32,13 +32,23 @@ for ((i = 1; i <= pairs; ++i)); do
   core_old=$((i % 2)) core_new=$(((i + 1) % 2))
   /usr/bin/time -f %U -o "$scratch/old.t" taskset -c $core_old "$old" run "$world" \
     --out "$scratch/old" "$@" >/dev/null 2>"$scratch/old.err" &
+  pid_old=$!
   /usr/bin/time -f %U -o "$scratch/new.t" taskset -c $core_new "$new" run "$world" \
     --out "$scratch/new" "$@" >/dev/null 2>"$scratch/new.err" &
-  wait
-  echo "$(cat "$scratch/old.t") $(cat "$scratch/new.t")"
+  pid_new=$!
+  status=0
+  wait "$pid_old" || status=$?
+  wait "$pid_new" || status=$?
+  if ((status != 0)); then
+    echo "ab-cpu.sh: a run failed (exit $status):" >&2
+    cat "$scratch/old.err" "$scratch/new.err" >&2
+    exit 2
+  fi
+  echo "$(tail -n 1 "$scratch/old.t") $(tail -n 1 "$scratch/new.t")"
 done | awk '
   { printf "pair %d: old %.2f s, new %.2f s\n", NR, $1, $2
     d = ($2 - $1) / $1; s += d; ss += d * d; if ($2 < $1) faster++ }
-  END { m = s / NR; se = NR > 1 ? sqrt((ss / NR - m * m) / (NR - 1)) : 0
+  END { if (NR == 0) exit 2
+        m = s / NR; se = NR > 1 ? sqrt((ss / NR - m * m) / (NR - 1)) : 0
         printf "new against old: %+.1f %% CPU (standard error %.1f %%), faster in %d of %d pairs\n",
-               100 * m, 100 * se, faster, NR }'
+               100 * m, 100 * se, faster + 0, NR }'
