@@ -158,12 +158,15 @@ btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
   return r;
 }
 
-// A row reads and writes the velocities of the bodies it moves (applyImpulse skips static ones)
-// and nothing of another row, so two rows that move no body in common commute bit for bit, and
-// any order that keeps the rows of each body in Bullet's order gives Bullet's floats. Level
-// order is one: a row's level is one more than the last level of the bodies it moves, and rows
-// go level by level, in Bullet's order within a level. Rows of one level move disjoint bodies,
-// so the CPU can overlap them instead of waiting on each row's velocity update before the next.
+// Within one loop of a sweep a row writes only its own impulse and the velocities of the bodies
+// it moves (applyImpulse skips static bodies, whose velocities stay zero), and reads nothing
+// else that the loop writes (a friction row reads its contact's impulse, which the contact loop
+// has finished). So two rows that move no body in common commute bit for bit, and any order
+// that keeps the rows of each body in Bullet's order gives Bullet's floats; the residual is a
+// maximum, the same in any order (a NaN aside). Level order is such an order: a row's level is
+// one more than the last level of the bodies it moves, and rows go level by level, in Bullet's
+// order within a level. Rows of one level move disjoint bodies, so the CPU can overlap them
+// instead of waiting on each row's velocity update before the next.
 void Sse2ImpulseSolver::orderByLevel(const btConstraintArray& rows,
                                      btAlignedObjectArray<int>& order) {
   const int n = rows.size();

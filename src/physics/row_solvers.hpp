@@ -22,8 +22,8 @@ btScalar sse2RowSplitPenetration(btSolverBody& a, btSolverBody& b, const btSolve
 // again after every setup.
 //
 // For the worlds the twin builds (contacts only: no joints, no rolling friction, Bullet's row
-// order) the two sweeps are ours too: Bullet's loops over the contact and friction rows, in the
-// same order and with the same residual, but with the rows inlined instead of called through
+// order) the two sweeps are ours too: Bullet's loops over the contact and friction rows, with
+// the same rows and the same residual, but with the rows inlined instead of called through
 // Bullet's function pointers (12 % fewer instructions in the sweeps). The rows are visited in
 // level order (orderByLevel), which keeps every body's rows in Bullet's order, so the floats are
 // Bullet's, but lets rows on disjoint bodies overlap in the CPU: in Bullet's order each row
