@@ -170,22 +170,23 @@ btScalar Sse2ImpulseSolver::solveGroupCacheFriendlySetup(
 void Sse2ImpulseSolver::orderByLevel(const btConstraintArray& rows,
                                      btAlignedObjectArray<int>& order) {
   const int n = rows.size();
-  body_level_.assign(static_cast<std::size_t>(m_tmpSolverBodyPool.size()), 0);
+  body_free_from_.assign(static_cast<std::size_t>(m_tmpSolverBodyPool.size()), 0);
   row_level_.resize(static_cast<std::size_t>(n));
-  level_start_.assign(1, 0);
+  level_start_.assign(1, 0);  // level_start_[l + 1] counts the rows of level l, then is summed
   const auto moves = [this](int body) {
     return m_tmpSolverBodyPool[body].m_originalBody != nullptr;
   };
   for (int j = 0; j < n; ++j) {
     const int a = rows[j].m_solverBodyIdA, b = rows[j].m_solverBodyIdB;
-    int& level_a = body_level_[static_cast<std::size_t>(a)];
-    int& level_b = body_level_[static_cast<std::size_t>(b)];
-    const int level = 1 + std::max(moves(a) ? level_a : 0, moves(b) ? level_b : 0);
-    if (moves(a)) level_a = level;
-    if (moves(b)) level_b = level;
-    row_level_[static_cast<std::size_t>(j)] = level - 1;
-    if (static_cast<std::size_t>(level) >= level_start_.size()) level_start_.resize(level + 1, 0);
-    ++level_start_[static_cast<std::size_t>(level)];
+    int& free_a = body_free_from_[static_cast<std::size_t>(a)];
+    int& free_b = body_free_from_[static_cast<std::size_t>(b)];
+    const int level = std::max(moves(a) ? free_a : 0, moves(b) ? free_b : 0);
+    if (moves(a)) free_a = level + 1;
+    if (moves(b)) free_b = level + 1;
+    row_level_[static_cast<std::size_t>(j)] = level;
+    const auto slot = static_cast<std::size_t>(level) + 1;
+    if (slot >= level_start_.size()) level_start_.resize(slot + 1, 0);
+    ++level_start_[slot];
   }
   // Counting sort by level, stable: level_start_[l] becomes the first slot of level l.
   for (std::size_t l = 1; l < level_start_.size(); ++l) level_start_[l] += level_start_[l - 1];

@@ -50,8 +50,9 @@ class Sse2ImpulseSolver : public btSequentialImpulseConstraintSolver {
  private:
   void orderByLevel(const btConstraintArray& rows, btAlignedObjectArray<int>& order);
 
-  // Scratch of orderByLevel, kept between steps so that a step allocates nothing.
-  std::vector<int> body_level_, row_level_, level_start_;
+  // Scratch of orderByLevel, kept between steps so that a step allocates nothing:
+  // body_free_from_[b] is the first level at which body b has no row yet.
+  std::vector<int> body_free_from_, row_level_, level_start_;
 };
 
 }  // namespace zt::phys
