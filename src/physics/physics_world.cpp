@@ -1,5 +1,6 @@
 #include "physics/physics_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSphereBoxCollisionAlgorithm.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -208,7 +209,8 @@ struct PhysicsWorld::Impl {
 
   btDefaultCollisionConfiguration config{separationCachingConstructionInfo()};
   btCollisionDispatcher dispatcher{&config};
-  SeparationCachingConvexAlgorithm::CreateFunc separation_caching;  // physics/separation_cache.hpp
+  SeparationCachingConvexAlgorithm::CreateFunc separation_caching;   // physics/separation_cache.hpp
+  btSphereBoxCollisionAlgorithm::CreateFunc sphere_box, box_sphere;  // useClosedFormSphereBox()
   btDbvtBroadphase broadphase;
   Sse2ImpulseSolver solver;  // physics/row_solvers.hpp
   std::unique_ptr<TrackedWorld> world;
@@ -239,6 +241,7 @@ struct PhysicsWorld::Impl {
         dispatcher.getDispatcherFlags() &
         ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     useSeparationCaching(dispatcher, separation_caching);
+    useClosedFormSphereBox();
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
     world->getDispatchInfo().m_enableSatConvex = true;
@@ -254,6 +257,21 @@ struct PhysicsWorld::Impl {
 
   ~Impl() {
     for (auto& b : bodies) world->removeRigidBody(b.get());
+  }
+
+  // The track spheres stand on the screen box: by default Bullet sends a sphere-box pair to GJK,
+  // about 6 000 instructions per pair and step (7.6 % of an OC2 trial, 10 % with 16 robots). Its
+  // closed-form sphere-box algorithm (the centre clamped into the box; the nearest face when the
+  // centre is inside) gives the same contact geometry (sphere radius plus box margin, one point)
+  // exactly rather than to GJK's tolerance. Bullet fixed it (commit 394bb10) but left it
+  // unregistered because it "changes behavior in subtle ways" (bullet3 PR #2916); measured here in
+  // README *Benchmark* and *Health*.
+  void useClosedFormSphereBox() {
+    box_sphere.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
+                                           &sphere_box);
+    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE,
+                                           &box_sphere);
   }
 
   void setPair(Material a, Material b, double mu) {

@@ -1,8 +1,11 @@
 // Whole-robot behaviour from the shipped URDFs: tiny worlds, answers computable by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "description/world_loader.hpp"
 #include "physics/motor.hpp"
@@ -111,14 +114,28 @@ TEST(TrackedRobot, EncodersCountBeltTravel) {
   EXPECT_NEAR(r.encoder_left, r.encoder_right, 2);
 }
 
-TEST(TrackedRobot, PushesAPuckAheadOfTheWedge) {
+// The wedge is pointed: a puck met on its apex sits on an unstable balance and is carried until
+// it slides off; one met off-centre slides along the nearer face to its own side. Where a centred
+// puck leaves the apex is chaotic (0.88-1.2 m measured at offsets within 1 mm of the centre).
+TEST(TrackedRobot, PuckMetOnTheWedgeApexIsCarriedAhead) {
   World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200, "[[0.5, 0.464]]", 1));
   runFor(w, 2.5);
-  const Pose2 robot = w.robot(0).pose;
-  const Pose2 puck = w.puckPose(0);
-  EXPECT_GT(puck.x, 0.5 + 0.4);        // carried along, ~0.8 m of robot travel
-  EXPECT_GT(puck.x, robot.x + 0.1);    // still in front of the wedge (apex at 0.119 m)
-  EXPECT_NEAR(puck.y, robot.y, 0.06);  // kept on the wedge, not shed sideways far
+  EXPECT_GT(w.puckPose(0).x, 0.5 + 0.3);
+  EXPECT_LT(std::abs(w.puckPose(0).y - 0.464), 0.1);  // beside the skirt at most, not flung
+}
+
+TEST(TrackedRobot, PuckMetOffCentreSlidesOffTheWedgeToItsOwnSide) {
+  for (const double offset : {-0.005, 0.005}) {
+    const std::string puck = "[[0.5, " + std::to_string(0.464 + offset) + "]]";
+    World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200, puck, 1));
+    runFor(w, 2.5);
+    const Pose2 robot = w.robot(0).pose;
+    const Pose2 p = w.puckPose(0);
+    EXPECT_GT(p.x, 0.5 + 0.15) << "offset " << offset;       // pushed before it slid off
+    EXPECT_LT(p.x, robot.x + 0.119) << "offset " << offset;  // no longer ahead of the apex
+    // Beside the skirt (half-width ~0.05 m) on the side it was met on (0.086-0.091 m measured).
+    EXPECT_GT((p.y - robot.y) * (offset > 0 ? 1 : -1), 0.06) << "offset " << offset;
+  }
 }
 
 TEST(TrackedRobot, CannotPassThroughTheArenaWall) {
@@ -145,22 +162,35 @@ TEST(TrackedRobot, PuckSqueezedBetweenRobotAndWallDoesNotSinkOrTunnel) {
 
 // A puck pinned between a full-speed robot and the wall is the slowest case for the solver (a 4 g
 // puck between a 0.35 kg robot and a static wall). The squeeze is chaotic (the puck slips to one
-// side of the wedge or the other), so it is held at five lateral offsets. With 20 iterations, the
-// setting README recommends for crowded worlds, the robot-puck depth measured 4.0-6.1 mm at its
-// worst and over 2 mm in 3-19 of the 1250 steps of each run (README "Health").
-TEST(TrackedRobot, WithTwentySolverIterationsAPinnedPuckStaysShallowAtEveryOffset) {
+// side of the wedge or the other, and a 1 mm change of the robot's offset moves the worst depth
+// by several mm), so its statistics over eleven lateral offsets are held, not each run's. With 20
+// iterations (the default), over 41 offsets 1 mm apart: robot-puck worst depth median 3.7 mm
+// (1 to 10 mm), puck-screen median 0.9 mm (at most 5.6), 0.27 % of steps over 2 mm (README
+// "Health").
+TEST(TrackedRobot, WithTwentySolverIterationsPinnedPucksStayShallowAcrossOffsets) {
   std::int64_t over = 0;
   std::int64_t steps = 0;
-  for (const char* y : {"0.454", "0.459", "0.464", "0.469", "0.474"}) {
-    auto d = oneRobot(std::string("[1.35, ") + y + ", 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 5.0);
+  std::vector<double> robot_puck, puck_screen;
+  for (int i = 0; i <= 10; ++i) {
+    const std::string y = std::to_string(0.444 + 0.004 * i);
+    auto d = oneRobot("[1.35, " + y + ", 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 5.0);
     d.physics.solver_iterations = 20;
     World w(d);
     runFor(w, 5.0);
-    EXPECT_LT(w.health().max_robot_puck_penetration, 0.007) << "offset " << y;
-    EXPECT_LT(w.health().max_puck_screen_penetration, 0.003) << "offset " << y;
+    robot_puck.push_back(w.health().max_robot_puck_penetration);
+    puck_screen.push_back(w.health().max_puck_screen_penetration);
+    // Never through the puck (15.8 mm) nor half into the screen.
+    EXPECT_LT(robot_puck.back(), 0.015) << "offset " << y;
+    EXPECT_LT(puck_screen.back(), 0.006) << "offset " << y;
     over += w.health().steps_over_2mm;
     steps += w.health().steps;
   }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(robot_puck), 0.006);
+  EXPECT_LT(median(puck_screen), 0.002);
   EXPECT_LT(static_cast<double>(over), 0.01 * static_cast<double>(steps));
 }
 
