@@ -260,10 +260,10 @@ struct PhysicsWorld::Impl {
   }
 
   // The track spheres stand on the screen box: by default Bullet sends a sphere-box pair to GJK,
-  // about 6 000 instructions per pair and step (7.6 % of an OC2 trial, 10 % with 16 robots). Its
+  // about 5 400 instructions per pair and step (7.6 % of an OC2 trial, 10 % with 16 robots). Its
   // closed-form sphere-box algorithm (the centre clamped into the box; the nearest face when the
   // centre is inside) gives the same contact geometry (sphere radius plus box margin, one point)
-  // exactly rather than to GJK's tolerance. Bullet fixed it (commit 394bb10) but left it
+  // exactly rather than to GJK's tolerance, in 870. Bullet fixed it (commit 394bb10) but left it
   // unregistered because it "changes behavior in subtle ways" (bullet3 PR #2916); measured here in
   // README *Benchmark* and *Health*.
   void useClosedFormSphereBox() {

@@ -97,8 +97,9 @@ int firstSecondWithOnTheGoal(World& w, int count, int seconds) {
 }
 
 // It puts >= 6 of the 8 on the goal within 60 s simulated. Measured (seeds 1-8, 180 s runs, the
-// defaults of 14 December 2026): >= 6 first at 18-41 s, all 8 at 28-49 s. Before the camera mount
-// change (docs/oc2-diagnosis.md §3) no seed got any puck onto the goal.
+// defaults of 14 December 2026): >= 6 first at 18-41 s, all 8 at 28-49 s; with the track spheres'
+// closed-form contact (19 December 2026) 19-36 s and 26-49 s in seven seeds, 155 and 163 s in seed
+// 5. Before the camera mount change (docs/oc2-diagnosis.md §3) no seed got any puck onto the goal.
 TEST(Oc2OnTheLine, OneRobotPutsSixOfEightNearbyPucksOnTheLineWithinAMinute) {
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     World w = oneRobotEightPucks(seed);
@@ -110,7 +111,8 @@ TEST(Oc2OnTheLine, OneRobotPutsSixOfEightNearbyPucksOnTheLineWithinAMinute) {
 
 // ... and keeps them there. Measured (docs/oc2-diagnosis.md §7, seeds 1-8, 180 s): 8 of 8 on the
 // goal at the end in seven seeds (0 in seed 6, which pushed the pile through the band at 177-179
-// s), 7.96 of 8 held on average over 60-180 s. With the defaults before 14 December 2026
+// s), 7.96 of 8 held on average over 60-180 s (19 December 2026, closed-form track contact: 8 of 8
+// at the end in all eight, 7.36 held, seed 5 4.0). With the defaults before 14 December 2026
 // (omega_max 6.25 rad/s, line 17 on the queued R, field exponent 3) the seeds ended with 5, 4, 0,
 // 3, 0, 3, 3 and 8.
 TEST(Oc2OnTheLine, OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
