@@ -116,7 +116,7 @@ TEST(TrackedRobot, EncodersCountBeltTravel) {
 
 // The wedge is pointed: a puck met on its apex sits on an unstable balance and is carried until
 // it slides off; one met off-centre slides along the nearer face to its own side. Where a centred
-// puck leaves the apex is chaotic (0.88-1.2 m measured at offsets within 1 mm of the centre).
+// puck leaves the apex is chaotic: within 1 mm of the centre line it ends at x = 0.88-1.20 m.
 TEST(TrackedRobot, PuckMetOnTheWedgeApexIsCarriedAhead) {
   World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200, "[[0.5, 0.464]]", 1));
   runFor(w, 2.5);
@@ -179,7 +179,7 @@ TEST(TrackedRobot, WithTwentySolverIterationsPinnedPucksStayShallowAcrossOffsets
     runFor(w, 5.0);
     robot_puck.push_back(w.health().max_robot_puck_penetration);
     puck_screen.push_back(w.health().max_puck_screen_penetration);
-    // Never through the puck (15.8 mm) nor half into the screen.
+    // Never half through the puck (31.8 mm wide) nor 6 mm of its 9.6 mm height into the screen.
     EXPECT_LT(robot_puck.back(), 0.015) << "offset " << y;
     EXPECT_LT(puck_screen.back(), 0.006) << "offset " << y;
     over += w.health().steps_over_2mm;
