@@ -42,13 +42,15 @@ for ((i = 1; i <= pairs; ++i)); do
   if ((status != 0)); then
     echo "ab-cpu.sh: a run failed (exit $status):" >&2
     cat "$scratch/old.err" "$scratch/new.err" >&2
+    echo FAILED  # tells awk to print no summary of the pairs before it
     exit 2
   fi
   echo "$(tail -n 1 "$scratch/old.t") $(tail -n 1 "$scratch/new.t")"
 done | awk '
+  /^FAILED$/ { failed = 1; exit 2 }
   { printf "pair %d: old %.2f s, new %.2f s\n", NR, $1, $2
     d = ($2 - $1) / $1; s += d; ss += d * d; if ($2 < $1) faster++ }
-  END { if (NR == 0) exit 2
+  END { if (failed || NR == 0) exit 2
         m = s / NR; se = NR > 1 ? sqrt((ss / NR - m * m) / (NR - 1)) : 0
         printf "new against old: %+.1f %% CPU (standard error %.1f %%), faster in %d of %d pairs\n",
                100 * m, 100 * se, faster + 0, NR }'
