@@ -935,6 +935,12 @@ std::vector<KeySpec> buildTable() {
   t.push_back(numberKey("physics.collision_margin", "m",
                         "Bullet collision margin of convex hulls and boxes",
                         ZT_FIELD(physics.collision_margin), atLeast(0)));
+  t.push_back(numberKey(
+      "physics.speculative_steps", "-",
+      "Polyhedra that could meet within this many time steps, at their current velocities, get "
+      "contact points before they touch, so that a fast approach stops at contact instead of "
+      "overlapping; 0 = Bullet's SAT alone (contacts only once touching)",
+      ZT_FIELD(physics.speculative_steps), atLeast(0)));
   t.push_back(numberKey("physics.max_contact_depth", "m",
                         "A contact point deeper than this is a collision-detection failure and is "
                         "dropped (counted as rejected_contacts in summary.json)",

@@ -138,6 +138,9 @@ struct PhysicsDef {
   double broadphase_margin = 0.005;           // m, Bullet gDbvtMargin
   double collision_margin = 0.0005;           // m, convex hull / box margin
   bool sleeping = true;                       // resting pucks sleep
+  // time steps (a count, no unit) of approach that the speculative contacts of polyhedra cover,
+  // 0 = off (README *Health*)
+  double speculative_steps = 0.0;
   // m, a contact point deeper than this is dropped before the solver sees it. Bullet's SAT on the
   // skirt prism against a 1.7 m wall box now and then returns one point on the wall's far end,
   // ~1 m "deep" (one step, about 1 run in 15 of 240 s); solved, it shifted the robot 19 mm and

@@ -240,6 +240,7 @@ struct PhysicsWorld::Impl {
     dispatcher.setDispatcherFlags(
         dispatcher.getDispatcherFlags() &
         ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
+    separation_caching.speculative_steps = static_cast<btScalar>(def.speculative_steps);
     useSeparationCaching(dispatcher, separation_caching);
     useClosedFormSphereBox();
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);

@@ -5,7 +5,9 @@
 #include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
 #include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPolyhedralContactClipping.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <algorithm>
 #include <new>
 
 namespace zt::phys {
@@ -17,32 +19,90 @@ const btConvexPolyhedron* polyhedronOf(const btCollisionObjectWrapper* w) {
   return static_cast<const btPolyhedralConvexShape*>(s)->getConvexPolyhedron();
 }
 
-// Bullet's own separation test (btPolyhedralContactClipping's TestSepAxis): the two projections
-// on `axis` do not overlap.
-bool separates(const PlacedHull& a, const PlacedHull& b, const btVector3& axis) {
+// The gap between the projections of a and b on `axis` (negative: they overlap), and the axis
+// turned to point from b to a. gap > 0 is Bullet's own separation test (TestSepAxis, max_a <
+// min_b or max_b < min_a): for floats, x - y > 0 exactly when x > y.
+btScalar gapAlong(const PlacedHull& a, const PlacedHull& b, const btVector3& axis,
+                  btVector3& b_to_a) {
   btScalar min_a, max_a, min_b, max_b;
   btVector3 w0, w1;
   a.project(axis, min_a, max_a, w0, w1);
   b.project(axis, min_b, max_b, w0, w1);
-  return max_a < min_b || max_b < min_a;
+  const btScalar a_beyond = min_a - max_b, b_beyond = min_b - max_a;
+  b_to_a = a_beyond >= b_beyond ? axis : -axis;
+  return a_beyond >= b_beyond ? a_beyond : b_beyond;
 }
 
-// A face normal of either polyhedron that separates them (the smaller one's faces first), if any.
-bool findSeparatingFaceNormal(const PlacedHull& a, const PlacedHull& b, btVector3& axis) {
+// The largest r . axis over the hull's vertices r, measured from `origin`.
+btScalar farthestAlong(const PlacedHull& h, const btVector3& origin, const btVector3& axis) {
+  if (axis.fuzzyZero()) return 0;
+  btScalar lo, hi;
+  btVector3 w0, w1;
+  h.project(axis, lo, hi, w0, w1);
+  return hi - origin.dot(axis);
+}
+
+}  // namespace
+
+SeparationCachingConvexAlgorithm::Motion SeparationCachingConvexAlgorithm::motionOf(
+    const btCollisionObjectWrapper* w) {
+  const btRigidBody* body = btRigidBody::upcast(w->getCollisionObject());
+  if (body == nullptr || body->isStaticOrKinematicObject()) return {};
+  return {body->getLinearVelocity(), body->getAngularVelocity(), body->getCenterOfMassPosition()};
+}
+
+// How far the two surfaces can approach along `b_to_a` within the step: each vertex moves with
+// its body (v + w x r), a's towards -b_to_a, b's towards +b_to_a; the fastest of each, over the
+// speculative window. (w x r) . n = r . (n x w), so a hull's fastest vertex is its extreme along
+// n x w. Zero with speculative contacts off, so that every test below is Bullet's.
+btScalar SeparationCachingConvexAlgorithm::band(const btVector3& b_to_a) const {
+  if (window_ <= 0) return 0;
+  const PlacedHull& a = scratch_->a;
+  const PlacedHull& b = scratch_->b;
+  const btScalar speed = motion_b_.v.dot(b_to_a) - motion_a_.v.dot(b_to_a) +
+                         farthestAlong(a, motion_a_.c, motion_a_.w.cross(b_to_a)) +
+                         farthestAlong(b, motion_b_.c, b_to_a.cross(motion_b_.w));
+  return speed > 0 ? speed * window_ : btScalar(0);
+}
+
+// Whether the hulls stay apart along `axis` through the step (with speculative contacts off:
+// whether it separates them, Bullet's test).
+bool SeparationCachingConvexAlgorithm::apartThroughStep(const btVector3& axis) const {
+  btVector3 b_to_a;
+  const btScalar gap = gapAlong(scratch_->a, scratch_->b, axis, b_to_a);
+  return gap > 0 && gap > band(b_to_a);
+}
+
+// A face normal of either hull along which they stay apart through the step (the smaller hull's
+// faces first), into axis_; else false, with `widest` the face normal (pointing from b to a)
+// along which they lie farthest apart, a lower bound of their distance.
+bool SeparationCachingConvexAlgorithm::findApartFaceNormal(btVector3& widest,
+                                                           btScalar& widest_gap) {
+  const PlacedHull& a = scratch_->a;
+  const PlacedHull& b = scratch_->b;
   const bool a_first = a.hull().m_faces.size() <= b.hull().m_faces.size();
   const PlacedHull* order[2] = {a_first ? &a : &b, a_first ? &b : &a};
+  widest_gap = -BT_LARGE_FLOAT;
   for (const PlacedHull* h : order) {
     for (int f = 0; f < h->hull().m_faces.size(); ++f) {
       const btScalar* p = h->hull().m_faces[f].m_plane;
       const btVector3 n = h->frame().getBasis() * btVector3(p[0], p[1], p[2]);
-      if (separates(a, b, n)) {
-        axis = n;
+      btVector3 b_to_a;
+      const btScalar gap = gapAlong(a, b, n, b_to_a);
+      if (gap > 0 && gap > band(b_to_a)) {
+        axis_ = n;
         return true;
+      }
+      if (gap > widest_gap) {
+        widest_gap = gap;
+        widest = b_to_a;
       }
     }
   }
   return false;
 }
+
+namespace {
 
 bool touches(const btPersistentManifold& m) {
   for (int i = 0; i < m.getNumContacts(); ++i)
@@ -66,33 +126,41 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
   const btTransform& tb = body1->getWorldTransform();
   scratch_->a.place(*a, ta);
   scratch_->b.place(*b, tb);
-  if (has_axis_ && separates(scratch_->a, scratch_->b, axis_)) {
-    owned_.resize(0);
-    getAllContactManifolds(owned_);  // Bullet refreshes only a manifold it owns
-    if (owned_.size() == 1) {
-      out->setPersistentManifold(owned_[0]);
-      out->refreshContactPoints();
-      return;
-    }
+  window_ = speculative_steps_ * info.m_timeStep;
+  if (window_ > 0) {
+    motion_a_ = motionOf(body0);
+    motion_b_ = motionOf(body1);
+  }
+  owned_.resize(0);
+  getAllContactManifolds(owned_);  // Bullet refreshes only a manifold it owns
+  if (has_axis_ && owned_.size() == 1 && apartThroughStep(axis_)) {
+    out->setPersistentManifold(owned_[0]);
+    out->refreshContactPoints();
+    return;
   }
   has_axis_ = false;
-  owned_.resize(0);
-  getAllContactManifolds(owned_);
+  FaceSearch searched = FaceSearch::kNotDone;
   if (owned_.size() == 1) {
-    satAndClip(*owned_[0], out);
+    searched = satAndClip(*owned_[0], out);
   } else {
     // The first call, which creates the manifold, and a manifold owned elsewhere go Bullet's way.
     btConvexConvexAlgorithm::processCollision(body0, body1, info, out);
   }
   const btPersistentManifold* m = getManifold();
-  if (m != nullptr && !touches(*m))
-    has_axis_ = findSeparatingFaceNormal(scratch_->a, scratch_->b, axis_);
+  if (m == nullptr || touches(*m)) return;
+  if (searched == FaceSearch::kNotDone) {
+    btVector3 widest;
+    btScalar widest_gap;
+    has_axis_ = findApartFaceNormal(widest, widest_gap);
+  } else {
+    has_axis_ = searched == FaceSearch::kFound;
+  }
 }
 
 // What btConvexConvexAlgorithm::processCollision does for two polyhedra with m_enableSatConvex
 // (Bullet 3.24), with our faster SAT in place of btPolyhedralContactClipping's.
-void SeparationCachingConvexAlgorithm::satAndClip(btPersistentManifold& manifold,
-                                                  btManifoldResult* out) {
+SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::satAndClip(
+    btPersistentManifold& manifold, btManifoldResult* out) {
   const PlacedHull& a = scratch_->a;
   const PlacedHull& b = scratch_->b;
   out->setPersistentManifold(&manifold);
@@ -100,13 +168,29 @@ void SeparationCachingConvexAlgorithm::satAndClip(btPersistentManifold& manifold
       manifold.getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
   const btScalar min_dist = -1e30f;
   btVector3 sep;
-  if (findSeparatingAxis(a, b, sep, *out)) {
+  const bool overlap = findSeparatingAxis(a, b, sep, *out);
+  btScalar max_dist = threshold;
+  bool near = false;
+  FaceSearch searched = FaceSearch::kNotDone;
+  if (!overlap && window_ > 0) {
+    // Apart now but maybe not through the step: the clipping along the widest face gap gives the
+    // points of positive distance that the solver lets close by no more than their distance.
+    // When no face normal shows them apart (an edge pair separates them), there is no face to
+    // clip along: a face that overlaps would give points of negative distance, a false overlap.
+    btScalar widest_gap;
+    const bool apart = findApartFaceNormal(sep, widest_gap);
+    searched = apart ? FaceSearch::kFound : FaceSearch::kNone;
+    near = !apart && widest_gap > 0;
+    if (near) max_dist = std::min(threshold, band(sep));
+  }
+  if (overlap || near) {
     scratch_->clip_in.resize(0);
     btPolyhedralContactClipping::clipHullAgainstHull(sep, a.hull(), b.hull(), a.frame(), b.frame(),
-                                                     min_dist - threshold, threshold,
+                                                     min_dist - threshold, max_dist,
                                                      scratch_->clip_in, scratch_->clip_out, *out);
   }
   out->refreshContactPoints();
+  return searched;
 }
 
 btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollisionAlgorithm(
@@ -118,6 +202,7 @@ btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollis
   auto* algorithm = new (mem)
       SeparationCachingConvexAlgorithm(ci.m_manifold, ci, body0, body1, &depth_solver, 0, 3);
   algorithm->scratch_ = &scratch;
+  algorithm->speculative_steps_ = speculative_steps;
   return algorithm;
 }
 

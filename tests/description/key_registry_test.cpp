@@ -117,6 +117,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.contact_breaking_threshold",
                         "physics.broadphase_margin",
                         "physics.collision_margin",
+                        "physics.speculative_steps",
                         "physics.max_contact_depth",
                         "physics.sleeping",
                         "camera.mode",

@@ -113,9 +113,10 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
 }
 
-// The physics issue's target on its own world, not met with default settings (0.29 % of steps over
-// 2 mm; 1.0 % with Bullet's solver defaults; README "Health"): disabled so the suite states it;
-// run with --gtest_also_run_disabled_tests (about 4 min).
+// The physics issue's target on its own world, not met with default settings (0.28 % of steps over
+// 2 mm; 1.0 % with Bullet's solver defaults; 0.073 % with physics.speculative_steps 1.5, off by
+// default; README "Health"): disabled so the suite states it; run with
+// --gtest_also_run_disabled_tests (about 4 min).
 TEST(Trial, DISABLED_CrowdedTrialMeetsThePenetrationTarget) {
   const auto world = desc::loadWorld("worlds/stress_16x100.yaml", {{"trial.record_rate", "0"}});
   runTrial(world, outDir("stress_target"));

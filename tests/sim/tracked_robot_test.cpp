@@ -138,6 +138,29 @@ TEST(TrackedRobot, PuckMetOffCentreSlidesOffTheWedgeToItsOwnSide) {
   }
 }
 
+// At full speed (0.5 m/s, 2 mm a step) the skirt's flank meets a resting puck. Without
+// speculative contacts the pair has no contact point until it overlaps, so the first step of
+// contact finds the puck up to a step's travel inside the skirt (0.2-1.4 mm over these offsets);
+// with them the contact exists a step early and the puck is met at its surface (0.04 mm at most).
+double worstImpactDepth(double speculative_steps) {
+  double worst = 0;
+  for (const double offset : {-0.03, -0.02, 0.02, 0.03}) {
+    desc::WorldDescription world = oneRobot("[0.3, 0.464, 0.0]", 400, 400,
+                                            "[[0.8, " + std::to_string(0.464 + offset) + "]]", 1);
+    world.physics.speculative_steps = speculative_steps;
+    World w(world);
+    runFor(w, 1.5);
+    EXPECT_GT(w.puckPose(0).x, 0.85) << "offset " << offset;  // the robot did hit and push it
+    worst = std::max(worst, w.health().max_robot_puck_penetration);
+  }
+  return worst;
+}
+
+TEST(TrackedRobot, WithSpeculativeContactsAPuckHitAtFullSpeedIsMetAtItsSurface) {
+  EXPECT_LT(worstImpactDepth(1.5), 0.0001);
+  EXPECT_GT(worstImpactDepth(0.0), 0.0005);
+}
+
 TEST(TrackedRobot, CannotPassThroughTheArenaWall) {
   World w(oneRobot("[1.2, 0.464, 0.0]", 400, 400, "[]", 0, 5.0));
   runFor(w, 5.0);
