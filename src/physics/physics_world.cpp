@@ -94,10 +94,40 @@ std::vector<Vec3> cylinderPrism(double radius, double length) {
   return pts;
 }
 
+// Speculative contacts between two robots made the OC2 trial's squeezes worse (README *Health*:
+// seeds 1-48, 0.24 % of steps over 2 mm with them, 0.18 % without, 0.17 % with none at all): two
+// polygonal skirts are closest along no face normal of either, so their speculative normal is off
+// the line between them, and two heavy bodies held apart a few mm early pinch the pucks between
+// them. Robots meet pucks, walls and the screen with them; each other without.
+bool notTwoRobots(const btCollisionObject* a, const btCollisionObject* b) {
+  const auto* ia = static_cast<const BodyInfo*>(a->getUserPointer());
+  const auto* ib = static_cast<const BodyInfo*>(b->getUserPointer());
+  return ia == nullptr || ib == nullptr || ia->ref.kind != BodyKind::Robot ||
+         ib->ref.kind != BodyKind::Robot;
+}
+
+// A convex hull whose bounding box reaches farther by `reach`. Bullet's compound algorithms test
+// a pair of children only while their boxes overlap, and create its manifold the first time; with
+// the box alone, a skirt arriving at 2.6 mm a step was first tested already inside a puck, too late
+// for a speculative contact. The box is all that changes: contacts come from the hull's points.
+class ReachingHullShape final : public btConvexHullShape {
+ public:
+  void setReach(btScalar reach) { reach_ = reach; }
+  void getAabb(const btTransform& t, btVector3& lo, btVector3& hi) const override {
+    btConvexHullShape::getAabb(t, lo, hi);
+    const btVector3 pad(reach_, reach_, reach_);
+    lo -= pad;
+    hi += pad;
+  }
+
+ private:
+  btScalar reach_ = 0;  // m
+};
+
 // A convex hull of the given points. Every pair a hull meets is polyhedron against polyhedron, and
 // the SAT path measures the raw points, so the points are the surface; the margin only pads GJK.
 std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Vec3>& points, double margin) {
-  auto hull = std::make_unique<btConvexHullShape>();
+  auto hull = std::make_unique<ReachingHullShape>();
   for (const Vec3& p : points) hull->addPoint(toBt(p), false);
   hull->setMargin(static_cast<btScalar>(margin));
   hull->recalcLocalAabb();
@@ -241,6 +271,7 @@ struct PhysicsWorld::Impl {
         dispatcher.getDispatcherFlags() &
         ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
     separation_caching.speculative_steps = static_cast<btScalar>(def.speculative_steps);
+    separation_caching.speculates = notTwoRobots;
     useSeparationCaching(dispatcher, separation_caching);
     useClosedFormSphereBox();
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
@@ -326,6 +357,15 @@ struct PhysicsWorld::Impl {
     return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start), pf.in_body};
   }
 
+  // m, how far ahead of its hull a robot's box reaches with speculative contacts on: their window
+  // at the fastest approach the twin's bodies make (a Zumo at 50:1 runs 0.98 m/s; a struck puck
+  // leaves at up to about 0.7 m/s, measured). One step's worth (4 mm at 250 Hz) instead of the
+  // window made the OC2 trial's squeezes worse (README *Health*).
+  btScalar speculativeReach() const {
+    constexpr double kFastestApproach = 1.0;  // m/s
+    return static_cast<btScalar>(def.speculative_steps / def.rate * kFastestApproach);
+  }
+
   // Merged compound in the principal frame; returns the shape and fills the child materials.
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
                                                 const Iso3& principal_in_body, bool robot,
@@ -339,6 +379,8 @@ struct PhysicsWorld::Impl {
       child->getAabb(toBt(s.pose), lo, hi);  // in the body frame, origin on the floor
       info.child_bottom.push_back(lo.z() + child->getMargin());
       info.child_top.push_back(hi.z() - child->getMargin());
+      if (auto* hull = dynamic_cast<ReachingHullShape*>(child.get()))
+        hull->setReach(speculativeReach());
       compound->addChildShape(toBt(body_in_principal * s.pose), child.get());
       shapes.push_back(std::move(child));
       if (!robot) {

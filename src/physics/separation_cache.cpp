@@ -143,8 +143,13 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
   if (owned_.size() == 1) {
     searched = satAndClip(*owned_[0], out);
   } else {
-    // The first call, which creates the manifold, and a manifold owned elsewhere go Bullet's way.
+    // The first call, which creates the manifold, and a manifold owned elsewhere go Bullet's way;
+    // the first call then gets its speculative points too.
     btConvexConvexAlgorithm::processCollision(body0, body1, info, out);
+    owned_.resize(0);
+    getAllContactManifolds(owned_);
+    if (window_ > 0 && owned_.size() == 1 && !touches(*owned_[0]))
+      searched = speculate(*owned_[0], out);
   }
   const btPersistentManifold* m = getManifold();
   if (m == nullptr || touches(*m)) return;
@@ -168,29 +173,43 @@ SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::s
       manifold.getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
   const btScalar min_dist = -1e30f;
   btVector3 sep;
-  const bool overlap = findSeparatingAxis(a, b, sep, *out);
-  btScalar max_dist = threshold;
-  bool near = false;
-  FaceSearch searched = FaceSearch::kNotDone;
-  if (!overlap && window_ > 0) {
-    // Apart now but maybe not through the step: the clipping along the widest face gap gives the
-    // points of positive distance that the solver lets close by no more than their distance.
-    // When no face normal shows them apart (an edge pair separates them), there is no face to
-    // clip along: a face that overlaps would give points of negative distance, a false overlap.
-    btScalar widest_gap;
-    const bool apart = findApartFaceNormal(sep, widest_gap);
-    searched = apart ? FaceSearch::kFound : FaceSearch::kNone;
-    near = !apart && widest_gap > 0;
-    if (near) max_dist = std::min(threshold, band(sep));
-  }
-  if (overlap || near) {
+  if (findSeparatingAxis(a, b, sep, *out)) {
     scratch_->clip_in.resize(0);
     btPolyhedralContactClipping::clipHullAgainstHull(sep, a.hull(), b.hull(), a.frame(), b.frame(),
-                                                     min_dist - threshold, max_dist,
+                                                     min_dist - threshold, threshold,
                                                      scratch_->clip_in, scratch_->clip_out, *out);
+    out->refreshContactPoints();
+    return FaceSearch::kNotDone;
+  }
+  if (window_ <= 0) {
+    out->refreshContactPoints();
+    return FaceSearch::kNotDone;
+  }
+  return speculate(manifold, out);
+}
+
+// Two hulls apart now but maybe not through the step: the clipping along the widest face gap gives
+// the points of positive distance that the solver lets close by no more than their distance.
+// When no face normal shows them apart (an edge pair separates them), there is no face to clip
+// along: a face that overlaps would give points of negative distance, a false overlap.
+SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::speculate(
+    btPersistentManifold& manifold, btManifoldResult* out) {
+  const PlacedHull& a = scratch_->a;
+  const PlacedHull& b = scratch_->b;
+  out->setPersistentManifold(&manifold);
+  btVector3 widest;
+  btScalar widest_gap;
+  const bool apart = findApartFaceNormal(widest, widest_gap);
+  if (!apart && widest_gap > 0) {
+    const btScalar threshold =
+        manifold.getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
+    scratch_->clip_in.resize(0);
+    btPolyhedralContactClipping::clipHullAgainstHull(
+        widest, a.hull(), b.hull(), a.frame(), b.frame(), -1e30f - threshold,
+        std::min(threshold, band(widest)), scratch_->clip_in, scratch_->clip_out, *out);
   }
   out->refreshContactPoints();
-  return searched;
+  return apart ? FaceSearch::kFound : FaceSearch::kNone;
 }
 
 btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollisionAlgorithm(
@@ -202,7 +221,9 @@ btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollis
   auto* algorithm = new (mem)
       SeparationCachingConvexAlgorithm(ci.m_manifold, ci, body0, body1, &depth_solver, 0, 3);
   algorithm->scratch_ = &scratch;
-  algorithm->speculative_steps_ = speculative_steps;
+  const bool speculative =
+      speculates == nullptr || speculates(body0->getCollisionObject(), body1->getCollisionObject());
+  algorithm->speculative_steps_ = speculative ? speculative_steps : btScalar(0);
   return algorithm;
 }
 

@@ -27,7 +27,10 @@ namespace zt::phys {
 // inside the other (a Zumo at full speed moves 2 mm a step at 250 Hz; Bullet's SAT gives a pair
 // no point until it overlaps). Bodies at rest or parting get none, so resting pairs cost nothing
 // more; a pair that only an edge-edge axis shows apart gets none either (no face to clip along).
-// At 0 every test is Bullet's (same floats, same state hashes).
+// The first call of a pair, which Bullet's algorithm handles to create the manifold, gets its
+// speculative points after it; the robots' hulls reach farther in their bounding boxes
+// (physics_world.cpp, ReachingHullShape) so that Bullet's compound algorithms start the pair in
+// time. At 0 every test is Bullet's (same floats, same state hashes).
 class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
  public:
   using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
@@ -46,6 +49,8 @@ class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
     btGjkEpaPenetrationDepthSolver depth_solver;
     Scratch scratch;
     btScalar speculative_steps = 0;  // physics.speculative_steps
+    // Which pairs of bodies get speculative contacts (null: every pair), decided per pair.
+    bool (*speculates)(const btCollisionObject*, const btCollisionObject*) = nullptr;
     btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                    const btCollisionObjectWrapper* body0,
                                                    const btCollisionObjectWrapper* body1) override;
@@ -56,6 +61,7 @@ class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
   enum class FaceSearch : unsigned char { kNotDone, kFound, kNone };
   // Bullet's SAT-and-clip step on the hulls placed in scratch_ (and the speculative points).
   FaceSearch satAndClip(btPersistentManifold& manifold, btManifoldResult* out);
+  FaceSearch speculate(btPersistentManifold& manifold, btManifoldResult* out);
 
   struct Motion {
     btVector3 v{0, 0, 0};  // m/s, linear velocity

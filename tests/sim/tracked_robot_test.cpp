@@ -138,13 +138,14 @@ TEST(TrackedRobot, PuckMetOffCentreSlidesOffTheWedgeToItsOwnSide) {
   }
 }
 
-// At full speed (0.5 m/s, 2 mm a step) the skirt's flank meets a resting puck. Without
-// speculative contacts the pair has no contact point until it overlaps, so the first step of
-// contact finds the puck up to a step's travel inside the skirt (0.2-1.4 mm over these offsets);
-// with them the contact exists a step early and the puck is met at its surface (0.04 mm at most).
-double worstImpactDepth(double speculative_steps) {
+// At full speed (0.65 m/s, 2.6 mm a step) the skirt meets a resting puck. Without speculative
+// contacts the pair has no contact point until it overlaps, so the first step of contact finds the
+// puck up to a step's travel inside the skirt: 0.2-1.4 mm on the flank over these offsets, 2.8 mm
+// on the wedge's apex. With them the contact exists a step early: 0.05 mm at most on the flank,
+// 0.7 mm on the apex (the light puck, pushed on, presses into the sharp edge).
+double worstImpactDepth(double speculative_steps, const std::vector<double>& offsets) {
   double worst = 0;
-  for (const double offset : {-0.03, -0.02, 0.02, 0.03}) {
+  for (const double offset : offsets) {
     desc::WorldDescription world = oneRobot("[0.3, 0.464, 0.0]", 400, 400,
                                             "[[0.8, " + std::to_string(0.464 + offset) + "]]", 1);
     world.physics.speculative_steps = speculative_steps;
@@ -157,8 +158,11 @@ double worstImpactDepth(double speculative_steps) {
 }
 
 TEST(TrackedRobot, WithSpeculativeContactsAPuckHitAtFullSpeedIsMetAtItsSurface) {
-  EXPECT_LT(worstImpactDepth(1.5), 0.0001);
-  EXPECT_GT(worstImpactDepth(0.0), 0.0005);
+  const std::vector<double> flank = {-0.03, -0.02, 0.02, 0.03}, apex = {0.0};
+  EXPECT_LT(worstImpactDepth(1.5, flank), 0.0001);
+  EXPECT_GT(worstImpactDepth(0.0, flank), 0.0005);
+  EXPECT_LT(worstImpactDepth(1.5, apex), 0.001);
+  EXPECT_GT(worstImpactDepth(0.0, apex), 0.002);
 }
 
 TEST(TrackedRobot, CannotPassThroughTheArenaWall) {
