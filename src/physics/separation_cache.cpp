@@ -53,8 +53,9 @@ SeparationCachingConvexAlgorithm::Motion SeparationCachingConvexAlgorithm::motio
 
 // How far the two surfaces can approach along `b_to_a` within the step: each vertex moves with
 // its body (v + w x r), a's towards -b_to_a, b's towards +b_to_a; the fastest of each, over the
-// speculative window. (w x r) . n = r . (n x w), so a hull's fastest vertex is its extreme along
-// n x w. Zero with speculative contacts off, so that every test below is Bullet's.
+// speculative window. (w x r) . n = r . (n x w), so b's fastest vertex is its extreme along
+// n x w and a's along w x n. Zero with speculative contacts off, so that every test below is
+// Bullet's.
 btScalar SeparationCachingConvexAlgorithm::band(const btVector3& b_to_a) const {
   if (window_ <= 0) return 0;
   const PlacedHull& a = scratch_->a;

@@ -24,7 +24,7 @@ namespace zt::phys {
 // get the contact points of Bullet's clipping along the face normal that shows them farthest
 // apart, with their positive distance. The solver lets such a contact close by its distance in a
 // step and no more, so a body arriving at speed stops at contact instead of up to a step's travel
-// inside the other (a Zumo at full speed moves 2 mm a step at 250 Hz; Bullet's SAT gives a pair
+// inside the other (a Zumo at full speed moves 2.6 mm a step at 250 Hz; Bullet's SAT gives a pair
 // no point until it overlaps). Bodies at rest or parting get none, so resting pairs cost nothing
 // more; a pair that only an edge-edge axis shows apart gets none either (no face to clip along).
 // The first call of a pair, which Bullet's algorithm handles to create the manifold, gets its
