@@ -114,7 +114,7 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
 }
 
 // The physics issue's target on its own world, not met with default settings (0.28 % of steps over
-// 2 mm; 1.0 % with Bullet's solver defaults; 0.07-0.10 % with physics.speculative_steps 1.5, off by
+// 2 mm; 1.0 % with Bullet's solver defaults; 0.07-0.13 % with physics.speculative_steps 1.5, off by
 // default; README "Health"): disabled so the suite states it; run with
 // --gtest_also_run_disabled_tests (about 4 min).
 TEST(Trial, DISABLED_CrowdedTrialMeetsThePenetrationTarget) {
