@@ -357,7 +357,7 @@ struct PhysicsWorld::Impl {
     return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start), pf.in_body};
   }
 
-  // m, how far ahead of its hull a robot's box reaches with speculative contacts on: their window
+  // m, how far ahead of its hull a body's box reaches with speculative contacts on: their window
   // at the fastest approach the twin's bodies make (a Zumo at 50:1 runs 0.98 m/s; a struck puck
   // leaves at up to about 0.7 m/s, measured). One step's worth (4 mm at 250 Hz) instead of the
   // window made the OC2 trial's squeezes worse (README *Health*).

@@ -167,26 +167,15 @@ void SeparationCachingConvexAlgorithm::processCollision(const btCollisionObjectW
 // (Bullet 3.24), with our faster SAT in place of btPolyhedralContactClipping's.
 SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::satAndClip(
     btPersistentManifold& manifold, btManifoldResult* out) {
-  const PlacedHull& a = scratch_->a;
-  const PlacedHull& b = scratch_->b;
   out->setPersistentManifold(&manifold);
-  const btScalar threshold =
-      manifold.getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
-  const btScalar min_dist = -1e30f;
   btVector3 sep;
-  if (findSeparatingAxis(a, b, sep, *out)) {
-    scratch_->clip_in.resize(0);
-    btPolyhedralContactClipping::clipHullAgainstHull(sep, a.hull(), b.hull(), a.frame(), b.frame(),
-                                                     min_dist - threshold, threshold,
-                                                     scratch_->clip_in, scratch_->clip_out, *out);
-    out->refreshContactPoints();
-    return FaceSearch::kNotDone;
+  if (findSeparatingAxis(scratch_->a, scratch_->b, sep, *out)) {
+    clipAlong(sep, contactThreshold(manifold, *out), manifold, out);
+  } else if (window_ > 0) {
+    return speculate(manifold, out);
   }
-  if (window_ <= 0) {
-    out->refreshContactPoints();
-    return FaceSearch::kNotDone;
-  }
-  return speculate(manifold, out);
+  out->refreshContactPoints();
+  return FaceSearch::kNotDone;
 }
 
 // Two hulls apart now but maybe not through the step: the clipping along the widest face gap gives
@@ -195,22 +184,33 @@ SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::s
 // along: a face that overlaps would give points of negative distance, a false overlap.
 SeparationCachingConvexAlgorithm::FaceSearch SeparationCachingConvexAlgorithm::speculate(
     btPersistentManifold& manifold, btManifoldResult* out) {
-  const PlacedHull& a = scratch_->a;
-  const PlacedHull& b = scratch_->b;
   out->setPersistentManifold(&manifold);
   btVector3 widest;
   btScalar widest_gap;
   const bool apart = findApartFaceNormal(widest, widest_gap);
-  if (!apart && widest_gap > 0) {
-    const btScalar threshold =
-        manifold.getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
-    scratch_->clip_in.resize(0);
-    btPolyhedralContactClipping::clipHullAgainstHull(
-        widest, a.hull(), b.hull(), a.frame(), b.frame(), -1e30f - threshold,
-        std::min(threshold, band(widest)), scratch_->clip_in, scratch_->clip_out, *out);
-  }
+  if (!apart && widest_gap > 0)
+    clipAlong(widest, std::min(contactThreshold(manifold, *out), band(widest)), manifold, out);
   out->refreshContactPoints();
   return apart ? FaceSearch::kFound : FaceSearch::kNone;
+}
+
+btScalar SeparationCachingConvexAlgorithm::contactThreshold(const btPersistentManifold& manifold,
+                                                            const btManifoldResult& out) {
+  return manifold.getContactBreakingThreshold() + out.m_closestPointDistanceThreshold;
+}
+
+// Bullet's clipping of the hulls in scratch_ along `sep` (pointing from b to a), as its
+// convex-convex algorithm calls it: the points up to `max_dist` apart.
+void SeparationCachingConvexAlgorithm::clipAlong(const btVector3& sep, btScalar max_dist,
+                                                 const btPersistentManifold& manifold,
+                                                 btManifoldResult* out) {
+  const PlacedHull& a = scratch_->a;
+  const PlacedHull& b = scratch_->b;
+  const btScalar min_dist = -1e30f - contactThreshold(manifold, *out);
+  scratch_->clip_in.resize(0);
+  btPolyhedralContactClipping::clipHullAgainstHull(sep, a.hull(), b.hull(), a.frame(), b.frame(),
+                                                   min_dist, max_dist, scratch_->clip_in,
+                                                   scratch_->clip_out, *out);
 }
 
 btCollisionAlgorithm* SeparationCachingConvexAlgorithm::CreateFunc::CreateCollisionAlgorithm(

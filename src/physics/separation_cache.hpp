@@ -62,6 +62,10 @@ class SeparationCachingConvexAlgorithm : public btConvexConvexAlgorithm {
   // Bullet's SAT-and-clip step on the hulls placed in scratch_ (and the speculative points).
   FaceSearch satAndClip(btPersistentManifold& manifold, btManifoldResult* out);
   FaceSearch speculate(btPersistentManifold& manifold, btManifoldResult* out);
+  static btScalar contactThreshold(const btPersistentManifold& manifold,
+                                   const btManifoldResult& out);
+  void clipAlong(const btVector3& sep, btScalar max_dist, const btPersistentManifold& manifold,
+                 btManifoldResult* out);
 
   struct Motion {
     btVector3 v{0, 0, 0};  // m/s, linear velocity
