@@ -27,7 +27,8 @@ int runBench(const BenchArgs& a) {
   std::cout << "\n";
   const auto rows = exp::runBenchmark(a.world, cases, a.duration, extra);
   exp::printBenchTable(std::cout, rows);
-  std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz (" << a.world << ")\n\n";
+  std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz, the world's own controller ("
+            << a.world << ")\n\n";
   std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(a.world, false, a.duration, extra)};
   if (a.rendered_duration > 0)
     cams.push_back(exp::runCameraBenchmark(a.world, true, a.rendered_duration, extra));

@@ -10,6 +10,8 @@ class ConstantController final : public Controller {
   explicit ConstantController(ConstantParams params);
   MotorCommand update(const Readings& readings) override;
   bool readsProximity() const override { return false; }
+  bool readsCamera() const override { return false; }
+  bool readsFieldSensors() const override { return false; }
 
  private:
   MotorCommand command_;

@@ -43,6 +43,12 @@ class Controller {
   // Whether update() reads prox_left_leds / prox_right_leds. Firmware that never calls
   // Zumo32U4ProximitySensors::read() leaves them 0, and the simulator then casts no rays for them.
   virtual bool readsProximity() const { return true; }
+  // Whether update() reads puck_left / robot_left / robot_right, and left / centre / right /
+  // right_now. A controller that reads neither gets them as 0 unless the control log records them:
+  // the simulator then takes no Pixy frames and reads no phototransistors for it (the geometric
+  // Pixy alone was about a quarter of a 16-robot wander run).
+  virtual bool readsCamera() const { return true; }
+  virtual bool readsFieldSensors() const { return true; }
 };
 
 }  // namespace zt::ctl

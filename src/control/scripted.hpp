@@ -19,6 +19,8 @@ class ScriptedController final : public Controller {
   // never a search from the start. No allocation.
   MotorCommand update(const Readings& readings) override;
   bool readsProximity() const override { return false; }
+  bool readsCamera() const override { return false; }
+  bool readsFieldSensors() const override { return false; }
 
  private:
   std::vector<ScriptStep> steps_;

@@ -23,6 +23,8 @@ class WanderController final : public Controller {
  public:
   explicit WanderController(WanderParams params);
   MotorCommand update(const Readings& readings) override;
+  bool readsCamera() const override { return false; }
+  bool readsFieldSensors() const override { return false; }
 
  private:
   enum class Spin : unsigned char { kLeft, kRight };

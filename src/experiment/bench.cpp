@@ -46,15 +46,20 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+// Wandering robots read only their proximity sensors and encoders, so the twin takes no Pixy
+// frames for them; the camera rows keep the world file's own controller (OC2 in worlds/line.yaml),
+// which reads its camera at every frame.
+enum class Drivers { kWander, kWorldController };
+
 desc::WorldDescription benchWorld(const std::filesystem::path& file, const BenchCase& c,
                                   double sim_seconds, const std::vector<desc::Override>& extra,
-                                  bool rendered = false) {
+                                  Drivers drivers, bool rendered = false) {
   std::vector<desc::Override> sets{{"robots.count", std::to_string(c.robots)},
                                    {"pucks.count", std::to_string(c.pucks)},
                                    {"robots.poses", "[]"},
                                    {"pucks.poses", "[]"},
-                                   {"robots.controller", "{type: wander}"},
                                    {"trial.duration", std::to_string(sim_seconds)}};
+  if (drivers == Drivers::kWander) sets.push_back({"robots.controller", "{type: wander}"});
   if (rendered) sets.push_back({"camera.mode", "rendered"});
   sets.insert(sets.end(), extra.begin(), extra.end());
   return desc::loadWorld(file, sets);
@@ -67,7 +72,8 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
                                    const std::vector<desc::Override>& extra) {
   std::vector<BenchRow> rows;
   for (const BenchCase& c : cases) {
-    const desc::WorldDescription world = benchWorld(world_file, c, sim_seconds, extra);
+    const desc::WorldDescription world =
+        benchWorld(world_file, c, sim_seconds, extra, Drivers::kWander);
     sim::World full(world);
     phys::PhysicsWorld bare(world.physics, world.arena.body, phys::Mode::Bare);
     const sim::Placement placement = sim::placeBodies(world);
@@ -119,7 +125,7 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
 CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
                                   double sim_seconds, const std::vector<desc::Override>& extra) {
   const desc::WorldDescription world =
-      benchWorld(world_file, BenchCase{}, sim_seconds, extra, rendered);
+      benchWorld(world_file, BenchCase{}, sim_seconds, extra, Drivers::kWorldController, rendered);
   sim::World trial(world);
   // The trial's own camera, timed where the robots call it (a second camera beside it would
   // render every frame twice, in two GL contexts that slow each other down).

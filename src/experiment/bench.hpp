@@ -26,9 +26,10 @@ struct BenchRow {
   double us_per_step = 0.0;
 };
 
-// The Pixy's share: a trial of the world file's scene with each camera mode. rtf is the whole
-// trial's (physics, sensors, controllers); camera cost per frame is measured on a second camera
-// of the same mode fed the same states, timed apart from the trial.
+// The Pixy's share: a trial of the world file's scene (4 robots, 40 pucks, the world's own
+// controller: the paper's trial for worlds/line.yaml) with each camera mode. rtf is the whole
+// trial's (physics, sensors, controllers); the camera cost per frame is the trial's own camera,
+// timed where the robots call it.
 struct CameraBenchRow {
   std::string mode;             // geometric or rendered
   double sim_seconds = 0.0;     // s
@@ -38,7 +39,7 @@ struct CameraBenchRow {
   double render_share = 0.0;    // rendered: frames actually rendered / frames asked
 };
 
-// `extra` overrides apply after the bench's own (scene size, wander, duration), e.g. solver keys.
+// `extra` overrides apply after the bench's own (scene size, duration), e.g. solver keys.
 CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
                                   double sim_seconds,
                                   const std::vector<desc::Override>& extra = {});

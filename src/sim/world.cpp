@@ -132,7 +132,9 @@ std::unique_ptr<sensors::PixyCamera> World::releaseCamera() {
   return std::move(camera_);
 }
 
-// What robot i's firmware would read at this tick: encoders, front proximity, field sensors.
+// What robot i's firmware would read at this tick: encoders, front proximity, field sensors and the
+// Pixy's flags. A sensor its controller never reads is left at zero (and costs nothing), unless the
+// control log records it.
 ctl::Readings World::sense(int i, double control_dt) {
   Robot& r = *robots_[static_cast<std::size_t>(i)];
   const Iso3 pose = physics_->robotPose(i);
@@ -140,9 +142,12 @@ ctl::Readings World::sense(int i, double control_dt) {
       r.controller->readsProximity()
           ? sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {})
           : sensors::ProximityReading{};
-  r.field = r.phototransistors.read(*physics_, *screen_, pose);
+  const bool logged = desc_.trial.control_log;
+  if (logged || r.controller->readsFieldSensors()) {
+    r.field = r.phototransistors.read(*physics_, *screen_, pose);
+  }
   const double t = time();
-  if (r.pixy.frameDue(t)) {
+  if ((logged || r.controller->readsCamera()) && r.pixy.frameDue(t)) {
     r.pixy_blocks = camera_->frame(sensors::WorldView{*physics_, desc_}, i);
     r.pixy.push(sensors::receive(r.pixy_blocks, t, desc_.camera, *pixy_range_));
   }

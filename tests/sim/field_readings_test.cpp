@@ -8,7 +8,8 @@
 namespace zt::sim {
 namespace {
 
-// One still robot on a field whose left half is black and right half white.
+// One still robot on a field whose left half is black and right half white. Its constant controller
+// reads no field sensors, so the world reads them only while the control log records them.
 desc::WorldDescription onHalfField(const std::string& pose) {
   const auto png =
       zt::testing::writePng("sim_half.png", 16, 4, [](int c, int) { return c < 8 ? 0 : 255; });
@@ -18,7 +19,8 @@ desc::WorldDescription onHalfField(const std::string& pose) {
                           {"robots.controller", "{type: constant, left: 0, right: 0}"},
                           {"pucks.count", "0"},
                           {"arena.field", png.string()},
-                          {"arena.eval", "\"\""}});  // line.yaml's goal mask is 960 x 540
+                          {"arena.eval", "\"\""},  // line.yaml's goal mask is 960 x 540
+                          {"trial.control_log", "true"}});
 }
 
 TEST(FieldReadings, TheControlTickReadsCentreAndQueuedSidesFromTheScreen) {

@@ -8,15 +8,18 @@
 namespace zt::sim {
 namespace {
 
-// One still robot facing +x with a puck 20 cm ahead and 7 cm to its left.
-desc::WorldDescription stillRobotWithPuckAheadLeft(const std::string& latency) {
+// One still robot facing +x with a puck 20 cm ahead and 7 cm to its left. Its constant controller
+// reads no camera, so the world takes its Pixy frames only while the control log records them.
+desc::WorldDescription stillRobotWithPuckAheadLeft(const std::string& latency,
+                                                   const std::string& control_log = "true") {
   return desc::loadWorld("worlds/line.yaml",
                          {{"robots.count", "1"},
                           {"robots.poses", "[[0.6, 0.46, 0.0]]"},
                           {"robots.controller", "{type: constant, left: 0, right: 0}"},
                           {"pucks.count", "1"},
                           {"pucks.poses", "[[0.8, 0.53]]"},
-                          {"camera.latency", latency}});
+                          {"camera.latency", latency},
+                          {"trial.control_log", control_log}});
 }
 
 // Control ticks (robots.control_rate 50 Hz, physics 250 Hz: 5 steps each) until the controller's
@@ -43,6 +46,20 @@ TEST(PixyReadings, TheBlocksOfTheFrameAreKeptForTools) {
   ASSERT_EQ(w.pixyBlocks(0).size(), 1u);
   EXPECT_EQ(w.pixyBlocks(0)[0].signature, w.description().camera.puck_signature);
   EXPECT_TRUE(w.pixyFrame(0).blocks.empty());  // not yet delivered: 30 ms latency
+}
+
+TEST(PixyReadings, AControllerThatReadsNoCameraGetsNoFramesWithoutTheControlLog) {
+  World logged(stillRobotWithPuckAheadLeft("0", "true"));
+  World unlogged(stillRobotWithPuckAheadLeft("0", "false"));
+  for (int s = 0; s < 10; ++s) {
+    logged.step();
+    unlogged.step();
+  }
+  EXPECT_TRUE(logged.readings(0).puck_left);
+  EXPECT_GT(logged.readings(0).right_now, 0.f);
+  EXPECT_TRUE(unlogged.pixyBlocks(0).empty());
+  EXPECT_FALSE(unlogged.readings(0).puck_left);
+  EXPECT_EQ(unlogged.readings(0).right_now, 0.f);  // nor its phototransistors
 }
 
 }  // namespace
