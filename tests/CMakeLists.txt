@@ -13,14 +13,14 @@ function(zt_add_test name)
     set(ARG_LABELS unit)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT} DISCOVERY_TIMEOUT 60)
-  # The labels are set by a file included after the discovered tests: passed through
-  # gtest_discover_tests' PROPERTIES, a second label reached set_tests_properties as a property
-  # name of its own and was lost.
   # A `long` test starts first on a fresh machine (CTest has no timings yet), beside the rest.
   set(cost 0)
   if("long" IN_LIST ARG_LABELS)
     set(cost 1000)
   endif()
+  # Labels and cost are set by a file included after the discovered tests: passed through
+  # gtest_discover_tests' PROPERTIES, a second label reached set_tests_properties as a property
+  # name of its own and was lost.
   set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
   file(WRITE ${label_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} "
                            "PROPERTIES LABELS \"${ARG_LABELS}\" COST ${cost})\nendif()\n")
