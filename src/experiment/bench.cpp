@@ -75,6 +75,8 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
     const desc::WorldDescription world =
         benchWorld(world_file, c, sim_seconds, extra, Drivers::kWander);
     sim::World full(world);
+    // The scene as loaded: --set may have changed the counts of the case.
+    const BenchCase scene{full.robotCount(), full.puckCount()};
     phys::PhysicsWorld bare(world.physics, world.arena.body, phys::Mode::Bare);
     const sim::Placement placement = sim::placeBodies(world);
     for (const Pose2& p : placement.robots) bare.addRobot(world.robots.body, world.robots.drive, p);
@@ -85,7 +87,7 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
     const std::int64_t steps = full.totalSteps();
     const std::int64_t chunk = std::max<std::int64_t>(1, std::llround(world.physics.rate));
     std::vector<float> belts;  // per step of the chunk, per robot: left, right (m/s) as the full
-    belts.reserve(static_cast<std::size_t>(chunk * c.robots * 2));  // run set them
+    belts.reserve(static_cast<std::size_t>(chunk * scene.robots * 2));  // run set them
     double full_s = 0.0, bare_s = 0.0;
     for (std::int64_t first = 0; first < steps; first += chunk) {
       const std::int64_t n = std::min(chunk, steps - first);
@@ -93,7 +95,7 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
       const auto t0 = Clock::now();
       for (std::int64_t s = 0; s < n; ++s) {
         full.step();
-        for (int i = 0; i < c.robots; ++i) {
+        for (int i = 0; i < scene.robots; ++i) {
           const auto [l, r] = full.beltSpeedsUsed(i);
           belts.push_back(static_cast<float>(l));
           belts.push_back(static_cast<float>(r));
@@ -102,7 +104,9 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
       const auto t1 = Clock::now();
       std::size_t k = 0;
       for (std::int64_t s = 0; s < n; ++s) {
-        for (int i = 0; i < c.robots; ++i, k += 2) bare.setBeltSpeeds(i, belts[k], belts[k + 1]);
+        for (int i = 0; i < scene.robots; ++i, k += 2) {
+          bare.setBeltSpeeds(i, belts[k], belts[k + 1]);
+        }
         bare.step();
       }
       const auto t2 = Clock::now();
@@ -111,7 +115,7 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
     }
 
     BenchRow row;
-    row.scene = c;
+    row.scene = scene;
     row.sim_seconds = full.time();
     row.full_rtf = row.sim_seconds / full_s;
     row.bare_rtf = row.sim_seconds / bare_s;
