@@ -47,8 +47,8 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 // Wandering robots read only their proximity sensors and encoders, so the twin takes no Pixy
-// frames for them; the camera rows keep the world file's own controller (OC2 in worlds/line.yaml),
-// which reads its camera at every frame.
+// frames for them; the camera rows keep the world file's own controller (OC2 in worlds/line.yaml)
+// and take every frame even for one that reads no camera, as a control log would.
 enum class Drivers { kWander, kWorldController };
 
 desc::WorldDescription benchWorld(const std::filesystem::path& file, const BenchCase& c,
@@ -60,6 +60,7 @@ desc::WorldDescription benchWorld(const std::filesystem::path& file, const Bench
                                    {"pucks.poses", "[]"},
                                    {"trial.duration", std::to_string(sim_seconds)}};
   if (drivers == Drivers::kWander) sets.push_back({"robots.controller", "{type: wander}"});
+  if (drivers == Drivers::kWorldController) sets.push_back({"trial.control_log", "true"});
   if (rendered) sets.push_back({"camera.mode", "rendered"});
   sets.insert(sets.end(), extra.begin(), extra.end());
   return desc::loadWorld(file, sets);
