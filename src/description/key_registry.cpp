@@ -878,7 +878,10 @@ std::vector<KeySpec> buildTable() {
                         ZT_FIELD(trial.record_rate), atLeast(0)));
   t.push_back(boolKey("trial.control_log",
                       "Write control.csv: per robot and control tick, the readings its controller "
-                      "got (L, C, R, Pixy flags), the OC2 branch taken and the setSpeeds sent",
+                      "got (L, C, R, Pixy flags), the OC2 branch taken and the setSpeeds sent; "
+                      "the field sensors and the Pixy are then read even for a controller that "
+                      "reads neither (wander, constant, scripted), which costs time but moves "
+                      "nothing",
                       ZT_FIELD(trial.control_log)));
   t.push_back(numberKey("trial.metric_rate", "Hz",
                         "Rows per second of metrics.csv (pucks on the goal of arena.eval)",
