@@ -31,6 +31,25 @@ std::uint8_t oc2Order(float left, float centre, float right) {
   return 0;
 }
 
+const char* oc2OrderName(std::uint8_t order) {
+  switch (order) {
+    case kOrderRCL:
+      return "R >= C >= L";
+    case kOrderCRL:
+      return "C >= R >= L";
+    case kOrderRLC:
+      return "R >= L >= C";
+    case kOrderLRC:
+      return "L >= R >= C";
+    case kOrderCLR:
+      return "C >= L >= R";
+    case kOrderLCR:
+      return "L >= C >= R";
+    default:
+      return "";
+  }
+}
+
 const char* oc2BranchName(Oc2Branch branch) {
   switch (branch) {
     case Oc2Branch::kNone:

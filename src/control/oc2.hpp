@@ -67,6 +67,9 @@ inline constexpr std::uint8_t kOrderLCR = 32;  // L >= C >= R
 // Lines 5-16: the first ordering that holds, or 0 if none does (a NaN among the readings).
 std::uint8_t oc2Order(float left, float centre, float right);
 
+// "R >= C >= L" for kOrderRCL and so on; "" for anything that is not one order bit.
+const char* oc2OrderName(std::uint8_t order);
+
 // Which line of Algorithm 1 produced the last twist.
 enum class Oc2Branch : std::uint8_t {
   kNone,           // no update() yet

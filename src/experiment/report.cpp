@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
+#include "control/oc2.hpp"
 #include "core/error.hpp"
 #include "experiment/files.hpp"
 #include "experiment/stats.hpp"
@@ -287,68 +289,149 @@ void perturbationClaims(std::ostream& out, const Study* s) {
       << verdict(after < before && end >= 0.9 * before) << ".\n\n";
 }
 
-using RankedCells = std::vector<std::pair<double, std::pair<int, int>>>;  // best first
+using MaskCell = std::pair<int, int>;  // (puck mask, align mask)
+using MaskCells = std::map<MaskCell, std::vector<double>>;
+const MaskCell kPapersMasks{13, 18};
 
-// The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
-// 18, and among the align masks at puck mask 13.
-void crossArms(std::ostream& out, const RankedCells& ranked) {
-  std::size_t puck_rank = 0, puck_n = 0, align_rank = 0, align_n = 0;
-  for (const auto& [mean, cell] : ranked) {
-    if (cell.second == 18) {
-      ++puck_n;
-      if (cell.first == 13) puck_rank = puck_n;
-    }
-    if (cell.first == 13) {
-      ++align_n;
-      if (cell.second == 18) align_rank = align_n;
-    }
-  }
-  out << "The cells are the cross through (13, 18) (`cross:`), not the whole grid: PUCK_MASK 13 "
-         "ranks "
-      << puck_rank << " of " << puck_n << " puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks "
-      << align_rank << " of " << align_n
-      << " align masks at PUCK_MASK 13. A pair far from both is not measured.\n\n";
-}
-
-void masksClaims(std::ostream& out, const Study* s) {
-  out << "### PUCK_MASK x ALIGN_MASK\n\n";
-  if (s == nullptr) {
-    out << "Not measured: no folder of worlds/experiments/masks.yaml given.\n\n";
-    return;
-  }
-  const int p = s->runs.col("robots.controller.puck_mask"),
-            a = s->runs.col("robots.controller.align_mask");
-  const int m = s->runs.col("proportion_in_goal"), st = s->runs.col("status");
-  if (p < 0 || a < 0 || m < 0 || st < 0) {
-    out << "Not measured: runs.csv lacks the mask columns or proportion_in_goal.\n\n";
-    return;
-  }
-  std::map<std::pair<int, int>, std::vector<double>> cells;
-  for (const auto& r : s->runs.rows) {
-    if (r.size() != s->runs.header.size() || r[static_cast<std::size_t>(st)] != "ok") continue;
+// Final proportion_in_goal of every ok run, per cell; empty when runs.csv lacks a column.
+MaskCells maskCells(const Study& s) {
+  MaskCells cells;
+  const int p = s.runs.col("robots.controller.puck_mask"),
+            a = s.runs.col("robots.controller.align_mask");
+  const int m = s.runs.col("proportion_in_goal"), st = s.runs.col("status");
+  if (p < 0 || a < 0 || m < 0 || st < 0) return cells;
+  for (const auto& r : s.runs.rows) {
+    if (r.size() != s.runs.header.size() || r[static_cast<std::size_t>(st)] != "ok") continue;
     const auto v = number(r[static_cast<std::size_t>(m)]);
     if (v)
       cells[{std::stoi(r[static_cast<std::size_t>(p)]), std::stoi(r[static_cast<std::size_t>(a)])}]
           .push_back(*v);
   }
-  RankedCells ranked;
-  for (const auto& [cell, v] : cells) ranked.push_back({summarize(v).mean, cell});
+  return cells;
+}
+
+std::map<MaskCell, double> cellMeans(const MaskCells& cells) {
+  std::map<MaskCell, double> means;
+  for (const auto& [cell, v] : cells) means[cell] = summarize(v).mean;
+  return means;
+}
+
+// A rank that does not depend on the order of tied cells: 1 + the cells strictly better. Final
+// proportions come in steps of 1/40, so ties are common at one trial per cell.
+struct Rank {
+  std::size_t rank = 0, tied = 0, of = 0;
+};
+template <typename Keep>
+Rank rankOf(const std::map<MaskCell, double>& means, const MaskCell& cell, Keep keep) {
+  Rank r;
+  const double m = means.at(cell);
+  for (const auto& [c, v] : means) {
+    if (!keep(c)) continue;
+    ++r.of;
+    if (v > m) ++r.rank;
+    if (v == m && c != cell) ++r.tied;
+  }
+  ++r.rank;
+  return r;
+}
+
+std::string trialsPerCell(const MaskCells& cells) {
+  std::size_t lo = SIZE_MAX, hi = 0;
+  for (const auto& [cell, v] : cells) lo = std::min(lo, v.size()), hi = std::max(hi, v.size());
+  if (lo == hi) return std::to_string(lo) + (lo == 1 ? " trial" : " trials") + " each";
+  return std::to_string(lo) + "-" + std::to_string(hi) + " trials each";
+}
+
+// The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
+// 18, and among the align masks at puck mask 13.
+void crossArms(std::ostream& out, const std::map<MaskCell, double>& means) {
+  const Rank puck = rankOf(means, kPapersMasks, [](const MaskCell& c) { return c.second == 18; });
+  const Rank align = rankOf(means, kPapersMasks, [](const MaskCell& c) { return c.first == 13; });
+  out << "The cells are the cross through (13, 18) (`cross:`), not the whole grid: PUCK_MASK 13 "
+         "ranks "
+      << puck.rank << " of " << puck.of << " puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks "
+      << align.rank << " of " << align.of
+      << " align masks at PUCK_MASK 13. A pair far from both is not measured.\n\n";
+}
+
+// Mean of the cell means with and without `bit` in the mask `which` (0 puck, 1 align) picks.
+std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, int which, int bit,
+                                      bool cross) {
+  std::vector<double> with, without;
+  for (const auto& [c, v] : means) {
+    if (cross && (which == 0 ? c.second != 18 : c.first != 13)) continue;
+    const int mask = which == 0 ? c.first : c.second;
+    ((mask >> bit) & 1 ? with : without).push_back(v);
+  }
+  const auto mean = [](const std::vector<double>& x) {
+    return x.empty() ? std::nan("") : summarize(x).mean;
+  };
+  return {mean(with), mean(without)};
+}
+
+// Which orderings matter: a bit whose cells do much better with it than without is one the
+// controller should act on. On a cross each mask is taken along its own arm (the other fixed).
+void orderBitTable(std::ostream& out, const std::map<MaskCell, double>& means, bool cross) {
+  out << "Mean final proportion of the cells with and without each order bit ("
+      << (cross ? "each mask along its own arm" : "all cells") << "):\n\n"
+      << "| bit | order (lines 5-16) | PUCK_MASK with | without | ALIGN_MASK with | without |\n"
+      << "|---|---|---|---|---|---|\n";
+  const auto meanText = [](double v) { return std::isnan(v) ? std::string("-") : fmt(v); };
+  for (int bit = 0; bit < 6; ++bit) {
+    const auto [pw, po] = bitMarginal(means, 0, bit, cross);
+    const auto [aw, ao] = bitMarginal(means, 1, bit, cross);
+    out << "| " << (1 << bit) << " | " << ctl::oc2OrderName(static_cast<std::uint8_t>(1 << bit))
+        << " | " << meanText(pw) << " | " << meanText(po) << " | " << meanText(aw) << " | "
+        << meanText(ao) << " |\n";
+  }
+  out << "\n";
+}
+
+void bestCells(std::ostream& out, const std::map<MaskCell, double>& means, const MaskCells& cells) {
+  std::vector<std::pair<double, MaskCell>> ranked;
+  for (const auto& [c, v] : means) ranked.push_back({v, c});
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
-  const auto it = std::find_if(ranked.begin(), ranked.end(), [](const auto& x) {
-    return x.second == std::pair{13, 18};
-  });
-  if (it == ranked.end()) {
-    out << "Not measured: (13, 18) not among the " << ranked.size() << " finished cells.\n\n";
+  out << "Best cells (PUCK_MASK, ALIGN_MASK): ";
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, ranked.size()); ++i) {
+    const MaskCell& c = ranked[i].second;
+    out << (i ? ", " : "") << "(" << c.first << ", " << c.second << ") " << fmt(ranked[i].first)
+        << " (n " << cells.at(c).size() << ")";
+  }
+  out << ".\n\n";
+}
+
+void maskStudy(std::ostream& out, const Study& s) {
+  const MaskCells cells = maskCells(s);
+  if (cells.empty()) {
+    out << "Not measured (`" << s.dir.string()
+        << "`): runs.csv lacks the mask columns or proportion_in_goal.\n\n";
     return;
   }
-  const auto rank = static_cast<std::size_t>(it - ranked.begin()) + 1;
-  out << "Cells finished: " << ranked.size() << ". Best: (" << ranked[0].second.first << ", "
-      << ranked[0].second.second << ") at " << fmt(ranked[0].first) << ". (13, 18): rank " << rank
-      << " at " << fmt(it->first) << ".\n\n";
-  if (s->exp.contains("cross")) crossArms(out, ranked);
+  const std::map<MaskCell, double> means = cellMeans(cells);
+  const bool cross = s.exp.contains("cross");
+  out << "`" << s.dir.string() << "` (" << s.exp.value("name", std::string())
+      << "): cells finished " << cells.size();
+  if (s.exp.contains("conditions")) out << " of " << s.exp["conditions"].size();
+  out << ", " << trialsPerCell(cells) << ". ";
+  if (!means.contains(kPapersMasks)) {
+    out << "(13, 18) is not among them: not measured.\n\n";
+    return;
+  }
+  const Rank r = rankOf(means, kPapersMasks, [](const MaskCell&) { return true; });
+  out << "(13, 18): rank " << r.rank << " of " << r.of << " at " << fmt(means.at(kPapersMasks))
+      << "; " << r.rank - 1 << " higher, " << r.tied << " tied.\n\n";
+  bestCells(out, means, cells);
+  if (cross) crossArms(out, means);
+  orderBitTable(out, means, cross);
   out << "- 13/18 among the best masks (rank within the top 5 % of cells): "
-      << verdict(rank <= std::max<std::size_t>(1, ranked.size() / 20)) << ".\n\n";
+      << verdict(r.rank <= std::max<std::size_t>(1, means.size() / 20)) << ".\n\n";
+}
+
+void masksClaims(std::ostream& out, const std::vector<const Study*>& studies) {
+  out << "### PUCK_MASK x ALIGN_MASK\n\n";
+  if (studies.empty()) out << "Not measured: no folder of worlds/experiments/masks.yaml given.\n\n";
+  for (const Study* s : studies) maskStudy(out, *s);
 }
 
 // "key = value, ..." of the grid values a run of the study was made with (runs.csv's columns
@@ -462,7 +545,10 @@ void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
   robotsClaims(out, find("robots"));
   lshapeClaims(out, find("lshape"));
   perturbationClaims(out, find("perturbation"));
-  masksClaims(out, find("masks"));
+  std::vector<const Study*> masks;
+  for (const Study& s : studies)
+    if (s.exp.value("report", std::string()) == "masks") masks.push_back(&s);
+  masksClaims(out, masks);
   plotsSection(out, studies, fs::absolute(file).parent_path());
   writeFileAtomically(file, out.str());
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -93,6 +94,20 @@ TEST(Oc2Order, EachStrictOrderingSetsItsBitInThePapersSequence) {
     EXPECT_EQ(oc2Order(o.field.l, o.field.c, o.field.r), o.bit) << o.name;
     EXPECT_EQ(decideOnce(o.field).order, o.bit) << o.name;
   }
+}
+
+// The name is the ordering itself: the three sensors from the brightest reading down.
+TEST(Oc2Order, EachBitIsNamedByTheOrderingItStandsFor) {
+  for (const OrderCase& o : kOrders) {
+    std::array<std::pair<float, char>, 3> readings{
+        {{o.field.l, 'L'}, {o.field.c, 'C'}, {o.field.r, 'R'}}};
+    std::sort(readings.begin(), readings.end(), [](auto a, auto b) { return a.first > b.first; });
+    const std::string expected = std::string(1, readings[0].second) + " >= " + readings[1].second +
+                                 " >= " + readings[2].second;
+    EXPECT_EQ(oc2OrderName(o.bit), expected) << o.name;
+  }
+  EXPECT_STREQ(oc2OrderName(0), "");
+  EXPECT_STREQ(oc2OrderName(kOrderRCL | kOrderCRL), "");
 }
 
 TEST(Oc2Order, TiesFallToTheEarlierCondition) {

@@ -42,6 +42,31 @@ void syntheticStudy(const fs::path& dir, const std::string& report, const std::s
   aggregateExperiment(dir, {});
 }
 
+// A mask study of `cells` (puck mask, align mask), run (c, t) ending at finals[c][t]; a cross
+// through (13, 18) when `cross`.
+void maskStudy(const fs::path& dir, const std::vector<std::pair<int, int>>& cells,
+               const std::vector<std::vector<double>>& finals, bool cross) {
+  std::string conds = "[";
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    conds += (c ? ", [\"" : "[\"") + std::to_string(cells[c].first) + "\", \"" +
+             std::to_string(cells[c].second) + "\"]";
+    for (std::size_t t = 0; t < finals[c].size(); ++t) {
+      const fs::path run = dir / "runs" / runId(static_cast<int>(c), static_cast<int>(t), 99, 9);
+      writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+      writeFile(run / "summary.json",
+                "{\"proportion_in_goal\": " + std::to_string(finals[c][t]) + "}");
+    }
+  }
+  const std::string cross_json = cross ? R"("cross": {"robots.controller.puck_mask": "13",
+      "robots.controller.align_mask": "18"}, )"
+                                       : "";
+  writeFile(dir / "experiment.json",
+            R"({"name": ")" + dir.filename().string() + R"(", "report": "masks", "keys":
+                ["robots.controller.puck_mask", "robots.controller.align_mask"], )" +
+                cross_json + R"("conditions": )" + conds + "], \"base_seed\": 1}");
+  aggregateExperiment(dir, {});
+}
+
 TEST(Report, TableIAndClaimsFromKnownNumbers) {
   const fs::path dir = scratch("report");
   syntheticStudy(dir / "hardware", "hardware", "robots.count", {1, 2, 3, 4},
@@ -117,22 +142,18 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
   aggregateExperiment(p, {});
   // Masks: 3 x 3 cells of puck_mask {12, 13, 14} x align_mask {17, 18, 19}; (13, 18) second best.
   const fs::path m = dir / "masks";
-  std::string conds = "[";
-  int c = 0;
+  std::vector<std::pair<int, int>> cells;
+  std::vector<std::vector<double>> finals;
   for (int pm : {12, 13, 14}) {
     for (int am : {17, 18, 19}) {
-      conds += (c ? ", [\"" : "[\"") + std::to_string(pm) + "\", \"" + std::to_string(am) + "\"]";
-      const double v = pm == 14 && am == 19 ? 0.9 : pm == 13 && am == 18 ? 0.8 : 0.1 * c;
-      const fs::path run = m / "runs" / runId(c++, 0, 9, 1);
-      writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
-      writeFile(run / "summary.json", "{\"proportion_in_goal\": " + std::to_string(v) + "}");
+      const double v = pm == 14 && am == 19   ? 0.9
+                       : pm == 13 && am == 18 ? 0.8
+                                              : 0.1 * static_cast<double>(cells.size());
+      cells.push_back({pm, am});
+      finals.push_back({v});
     }
   }
-  writeFile(m / "experiment.json",
-            R"({"name": "masks", "report": "masks", "keys": ["robots.controller.puck_mask",
-                "robots.controller.align_mask"], "conditions": )" +
-                conds + "], \"base_seed\": 1}");
-  aggregateExperiment(m, {});
+  maskStudy(m, cells, finals, false);
   writeReport({p, m}, dir / "report.md");
   const std::string r = slurp(dir / "report.md");
   EXPECT_NE(
@@ -142,9 +163,17 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
       std::string::npos)
       << r;
   EXPECT_NE(r.find("then ends at >= 90 % of its level before): **holds**"), std::string::npos) << r;
-  EXPECT_NE(r.find("Cells finished: 9. Best: (14, 19) at 0.90. (13, 18): rank 2 at 0.80."),
+  EXPECT_NE(r.find("cells finished 9 of 9, 1 trial each. (13, 18): rank 2 of 9 at 0.80; 1 higher, "
+                   "0 tied."),
             std::string::npos)
       << r;
+  EXPECT_NE(r.find("Best cells (PUCK_MASK, ALIGN_MASK): (14, 19) 0.90 (n 1), (13, 18) 0.80 (n 1), "
+                   "(14, 18) 0.70 (n 1),"),
+            std::string::npos)
+      << r;
+  // Bit value 4 (R >= L >= C) is set in puck masks 12, 13 and 14, 1 only in 13, 2 only in 14.
+  EXPECT_NE(r.find("| 1 | R >= C >= L | 0.53 | 0.42 |"), std::string::npos) << r;
+  EXPECT_NE(r.find("| 4 | R >= L >= C | 0.46 | - |"), std::string::npos) << r;
   // top 5 % of 9 cells = the best one only
   EXPECT_NE(r.find("(rank within the top 5 % of cells): **does not hold**"), std::string::npos)
       << r;
@@ -154,27 +183,15 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
 TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
   const fs::path m = scratch("report_cross") / "masks";
   // The cross through (13, 18) of puck_mask {12, 13, 14} x align_mask {17, 18, 19}.
-  const std::vector<std::pair<int, int>> cells{{13, 18}, {12, 18}, {14, 18}, {13, 17}, {13, 19}};
-  const std::vector<double> values{0.5, 0.7, 0.2, 0.3, 0.4};
-  std::string conds = "[";
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    conds += (c ? ", [\"" : "[\"") + std::to_string(cells[c].first) + "\", \"" +
-             std::to_string(cells[c].second) + "\"]";
-    const fs::path run = m / "runs" / runId(static_cast<int>(c), 0, 5, 1);
-    writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
-    writeFile(run / "summary.json", "{\"proportion_in_goal\": " + std::to_string(values[c]) + "}");
-  }
-  writeFile(m / "experiment.json",
-            R"({"name": "masks-cross", "report": "masks", "keys": ["robots.controller.puck_mask",
-                "robots.controller.align_mask"], "cross": {"robots.controller.puck_mask": "13",
-                "robots.controller.align_mask": "18"}, "conditions": )" +
-                conds + "], \"base_seed\": 1}");
-  aggregateExperiment(m, {});
+  maskStudy(m, {{13, 18}, {12, 18}, {14, 18}, {13, 17}, {13, 19}},
+            {{0.5}, {0.7}, {0.2}, {0.3}, {0.4}}, true);
   writeReport({m}, m / "report.md");
   const std::string r = slurp(m / "report.md");
-  EXPECT_NE(r.find("Cells finished: 5. Best: (12, 18) at 0.70. (13, 18): rank 2 at 0.50."),
-            std::string::npos)
-      << r;
+  EXPECT_NE(r.find("(13, 18): rank 2 of 5 at 0.50; 1 higher, 0 tied."), std::string::npos) << r;
+  // Along the arms: of the puck masks at align 18 only 13 (0.5) has bit value 1, not 12 (0.7)
+  // or 14 (0.2); of the align masks at puck 13, 17 (0.3) and 19 (0.4) have it, 18 (0.5) not.
+  EXPECT_NE(r.find("(each mask along its own arm)"), std::string::npos) << r;
+  EXPECT_NE(r.find("| 1 | R >= C >= L | 0.50 | 0.45 | 0.35 | 0.50 |"), std::string::npos) << r;
   EXPECT_NE(r.find("PUCK_MASK 13 ranks 2 of 3 puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks 1 "
                    "of 3 align masks at PUCK_MASK 13."),
             std::string::npos)
@@ -186,6 +203,24 @@ TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
 
 namespace zt::exp {
 namespace {
+
+// Final proportions come in steps of 1/40, so cells tie; the paper's pair takes the best rank of
+// its tie whatever order the cells are listed in, and every mask folder given is reported.
+TEST(Report, TiedMaskCellsShareTheBestRankOfTheirTie) {
+  const fs::path dir = scratch("report_ties");
+  maskStudy(dir / "masks-a", {{12, 18}, {13, 18}, {14, 18}, {13, 17}},
+            {{0.5, 0.5}, {0.5}, {0.7}, {0.5}}, false);
+  maskStudy(dir / "masks-b", {{13, 18}, {12, 18}}, {{0.1}, {0.2}}, false);
+  writeReport({dir / "masks-a", dir / "masks-b"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(r.find("(masks-a): cells finished 4 of 4, 1-2 trials each. (13, 18): rank 2 of 4 at "
+                   "0.50; 1 higher, 2 tied."),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("(masks-b): cells finished 2 of 2, 1 trial each. (13, 18): rank 2 of 2"),
+            std::string::npos)
+      << r;
+}
 
 TEST(Report, EmbedsFinalStateRendersWithTheirRunsCondition) {
   const fs::path dir = scratch("report3");
