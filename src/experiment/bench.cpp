@@ -48,7 +48,8 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 // Wandering robots read only their proximity sensors and encoders, so the twin takes no Pixy
 // frames for them; the camera rows keep the world file's own controller (OC2 in worlds/line.yaml)
-// and take every frame even for one that reads no camera, as a control log would.
+// and read every sensor (sim::Sensing::kEverySensor), so a controller that reads no camera is
+// timed with its frames all the same.
 enum class Drivers { kWander, kWorldController };
 
 desc::WorldDescription benchWorld(const std::filesystem::path& file, const BenchCase& c,
@@ -60,7 +61,6 @@ desc::WorldDescription benchWorld(const std::filesystem::path& file, const Bench
                                    {"pucks.poses", "[]"},
                                    {"trial.duration", std::to_string(sim_seconds)}};
   if (drivers == Drivers::kWander) sets.push_back({"robots.controller", "{type: wander}"});
-  if (drivers == Drivers::kWorldController) sets.push_back({"trial.control_log", "true"});
   if (rendered) sets.push_back({"camera.mode", "rendered"});
   sets.insert(sets.end(), extra.begin(), extra.end());
   return desc::loadWorld(file, sets);
@@ -131,7 +131,7 @@ CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool 
                                   double sim_seconds, const std::vector<desc::Override>& extra) {
   const desc::WorldDescription world =
       benchWorld(world_file, BenchCase{}, sim_seconds, extra, Drivers::kWorldController, rendered);
-  sim::World trial(world);
+  sim::World trial(world, phys::Mode::Full, sim::Sensing::kEverySensor);
   // The trial's own camera, timed where the robots call it (a second camera beside it would
   // render every frame twice, in two GL contexts that slow each other down).
   auto timed_owner = std::make_unique<TimedCamera>(trial.releaseCamera());

@@ -158,7 +158,10 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   fs::remove(out_dir / "metrics.csv");   // nor old scores a run without arena.eval would not write
   fs::remove(out_dir / "control.csv");
   const auto start = std::chrono::steady_clock::now();
-  sim::World w(world);
+  // control.csv records every reading, including those the controller ignores.
+  sim::World w(
+      world, phys::Mode::Full,
+      world.trial.control_log ? sim::Sensing::kEverySensor : sim::Sensing::kWhatControllersRead);
   const bool tracing = world.trial.record_rate > 0;
   std::optional<PartFile> trace;
   std::int64_t steps_per_record = 1;

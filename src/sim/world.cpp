@@ -77,7 +77,7 @@ double Health::depthQuantile(double q) const {
   return sorted[k];
 }
 
-World::World(const desc::WorldDescription& world, phys::Mode mode)
+World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensing)
     : desc_(world),
       physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)),
       screen_(std::make_unique<sensors::TvScreen>(desc_.arena)),
@@ -85,6 +85,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode)
       pixy_range_(std::make_unique<sensors::PixyRange>(desc_)) {
   steps_per_control_ =
       std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
+  every_sensor_ = sensing == Sensing::kEverySensor;
   const Placement placement = placeBodies(world);
   const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
@@ -133,8 +134,8 @@ std::unique_ptr<sensors::PixyCamera> World::releaseCamera() {
 }
 
 // What robot i's firmware would read at this tick: encoders, front proximity, field sensors and the
-// Pixy's flags. A sensor its controller never reads is left at zero (and costs nothing), unless the
-// control log records it.
+// Pixy's flags. A sensor its controller never reads is left at zero (and costs nothing), unless
+// the world was made to read every sensor.
 ctl::Readings World::sense(int i, double control_dt) {
   Robot& r = *robots_[static_cast<std::size_t>(i)];
   const Iso3 pose = physics_->robotPose(i);
@@ -142,12 +143,11 @@ ctl::Readings World::sense(int i, double control_dt) {
       r.controller->readsProximity()
           ? sensors::readProximity(*physics_, i, pose, r.proximity_in_body, {})
           : sensors::ProximityReading{};
-  const bool logged = desc_.trial.control_log;
-  if (logged || r.controller->readsFieldSensors()) {
+  if (every_sensor_ || r.controller->readsFieldSensors()) {
     r.field = r.phototransistors.read(*physics_, *screen_, pose);
   }
   const double t = time();
-  if ((logged || r.controller->readsCamera()) && r.pixy.frameDue(t)) {
+  if ((every_sensor_ || r.controller->readsCamera()) && r.pixy.frameDue(t)) {
     r.pixy_blocks = camera_->frame(sensors::WorldView{*physics_, desc_}, i);
     r.pixy.push(sensors::receive(r.pixy_blocks, t, desc_.camera, *pixy_range_));
   }

@@ -70,9 +70,15 @@ struct StuckStats {
   double recoveryTime() const;  // s, summed over robots
 };
 
+// Which sensors a control tick reads. Firmware reads what its controller uses, and a sensor
+// nobody reads costs nothing; a control log (trial.control_log) or a benchmark of the sensors
+// wants every reading, whatever the controller.
+enum class Sensing { kWhatControllersRead, kEverySensor };
+
 class World {
  public:
-  explicit World(const desc::WorldDescription& world, phys::Mode mode = phys::Mode::Full);
+  explicit World(const desc::WorldDescription& world, phys::Mode mode = phys::Mode::Full,
+                 Sensing sensing = Sensing::kWhatControllersRead);
   ~World();
 
   void step();  // one physics step
@@ -127,6 +133,7 @@ class World {
   std::unique_ptr<sensors::PixyRange> pixy_range_;
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
+  bool every_sensor_ = false;          // Sensing::kEverySensor
   std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never
   Health health_;
   StuckStats stuck_;

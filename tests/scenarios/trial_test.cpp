@@ -87,6 +87,33 @@ TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
       << "off by default; a rerun clears it";
 }
 
+// A wandering robot reads no field sensor or camera, but its control log records what they would
+// have read: the TV under it is lit, so its phototransistors read above zero.
+TEST(Trial, TheControlLogRecordsSensorsTheControllerDoesNotRead) {
+  const auto world = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
+                                                          {"robots.controller", "{type: wander}"},
+                                                          {"trial.duration", "0.2"},
+                                                          {"trial.record_rate", "0"},
+                                                          {"trial.control_log", "true"}});
+  runTrial(world, outDir("control_wander"));
+  std::istringstream lines(slurp(outDir("control_wander") / "control.csv"));
+  std::string line;
+  std::getline(lines, line);
+  int rows = 0, lit = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    std::istringstream cells(line);
+    std::string t, robot, left, centre;
+    std::getline(cells, t, ',');
+    std::getline(cells, robot, ',');
+    std::getline(cells, left, ',');
+    std::getline(cells, centre, ',');
+    if (std::stod(centre) > 0.0) ++lit;
+  }
+  EXPECT_EQ(rows, 10);  // 0.2 s at 50 Hz
+  EXPECT_EQ(lit, rows);
+}
+
 TEST(Trial, WithoutAnEvalMaskThereIsNoMetricsCsv) {
   auto world = desc::loadWorld(
       "worlds/line.yaml",

@@ -9,17 +9,15 @@ namespace zt::sim {
 namespace {
 
 // One still robot facing +x with a puck 20 cm ahead and 7 cm to its left. Its constant controller
-// reads no camera, so the world takes its Pixy frames only while the control log records them.
-desc::WorldDescription stillRobotWithPuckAheadLeft(const std::string& latency,
-                                                   const std::string& control_log = "true") {
+// reads no camera, so the tests make the world read every sensor (Sensing::kEverySensor).
+desc::WorldDescription stillRobotWithPuckAheadLeft(const std::string& latency) {
   return desc::loadWorld("worlds/line.yaml",
                          {{"robots.count", "1"},
                           {"robots.poses", "[[0.6, 0.46, 0.0]]"},
                           {"robots.controller", "{type: constant, left: 0, right: 0}"},
                           {"pucks.count", "1"},
                           {"pucks.poses", "[[0.8, 0.53]]"},
-                          {"camera.latency", latency},
-                          {"trial.control_log", control_log}});
+                          {"camera.latency", latency}});
 }
 
 // Control ticks (robots.control_rate 50 Hz, physics 250 Hz: 5 steps each) until the controller's
@@ -34,23 +32,24 @@ int firstTickWithPuckLeft(World& w) {
 }
 
 TEST(PixyReadings, ThePuckLeftFlagReachesTheControllerAfterTheLatency) {
-  World now(stillRobotWithPuckAheadLeft("0"));
+  World now(stillRobotWithPuckAheadLeft("0"), phys::Mode::Full, Sensing::kEverySensor);
   EXPECT_EQ(firstTickWithPuckLeft(now), 0);
-  World later(stillRobotWithPuckAheadLeft("0.06"));  // 3 frames at 50 Hz
+  // 3 frames at 50 Hz
+  World later(stillRobotWithPuckAheadLeft("0.06"), phys::Mode::Full, Sensing::kEverySensor);
   EXPECT_EQ(firstTickWithPuckLeft(later), 3);
 }
 
 TEST(PixyReadings, TheBlocksOfTheFrameAreKeptForTools) {
-  World w(stillRobotWithPuckAheadLeft("0.03"));
+  World w(stillRobotWithPuckAheadLeft("0.03"), phys::Mode::Full, Sensing::kEverySensor);
   w.step();
   ASSERT_EQ(w.pixyBlocks(0).size(), 1u);
   EXPECT_EQ(w.pixyBlocks(0)[0].signature, w.description().camera.puck_signature);
   EXPECT_TRUE(w.pixyFrame(0).blocks.empty());  // not yet delivered: 30 ms latency
 }
 
-TEST(PixyReadings, AControllerThatReadsNoCameraGetsNoFramesWithoutTheControlLog) {
-  World logged(stillRobotWithPuckAheadLeft("0", "true"));
-  World unlogged(stillRobotWithPuckAheadLeft("0", "false"));
+TEST(PixyReadings, AControllerThatReadsNoCameraGetsNoFramesUnlessEverySensorIsRead) {
+  World logged(stillRobotWithPuckAheadLeft("0"), phys::Mode::Full, Sensing::kEverySensor);
+  World unlogged(stillRobotWithPuckAheadLeft("0"));
   for (int s = 0; s < 10; ++s) {
     logged.step();
     unlogged.step();
