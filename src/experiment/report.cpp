@@ -401,6 +401,35 @@ void bestCells(std::ostream& out, const std::map<MaskCell, double>& means, const
   out << ".\n\n";
 }
 
+// Each mask's mean over every cell it is in (which 0: puck masks, 1: align masks): on a full grid
+// a mask is averaged over all 64 of the other, so its rank is steadier than a cell's.
+std::map<int, double> maskMeans(const std::map<MaskCell, double>& means, int which) {
+  std::map<int, std::vector<double>> by_mask;
+  for (const auto& [c, v] : means) by_mask[which == 0 ? c.first : c.second].push_back(v);
+  std::map<int, double> out;
+  for (const auto& [mask, v] : by_mask) out[mask] = summarize(v).mean;
+  return out;
+}
+
+std::string maskRankText(const std::map<int, double>& by_mask, int mask) {
+  if (!by_mask.contains(mask)) return "not measured";
+  std::size_t rank = 1;
+  auto best = by_mask.begin();
+  for (auto it = by_mask.begin(); it != by_mask.end(); ++it) {
+    if (it->second > by_mask.at(mask)) ++rank;
+    if (it->second > best->second) best = it;
+  }
+  return "ranks " + std::to_string(rank) + " of " + std::to_string(by_mask.size()) + " (" +
+         fmt(by_mask.at(mask)) + "; best " + std::to_string(best->first) + " at " +
+         fmt(best->second) + ")";
+}
+
+void maskMarginalRanks(std::ostream& out, const std::map<MaskCell, double>& means) {
+  out << "Averaged over every ALIGN_MASK, PUCK_MASK 13 " << maskRankText(maskMeans(means, 0), 13)
+      << "; averaged over every PUCK_MASK, ALIGN_MASK 18 " << maskRankText(maskMeans(means, 1), 18)
+      << ".\n\n";
+}
+
 void maskStudy(std::ostream& out, const Study& s) {
   const MaskCells cells = maskCells(s);
   if (cells.empty()) {
@@ -422,7 +451,10 @@ void maskStudy(std::ostream& out, const Study& s) {
   out << "(13, 18): rank " << r.rank << " of " << r.of << " at " << fmt(means.at(kPapersMasks))
       << "; " << r.rank - 1 << " higher, " << r.tied << " tied.\n\n";
   bestCells(out, means, cells);
-  if (cross) crossArms(out, means);
+  if (cross)
+    crossArms(out, means);
+  else
+    maskMarginalRanks(out, means);
   orderBitTable(out, means, cross);
   out << "- 13/18 among the best masks (rank within the top 5 % of cells): "
       << verdict(r.rank <= std::max<std::size_t>(1, means.size() / 20)) << ".\n\n";

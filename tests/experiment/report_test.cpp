@@ -171,6 +171,11 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
                    "(14, 18) 0.70 (n 1),"),
             std::string::npos)
       << r;
+  // Puck mask 12 averages 0.1, 13 0.53, 14 0.73 over the three align masks.
+  EXPECT_NE(r.find("Averaged over every ALIGN_MASK, PUCK_MASK 13 ranks 2 of 3 (0.53; best 14 at "
+                   "0.73); averaged over every PUCK_MASK, ALIGN_MASK 18 ranks "),
+            std::string::npos)
+      << r;
   // Bit value 4 (R >= L >= C) is set in puck masks 12, 13 and 14, 1 only in 13, 2 only in 14.
   EXPECT_NE(r.find("| 1 | R >= C >= L | 0.53 | 0.42 |"), std::string::npos) << r;
   EXPECT_NE(r.find("| 4 | R >= L >= C | 0.46 | - |"), std::string::npos) << r;
@@ -191,6 +196,7 @@ TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
   // Along the arms: of the puck masks at align 18 only 13 (0.5) has bit value 1, not 12 (0.7)
   // or 14 (0.2); of the align masks at puck 13, 17 (0.3) and 19 (0.4) have it, 18 (0.5) not.
   EXPECT_NE(r.find("(each mask along its own arm)"), std::string::npos) << r;
+  EXPECT_EQ(r.find("Averaged over every"), std::string::npos) << "a cross has no full rows";
   EXPECT_NE(r.find("| 1 | R >= C >= L | 0.50 | 0.45 | 0.35 | 0.50 |"), std::string::npos) << r;
   EXPECT_NE(r.find("PUCK_MASK 13 ranks 2 of 3 puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks 1 "
                    "of 3 align masks at PUCK_MASK 13."),
