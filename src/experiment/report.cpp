@@ -292,6 +292,14 @@ void perturbationClaims(std::ostream& out, const Study* s) {
 using MaskCell = std::pair<int, int>;  // (puck mask, align mask)
 using MaskCells = std::map<MaskCell, std::vector<double>>;
 const MaskCell kPapersMasks{13, 18};
+enum class MaskAxis { kPuck, kAlign };
+int maskOf(const MaskCell& c, MaskAxis axis) {
+  return axis == MaskAxis::kPuck ? c.first : c.second;
+}
+// On the cross through (13, 18), the cells along which the `axis` mask varies.
+bool onArm(const MaskCell& c, MaskAxis axis) {
+  return axis == MaskAxis::kPuck ? c.second == kPapersMasks.second : c.first == kPapersMasks.first;
+}
 
 // Final proportion_in_goal of every ok run, per cell; empty when runs.csv lacks a column.
 MaskCells maskCells(const Study& s) {
@@ -345,8 +353,10 @@ std::string trialsPerCell(const MaskCells& cells) {
 // The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
 // 18, and among the align masks at puck mask 13.
 void crossArms(std::ostream& out, const std::map<MaskCell, double>& means) {
-  const Rank puck = rankOf(means, kPapersMasks, [](const MaskCell& c) { return c.second == 18; });
-  const Rank align = rankOf(means, kPapersMasks, [](const MaskCell& c) { return c.first == 13; });
+  const Rank puck =
+      rankOf(means, kPapersMasks, [](const MaskCell& c) { return onArm(c, MaskAxis::kPuck); });
+  const Rank align =
+      rankOf(means, kPapersMasks, [](const MaskCell& c) { return onArm(c, MaskAxis::kAlign); });
   out << "The cells are the cross through (13, 18) (`cross:`), not the whole grid: PUCK_MASK 13 "
          "ranks "
       << puck.rank << " of " << puck.of << " puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks "
@@ -354,14 +364,13 @@ void crossArms(std::ostream& out, const std::map<MaskCell, double>& means) {
       << " align masks at PUCK_MASK 13. A pair far from both is not measured.\n\n";
 }
 
-// Mean of the cell means with and without `bit` in the mask `which` (0 puck, 1 align) picks.
-std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, int which, int bit,
-                                      bool cross) {
+// Mean of the cell means with and without `bit` in the `axis` mask (NaN for none).
+std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, MaskAxis axis,
+                                      int bit, bool cross) {
   std::vector<double> with, without;
   for (const auto& [c, v] : means) {
-    if (cross && (which == 0 ? c.second != 18 : c.first != 13)) continue;
-    const int mask = which == 0 ? c.first : c.second;
-    ((mask >> bit) & 1 ? with : without).push_back(v);
+    if (cross && !onArm(c, axis)) continue;
+    ((maskOf(c, axis) >> bit) & 1 ? with : without).push_back(v);
   }
   const auto mean = [](const std::vector<double>& x) {
     return x.empty() ? std::nan("") : summarize(x).mean;
@@ -378,8 +387,8 @@ void orderBitTable(std::ostream& out, const std::map<MaskCell, double>& means, b
       << "|---|---|---|---|---|---|\n";
   const auto meanText = [](double v) { return std::isnan(v) ? std::string("-") : fmt(v); };
   for (int bit = 0; bit < 6; ++bit) {
-    const auto [pw, po] = bitMarginal(means, 0, bit, cross);
-    const auto [aw, ao] = bitMarginal(means, 1, bit, cross);
+    const auto [pw, po] = bitMarginal(means, MaskAxis::kPuck, bit, cross);
+    const auto [aw, ao] = bitMarginal(means, MaskAxis::kAlign, bit, cross);
     out << "| " << (1 << bit) << " | " << ctl::oc2OrderName(static_cast<std::uint8_t>(1 << bit))
         << " | " << meanText(pw) << " | " << meanText(po) << " | " << meanText(aw) << " | "
         << meanText(ao) << " |\n";
@@ -401,33 +410,35 @@ void bestCells(std::ostream& out, const std::map<MaskCell, double>& means, const
   out << ".\n\n";
 }
 
-// Each mask's mean over every cell it is in (which 0: puck masks, 1: align masks): on a full grid
-// a mask is averaged over all 64 of the other, so its rank is steadier than a cell's.
-std::map<int, double> maskMeans(const std::map<MaskCell, double>& means, int which) {
+// Each `axis` mask's mean over every cell it is in: on a full grid a mask is averaged over all
+// 64 of the other, so its rank is steadier than a cell's.
+std::map<int, double> maskMeans(const std::map<MaskCell, double>& means, MaskAxis axis) {
   std::map<int, std::vector<double>> by_mask;
-  for (const auto& [c, v] : means) by_mask[which == 0 ? c.first : c.second].push_back(v);
+  for (const auto& [c, v] : means) by_mask[maskOf(c, axis)].push_back(v);
   std::map<int, double> out;
   for (const auto& [mask, v] : by_mask) out[mask] = summarize(v).mean;
   return out;
 }
 
 std::string maskRankText(const std::map<int, double>& by_mask, int mask) {
-  if (!by_mask.contains(mask)) return "not measured";
+  const auto own = by_mask.find(mask);
+  if (own == by_mask.end()) return "not measured";
   std::size_t rank = 1;
   auto best = by_mask.begin();
   for (auto it = by_mask.begin(); it != by_mask.end(); ++it) {
-    if (it->second > by_mask.at(mask)) ++rank;
+    if (it->second > own->second) ++rank;
     if (it->second > best->second) best = it;
   }
   return "ranks " + std::to_string(rank) + " of " + std::to_string(by_mask.size()) + " (" +
-         fmt(by_mask.at(mask)) + "; best " + std::to_string(best->first) + " at " +
-         fmt(best->second) + ")";
+         fmt(own->second) + "; best " + std::to_string(best->first) + " at " + fmt(best->second) +
+         ")";
 }
 
 void maskMarginalRanks(std::ostream& out, const std::map<MaskCell, double>& means) {
-  out << "Averaged over every ALIGN_MASK, PUCK_MASK 13 " << maskRankText(maskMeans(means, 0), 13)
-      << "; averaged over every PUCK_MASK, ALIGN_MASK 18 " << maskRankText(maskMeans(means, 1), 18)
-      << ".\n\n";
+  out << "Averaged over every ALIGN_MASK, PUCK_MASK 13 "
+      << maskRankText(maskMeans(means, MaskAxis::kPuck), kPapersMasks.first)
+      << "; averaged over every PUCK_MASK, ALIGN_MASK 18 "
+      << maskRankText(maskMeans(means, MaskAxis::kAlign), kPapersMasks.second) << ".\n\n";
 }
 
 void maskStudy(std::ostream& out, const Study& s) {
