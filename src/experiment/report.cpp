@@ -350,6 +350,25 @@ std::string trialsPerCell(const MaskCells& cells) {
   return std::to_string(lo) + "-" + std::to_string(hi) + " trials each";
 }
 
+// How far one trial of a cell is from another: the pooled standard deviation over the cells with
+// two or more trials, so a reader can tell what a rank made from one trial per cell is worth.
+void trialScatter(std::ostream& out, const MaskCells& cells) {
+  double squares = 0.0;
+  std::size_t dof = 0, pooled = 0;
+  for (const auto& [cell, v] : cells) {
+    if (v.size() < 2) continue;
+    const double mean = summarize(v).mean;
+    for (const double x : v) squares += (x - mean) * (x - mean);
+    dof += v.size() - 1;
+    ++pooled;
+  }
+  if (pooled == 0) return;
+  out << "Trials of one cell scatter with a pooled standard deviation of "
+      << fmt(std::sqrt(squares / static_cast<double>(dof))) << " (" << pooled
+      << " cells with 2 or more trials); a cell's mean over n trials is uncertain by about that "
+         "over sqrt(n).\n\n";
+}
+
 // The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
 // 18, and among the align masks at puck mask 13.
 void crossArms(std::ostream& out, const std::map<MaskCell, double>& means) {
@@ -462,6 +481,7 @@ void maskStudy(std::ostream& out, const Study& s) {
   out << "(13, 18): rank " << r.rank << " of " << r.of << " at " << fmt(means.at(kPapersMasks))
       << "; " << r.rank - 1 << " higher, " << r.tied << " tied.\n\n";
   bestCells(out, means, cells);
+  trialScatter(out, cells);
   if (cross)
     crossArms(out, means);
   else

@@ -215,7 +215,7 @@ namespace {
 TEST(Report, TiedMaskCellsShareTheBestRankOfTheirTie) {
   const fs::path dir = scratch("report_ties");
   maskStudy(dir / "masks-a", {{12, 18}, {13, 18}, {14, 18}, {13, 17}},
-            {{0.5, 0.5}, {0.5}, {0.7}, {0.5}}, false);
+            {{0.5, 0.5}, {0.5}, {0.7, 0.9}, {0.5}}, false);
   maskStudy(dir / "masks-b", {{13, 18}, {12, 18}}, {{0.1}, {0.2}}, false);
   writeReport({dir / "masks-a", dir / "masks-b"}, dir / "report.md");
   const std::string r = slurp(dir / "report.md");
@@ -226,6 +226,12 @@ TEST(Report, TiedMaskCellsShareTheBestRankOfTheirTie) {
   EXPECT_NE(r.find("(masks-b): cells finished 2 of 2, 1 trial each. (13, 18): rank 2 of 2"),
             std::string::npos)
       << r;
+  // (12, 18): 0.5 and 0.5; (14, 18): 0.7 and 0.9, 0.02 of squares over 2 degrees of freedom.
+  EXPECT_NE(r.find("pooled standard deviation of 0.10 (2 cells with 2 or more trials)"),
+            std::string::npos)
+      << r;
+  EXPECT_EQ(r.find("pooled standard deviation", r.find("(masks-b)")), std::string::npos)
+      << "one trial per cell: no scatter to pool";
 }
 
 TEST(Report, EmbedsFinalStateRendersWithTheirRunsCondition) {
