@@ -402,7 +402,8 @@ std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, M
 void orderBitTable(std::ostream& out, const std::map<MaskCell, double>& means, bool cross) {
   out << "Mean final proportion of the cells with and without each order bit ("
       << (cross ? "each mask along its own arm" : "all cells") << "):\n\n"
-      << "| bit value | order (lines 5-16) | PUCK_MASK with | without | ALIGN_MASK with | without |\n"
+      << "| bit value | order (lines 5-16) | PUCK_MASK with | without | ALIGN_MASK with | "
+         "without |\n"
       << "|---|---|---|---|---|---|\n";
   const auto meanText = [](double v) { return std::isnan(v) ? std::string("-") : fmt(v); };
   for (int bit = 0; bit < 6; ++bit) {
