@@ -82,10 +82,10 @@ World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensi
       physics_(std::make_unique<phys::PhysicsWorld>(world.physics, world.arena.body, mode)),
       screen_(std::make_unique<sensors::TvScreen>(desc_.arena)),
       camera_(sensors::makePixyCamera(desc_)),
-      pixy_range_(std::make_unique<sensors::PixyRange>(desc_)) {
+      pixy_range_(std::make_unique<sensors::PixyRange>(desc_)),
+      every_sensor_(sensing == Sensing::kEverySensor) {
   steps_per_control_ =
       std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
-  every_sensor_ = sensing == Sensing::kEverySensor;
   const Placement placement = placeBodies(world);
   const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {

@@ -72,7 +72,9 @@ struct StuckStats {
 
 // Which sensors a control tick reads. Firmware reads what its controller uses, and a sensor
 // nobody reads costs nothing; a control log (trial.control_log) or a benchmark of the sensors
-// wants every reading, whatever the controller.
+// wants every reading, whatever the controller. "Every" means what control.csv records, the
+// phototransistors and the Pixy: the front proximity sensors stay read only for a controller whose
+// readsProximity() is true.
 enum class Sensing { kWhatControllersRead, kEverySensor };
 
 class World {
