@@ -296,9 +296,22 @@ enum class MaskAxis { kPuck, kAlign };
 int maskOf(const MaskCell& c, MaskAxis axis) {
   return axis == MaskAxis::kPuck ? c.first : c.second;
 }
-// On the cross through (13, 18), the cells along which the `axis` mask varies.
-bool onArm(const MaskCell& c, MaskAxis axis) {
-  return axis == MaskAxis::kPuck ? c.second == kPapersMasks.second : c.first == kPapersMasks.first;
+// On the cross through `centre`, the cells along which the `axis` mask varies.
+bool onArm(const MaskCell& c, MaskAxis axis, const MaskCell& centre) {
+  return axis == MaskAxis::kPuck ? c.second == centre.second : c.first == centre.first;
+}
+
+// The cell the experiment's `cross:` goes through (experiment.json keeps its values as text);
+// the paper's pair when it names no cross or a value is not a mask.
+MaskCell crossCentre(const nlohmann::json& exp) {
+  const auto mask = [&](const char* key, int fallback) {
+    if (!exp.contains("cross") || !exp["cross"].contains(key) || !exp["cross"][key].is_string())
+      return fallback;
+    const auto v = number(exp["cross"][key].get<std::string>());
+    return v ? static_cast<int>(*v) : fallback;
+  };
+  return {mask("robots.controller.puck_mask", kPapersMasks.first),
+          mask("robots.controller.align_mask", kPapersMasks.second)};
 }
 
 // Final proportion_in_goal of every ok run, per cell; empty when runs.csv lacks a column.
@@ -369,26 +382,33 @@ void trialScatter(std::ostream& out, const MaskCells& cells) {
          "over sqrt(n).\n\n";
 }
 
-// The rank of (13, 18) along each arm of a cross through it: among the puck masks at align mask
-// 18, and among the align masks at puck mask 13.
-void crossArms(std::ostream& out, const std::map<MaskCell, double>& means) {
-  const Rank puck =
-      rankOf(means, kPapersMasks, [](const MaskCell& c) { return onArm(c, MaskAxis::kPuck); });
-  const Rank align =
-      rankOf(means, kPapersMasks, [](const MaskCell& c) { return onArm(c, MaskAxis::kAlign); });
-  out << "The cells are the cross through (13, 18) (`cross:`), not the whole grid: PUCK_MASK 13 "
-         "ranks "
-      << puck.rank << " of " << puck.of << " puck masks at ALIGN_MASK 18; ALIGN_MASK 18 ranks "
-      << align.rank << " of " << align.of
-      << " align masks at PUCK_MASK 13. A pair far from both is not measured.\n\n";
+// The rank of (13, 18) along each arm of the cross that holds it: among the puck masks at the
+// centre's align mask, and among the align masks at the centre's puck mask.
+void crossArms(std::ostream& out, const std::map<MaskCell, double>& means, const MaskCell& centre) {
+  const auto arm = [&](MaskAxis axis) {
+    const bool puck = axis == MaskAxis::kPuck;
+    const std::string mine = puck ? "PUCK_MASK" : "ALIGN_MASK",
+                      other = puck ? "ALIGN_MASK" : "PUCK_MASK";
+    const int at = puck ? centre.second : centre.first;
+    const std::string masks =
+        (puck ? " puck masks at " : " align masks at ") + other + " " + std::to_string(at);
+    if (!onArm(kPapersMasks, axis, centre)) return "(13, 18) is not among the" + masks;
+    const Rank r =
+        rankOf(means, kPapersMasks, [&](const MaskCell& c) { return onArm(c, axis, centre); });
+    return mine + " " + std::to_string(maskOf(kPapersMasks, axis)) + " ranks " +
+           std::to_string(r.rank) + " of " + std::to_string(r.of) + masks;
+  };
+  out << "The cells are the cross through (" << centre.first << ", " << centre.second
+      << ") (`cross:`), not the whole grid: " << arm(MaskAxis::kPuck) << "; "
+      << arm(MaskAxis::kAlign) << ". A pair far from both is not measured.\n\n";
 }
 
 // Mean of the cell means with and without `bit` in the `axis` mask (NaN for none).
 std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, MaskAxis axis,
-                                      int bit, bool cross) {
+                                      int bit, const std::optional<MaskCell>& cross) {
   std::vector<double> with, without;
   for (const auto& [c, v] : means) {
-    if (cross && !onArm(c, axis)) continue;
+    if (cross && !onArm(c, axis, *cross)) continue;
     ((maskOf(c, axis) >> bit) & 1 ? with : without).push_back(v);
   }
   const auto mean = [](const std::vector<double>& x) {
@@ -399,7 +419,8 @@ std::pair<double, double> bitMarginal(const std::map<MaskCell, double>& means, M
 
 // Which orderings matter: a bit whose cells do much better with it than without is one the
 // controller should act on. On a cross each mask is taken along its own arm (the other fixed).
-void orderBitTable(std::ostream& out, const std::map<MaskCell, double>& means, bool cross) {
+void orderBitTable(std::ostream& out, const std::map<MaskCell, double>& means,
+                   const std::optional<MaskCell>& cross) {
   out << "Mean final proportion of the cells with and without each order bit ("
       << (cross ? "each mask along its own arm" : "all cells") << "):\n\n"
       << "| bit value | order (lines 5-16) | PUCK_MASK with | without | ALIGN_MASK with | "
@@ -469,7 +490,8 @@ void maskStudy(std::ostream& out, const Study& s) {
     return;
   }
   const std::map<MaskCell, double> means = cellMeans(cells);
-  const bool cross = s.exp.contains("cross");
+  const std::optional<MaskCell> cross =
+      s.exp.contains("cross") ? std::optional(crossCentre(s.exp)) : std::nullopt;
   out << "`" << s.dir.string() << "` (" << s.exp.value("name", std::string())
       << "): cells finished " << cells.size();
   if (s.exp.contains("conditions")) out << " of " << s.exp["conditions"].size();
@@ -484,7 +506,7 @@ void maskStudy(std::ostream& out, const Study& s) {
   bestCells(out, means, cells);
   trialScatter(out, cells);
   if (cross)
-    crossArms(out, means);
+    crossArms(out, means, *cross);
   else
     maskMarginalRanks(out, means);
   orderBitTable(out, means, cross);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "experiment/runner.hpp"
 #include "test_experiment.hpp"
 
@@ -43,9 +45,10 @@ void syntheticStudy(const fs::path& dir, const std::string& report, const std::s
 }
 
 // A mask study of `cells` (puck mask, align mask), run (c, t) ending at finals[c][t]; a cross
-// through (13, 18) when `cross`.
+// through `cross` when given.
 void maskStudy(const fs::path& dir, const std::vector<std::pair<int, int>>& cells,
-               const std::vector<std::vector<double>>& finals, bool cross) {
+               const std::vector<std::vector<double>>& finals,
+               std::optional<std::pair<int, int>> cross) {
   std::string conds = "[";
   for (std::size_t c = 0; c < cells.size(); ++c) {
     conds += (c ? ", [\"" : "[\"") + std::to_string(cells[c].first) + "\", \"" +
@@ -57,9 +60,11 @@ void maskStudy(const fs::path& dir, const std::vector<std::pair<int, int>>& cell
                 "{\"proportion_in_goal\": " + std::to_string(finals[c][t]) + "}");
     }
   }
-  const std::string cross_json = cross ? R"("cross": {"robots.controller.puck_mask": "13",
-      "robots.controller.align_mask": "18"}, )"
-                                       : "";
+  const std::string cross_json =
+      cross
+          ? R"("cross": {"robots.controller.puck_mask": ")" + std::to_string(cross->first) +
+                R"(", "robots.controller.align_mask": ")" + std::to_string(cross->second) + "\"}, "
+          : "";
   writeFile(dir / "experiment.json",
             R"({"name": ")" + dir.filename().string() + R"(", "report": "masks", "keys":
                 ["robots.controller.puck_mask", "robots.controller.align_mask"], )" +
@@ -153,7 +158,7 @@ TEST(Report, RecoveryAfterRepositioningAndTheMaskRank) {
       finals.push_back({v});
     }
   }
-  maskStudy(m, cells, finals, false);
+  maskStudy(m, cells, finals, std::nullopt);
   writeReport({p, m}, dir / "report.md");
   const std::string r = slurp(dir / "report.md");
   EXPECT_NE(
@@ -189,7 +194,7 @@ TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
   const fs::path m = scratch("report_cross") / "masks";
   // The cross through (13, 18) of puck_mask {12, 13, 14} x align_mask {17, 18, 19}.
   maskStudy(m, {{13, 18}, {12, 18}, {14, 18}, {13, 17}, {13, 19}},
-            {{0.5}, {0.7}, {0.2}, {0.3}, {0.4}}, true);
+            {{0.5}, {0.7}, {0.2}, {0.3}, {0.4}}, std::pair{13, 18});
   writeReport({m}, m / "report.md");
   const std::string r = slurp(m / "report.md");
   EXPECT_NE(r.find("(13, 18): rank 2 of 5 at 0.50; 1 higher, 0 tied."), std::string::npos) << r;
@@ -204,6 +209,24 @@ TEST(Report, ACrossOfMasksRanksThePapersPairAlongEachArm) {
       << r;
 }
 
+// A cross through (13, 5): (13, 18) sits on its align arm (puck mask 13), not on its puck arm
+// (align mask 5), and the order bits are taken along the arms through (13, 5).
+TEST(Report, ACrossThroughAnotherPairRanksThePapersPairOnTheArmThatHoldsIt) {
+  const fs::path m = scratch("report_cross_other") / "masks";
+  maskStudy(m, {{13, 5}, {12, 5}, {14, 5}, {13, 18}, {13, 19}}, {{0.3}, {0.6}, {0.1}, {0.5}, {0.7}},
+            std::pair{13, 5});
+  writeReport({m}, m / "report.md");
+  const std::string r = slurp(m / "report.md");
+  EXPECT_NE(r.find("The cells are the cross through (13, 5) (`cross:`), not the whole grid: "
+                   "(13, 18) is not among the puck masks at ALIGN_MASK 5; ALIGN_MASK 18 ranks 2 "
+                   "of 3 align masks at PUCK_MASK 13."),
+            std::string::npos)
+      << r;
+  // Bit value 1 along the puck arm (align 5): 13 (0.3) with it, 12 (0.6) and 14 (0.1) without;
+  // along the align arm (puck 13): 5 (0.3) and 19 (0.7) with it, 18 (0.5) without.
+  EXPECT_NE(r.find("| 1 | R >= C >= L | 0.30 | 0.35 | 0.50 | 0.50 |"), std::string::npos) << r;
+}
+
 }  // namespace
 }  // namespace zt::exp
 
@@ -215,8 +238,8 @@ namespace {
 TEST(Report, TiedMaskCellsShareTheBestRankOfTheirTie) {
   const fs::path dir = scratch("report_ties");
   maskStudy(dir / "masks-a", {{12, 18}, {13, 18}, {14, 18}, {13, 17}},
-            {{0.5, 0.5}, {0.5}, {0.7, 0.9}, {0.5}}, false);
-  maskStudy(dir / "masks-b", {{13, 18}, {12, 18}}, {{0.1}, {0.2}}, false);
+            {{0.5, 0.5}, {0.5}, {0.7, 0.9}, {0.5}}, std::nullopt);
+  maskStudy(dir / "masks-b", {{13, 18}, {12, 18}}, {{0.1}, {0.2}}, std::nullopt);
   writeReport({dir / "masks-a", dir / "masks-b"}, dir / "report.md");
   const std::string r = slurp(dir / "report.md");
   EXPECT_NE(r.find("(masks-a): cells finished 4 of 4, 1-2 trials each. (13, 18): rank 2 of 4 at "
