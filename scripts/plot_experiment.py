@@ -79,9 +79,11 @@ def heatmap(plt, exp, rows, spec, path):
     xs = sorted({v[xi] for v in exp["conditions"]}, key=lambda s: float(s))
     ys = sorted({v[yi] for v in exp["conditions"]}, key=lambda s: float(s))
     grid = [[math.nan] * len(xs) for _ in ys]
+    trials = set()
     for c, r in final_rows(rows).items():
         v = exp["conditions"][c]
         grid[ys.index(v[yi])][xs.index(v[xi])] = num(r[metric + "_mean"])
+        trials.add(int(r["n"]))
     fig, ax = plt.subplots(figsize=(8, 7))
     im = ax.imshow(grid, origin="lower", aspect="auto", interpolation="nearest",
                    extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
@@ -91,7 +93,8 @@ def heatmap(plt, exp, rows, spec, path):
     ax.set_yticks(range(0, len(ys), step), [ys[i] for i in range(0, len(ys), step)])
     ax.set_xlabel(spec["x"])
     ax.set_ylabel(spec["y"])
-    ax.set_title(f"{exp.get('name', '')}: final {metric} (mean over trials)")
+    n = "-".join(str(t) for t in sorted({min(trials, default=0), max(trials, default=0)}))
+    ax.set_title(f"{exp.get('name', '')}: final {metric} (mean of {n} trials per cell)")
     fig.colorbar(im, ax=ax, label=metric)
     if exp.get("report") == "masks" and "13" in xs and "18" in ys:  # the paper's choice
         ax.plot(xs.index("13"), ys.index("18"), marker="o", markersize=12, markerfacecolor="none",

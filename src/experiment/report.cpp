@@ -365,12 +365,13 @@ std::string trialsPerCell(const MaskCells& cells) {
 
 // How far one trial of a cell is from another: the pooled standard deviation over the cells with
 // two or more trials, so a reader can tell what a rank made from one trial per cell is worth.
-void trialScatter(std::ostream& out, const MaskCells& cells) {
+void trialScatter(std::ostream& out, const MaskCells& cells,
+                  const std::map<MaskCell, double>& means) {
   double squares = 0.0;
   std::size_t dof = 0, pooled = 0;
   for (const auto& [cell, v] : cells) {
     if (v.size() < 2) continue;
-    const double mean = summarize(v).mean;
+    const double mean = means.at(cell);
     for (const double x : v) squares += (x - mean) * (x - mean);
     dof += v.size() - 1;
     ++pooled;
@@ -504,7 +505,7 @@ void maskStudy(std::ostream& out, const Study& s) {
   out << "(13, 18): rank " << r.rank << " of " << r.of << " at " << fmt(means.at(kPapersMasks))
       << "; " << r.rank - 1 << " higher, " << r.tied << " tied.\n\n";
   bestCells(out, means, cells);
-  trialScatter(out, cells);
+  trialScatter(out, cells, means);
   if (cross)
     crossArms(out, means, *cross);
   else
