@@ -93,7 +93,8 @@ def heatmap(plt, exp, rows, spec, path):
     ax.set_yticks(range(0, len(ys), step), [ys[i] for i in range(0, len(ys), step)])
     ax.set_xlabel(spec["x"])
     ax.set_ylabel(spec["y"])
-    n = "-".join(str(t) for t in sorted({min(trials, default=0), max(trials, default=0)}))
+    lo, hi = min(trials, default=0), max(trials, default=0)
+    n = f"{lo}" if lo == hi else f"{lo}-{hi}"
     ax.set_title(f"{exp.get('name', '')}: final {metric} (mean of {n} trials per cell)")
     fig.colorbar(im, ax=ax, label=metric)
     if exp.get("report") == "masks" and "13" in xs and "18" in ys:  # the paper's choice

@@ -301,17 +301,19 @@ bool onArm(const MaskCell& c, MaskAxis axis, const MaskCell& centre) {
   return axis == MaskAxis::kPuck ? c.second == centre.second : c.first == centre.first;
 }
 
-// The cell the experiment's `cross:` goes through (experiment.json keeps its values as text);
-// the paper's pair when it names no cross or a value is not a mask.
-MaskCell crossCentre(const nlohmann::json& exp) {
+// The cell the experiment's `cross:` goes through (experiment.json keeps its values as text), none
+// for a grid; a mask it does not name as a number is taken from the paper's pair.
+std::optional<MaskCell> crossCentre(const nlohmann::json& exp) {
+  if (!exp.contains("cross")) return std::nullopt;
+  const nlohmann::json& cross = exp["cross"];
   const auto mask = [&](const char* key, int fallback) {
-    if (!exp.contains("cross") || !exp["cross"].contains(key) || !exp["cross"][key].is_string())
-      return fallback;
-    const auto v = number(exp["cross"][key].get<std::string>());
+    const auto v = cross.contains(key) && cross[key].is_string()
+                       ? number(cross[key].get<std::string>())
+                       : std::nullopt;
     return v ? static_cast<int>(*v) : fallback;
   };
-  return {mask("robots.controller.puck_mask", kPapersMasks.first),
-          mask("robots.controller.align_mask", kPapersMasks.second)};
+  return MaskCell{mask("robots.controller.puck_mask", kPapersMasks.first),
+                  mask("robots.controller.align_mask", kPapersMasks.second)};
 }
 
 // Final proportion_in_goal of every ok run, per cell; empty when runs.csv lacks a column.
@@ -491,8 +493,7 @@ void maskStudy(std::ostream& out, const Study& s) {
     return;
   }
   const std::map<MaskCell, double> means = cellMeans(cells);
-  const std::optional<MaskCell> cross =
-      s.exp.contains("cross") ? std::optional(crossCentre(s.exp)) : std::nullopt;
+  const std::optional<MaskCell> cross = crossCentre(s.exp);
   out << "`" << s.dir.string() << "` (" << s.exp.value("name", std::string())
       << "): cells finished " << cells.size();
   if (s.exp.contains("conditions")) out << " of " << s.exp["conditions"].size();
