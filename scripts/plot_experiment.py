@@ -1,9 +1,12 @@
 #!/usr/bin/python3
-"""Plots of an experiment folder (zumotwin experiment / aggregate): reads DIR/aggregate.csv and
-DIR/experiment.json, writes DIR/plots/<metric>.png (mean over time per condition with its 95 %
-confidence band) and, when the experiment names a heatmap, DIR/plots/heatmap_<metric>.png (the
-metric's final mean over two grid keys) and, for a `cross:` experiment, DIR/plots/cross_<metric>.png
-(the final mean and 95 % interval along each key's sweep through the centre). Needs Debian's python3-matplotlib; exits 3 without it.
+"""Plots of an experiment folder (zumotwin experiment / aggregate): reads DIR/experiment.json,
+DIR/aggregate.csv and DIR/runs.csv, writes DIR/plots/<metric>.png (mean over time per condition
+with its 95 % confidence band) and, for a `cross:` experiment, DIR/plots/cross_<metric>.png (the
+final mean and 95 % interval along each key's sweep through the centre), both from aggregate.csv,
+and, when the experiment names a heatmap, DIR/plots/heatmap_<metric>.png (the mean over each
+cell's ok runs of the metric's final value, from runs.csv: the values the report ranks, and a
+folder holding only experiment.json and runs.csv, like docs/example-report/masks, can be
+redrawn). Needs Debian's python3-matplotlib; exits 3 without it.
 
 Usage: /usr/bin/python3 scripts/plot_experiment.py DIR
 """
@@ -16,12 +19,19 @@ import sys
 MAX_LINES = 12  # more conditions than this make a line plot unreadable: heatmap or none
 
 
+def read_csv(path):
+    """Its rows, or [] when the file does not exist."""
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
 def load(dir_):
     with open(os.path.join(dir_, "experiment.json")) as f:
         exp = json.load(f)
-    with open(os.path.join(dir_, "aggregate.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return exp, rows
+    rows = read_csv(os.path.join(dir_, "aggregate.csv"))
+    return exp, rows, read_csv(os.path.join(dir_, "runs.csv"))
 
 
 def metrics_of(rows):
@@ -72,7 +82,16 @@ def final_rows(rows):
     return last
 
 
-def heatmap(plt, exp, rows, spec, path):
+def final_values(runs, metric):
+    """condition -> the metric's final value of each of its ok runs (runs.csv)."""
+    values = {}
+    for r in runs:
+        if r.get("status") == "ok" and r.get(metric, "") != "":
+            values.setdefault(int(r["condition"]), []).append(float(r[metric]))
+    return values
+
+
+def heatmap(plt, exp, runs, spec, path):
     keys = exp["keys"]
     xi, yi = keys.index(spec["x"]), keys.index(spec["y"])
     metric = spec["metric"]
@@ -80,10 +99,10 @@ def heatmap(plt, exp, rows, spec, path):
     ys = sorted({v[yi] for v in exp["conditions"]}, key=lambda s: float(s))
     grid = [[math.nan] * len(xs) for _ in ys]
     trials = set()
-    for c, r in final_rows(rows).items():
+    for c, vs in final_values(runs, metric).items():
         v = exp["conditions"][c]
-        grid[ys.index(v[yi])][xs.index(v[xi])] = num(r[metric + "_mean"])
-        trials.add(int(r["n"]))
+        grid[ys.index(v[yi])][xs.index(v[xi])] = sum(vs) / len(vs)
+        trials.add(len(vs))
     fig, ax = plt.subplots(figsize=(8, 7))
     im = ax.imshow(grid, origin="lower", aspect="auto", interpolation="nearest",
                    extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
@@ -148,8 +167,9 @@ def main():
         print("plot_experiment.py: python3-matplotlib is not installed (apt-get install "
               "python3-matplotlib): no plots", file=sys.stderr)
         return 3
-    exp, rows = load(dir_)
-    if not rows:
+    exp, rows, runs = load(dir_)
+    spec = exp.get("heatmap")
+    if not rows and not (spec and final_values(runs, spec["metric"])):
         print(f"plot_experiment.py: {dir_}/aggregate.csv has no rows (no metrics.csv in any run): "
               "no plots", file=sys.stderr)
         return 0
@@ -164,9 +184,8 @@ def main():
         for m in wanted:
             if m in metrics_of(rows):
                 cross_plot(plt, exp, rows, m, os.path.join(out, f"cross_{m}.png"))
-    spec = exp.get("heatmap")
-    if spec and spec["metric"] in metrics_of(rows):
-        heatmap(plt, exp, rows, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))
+    if spec and final_values(runs, spec["metric"]):
+        heatmap(plt, exp, runs, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))
     return 0
 
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -145,6 +146,23 @@ TEST(Runner, ACrossExperimentRunsItsConditionsAndDrawsEachArm) {
   EXPECT_EQ(exp["cross"]["pucks.count"], "3");
   EXPECT_EQ(exp["conditions"].dump(), R"([["3","1"],["2","1"],["4","1"],["3","2"]])");
   EXPECT_TRUE(fs::exists(dir / "out" / "plots" / "cross_proportion_in_goal.png"));
+}
+
+// A sweep's example folder ships experiment.json and runs.csv only (no run folders, no
+// aggregate.csv); its heatmap must still be redrawn from the final values in runs.csv.
+TEST(Runner, AHeatmapIsRedrawnFromRunsCsvWithoutTheAggregate) {
+  const fs::path dir = scratch("heatmap");
+  writeFile(dir / "experiment.json",
+            R"({"name": "tiny", "keys": ["a", "b"], "conditions": [["0","0"],["0","1"],["1","0"],)"
+            R"(["1","1"]], "heatmap": {"x": "a", "y": "b", "metric": "proportion_in_goal"}})");
+  writeFile(dir / "runs.csv",
+            "run_id,condition,a,b,trial,seed,status,error,run_wall_time_s,proportion_in_goal\n"
+            "c000-t00,0,0,0,0,1,ok,,1.0,0.1\nc001-t00,1,0,1,0,2,ok,,1.0,0.2\n"
+            "c002-t00,2,1,0,0,3,failed,killed,1.0,\nc003-t00,3,1,1,0,4,ok,,1.0,0.4\n");
+  const fs::path script = fs::path(ZT_SOURCE_ROOT) / "scripts" / "plot_experiment.py";
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_TRUE(fs::exists(dir / "plots" / "heatmap_proportion_in_goal.png"));
 }
 
 TEST(Runner, OneAndTwoJobsGiveIdenticalRunsAndAggregate) {
