@@ -91,7 +91,7 @@ def final_values(runs, metric):
     return values
 
 
-def heatmap(plt, exp, runs, spec, path):
+def heatmap(plt, exp, finals, spec, path):
     keys = exp["keys"]
     xi, yi = keys.index(spec["x"]), keys.index(spec["y"])
     metric = spec["metric"]
@@ -99,7 +99,7 @@ def heatmap(plt, exp, runs, spec, path):
     ys = sorted({v[yi] for v in exp["conditions"]}, key=lambda s: float(s))
     grid = [[math.nan] * len(xs) for _ in ys]
     trials = set()
-    for c, vs in final_values(runs, metric).items():
+    for c, vs in finals.items():
         v = exp["conditions"][c]
         grid[ys.index(v[yi])][xs.index(v[xi])] = sum(vs) / len(vs)
         trials.add(len(vs))
@@ -169,7 +169,8 @@ def main():
         return 3
     exp, rows, runs = load(dir_)
     spec = exp.get("heatmap")
-    if not rows and not (spec and final_values(runs, spec["metric"])):
+    finals = final_values(runs, spec["metric"]) if spec else {}
+    if not rows and not finals:
         print(f"plot_experiment.py: {dir_}/aggregate.csv has no rows (no metrics.csv in any run): "
               "no plots", file=sys.stderr)
         return 0
@@ -184,8 +185,8 @@ def main():
         for m in wanted:
             if m in metrics_of(rows):
                 cross_plot(plt, exp, rows, m, os.path.join(out, f"cross_{m}.png"))
-    if spec and final_values(runs, spec["metric"]):
-        heatmap(plt, exp, runs, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))
+    if finals:
+        heatmap(plt, exp, finals, spec, os.path.join(out, f"heatmap_{spec['metric']}.png"))
     return 0
 
 
