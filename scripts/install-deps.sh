@@ -19,6 +19,7 @@ PACKAGES=(
   libbenchmark-dev                     # micro-benchmarks
   clang-format
   python3-matplotlib                   # experiment plots (scripts/plot_experiment.py, /usr/bin/python3)
+  python3-numpy python3-scipy python3-sklearn python3-optuna python3-yaml python3-pytest  # python/ studies
 )
 
 missing=()

@@ -12,7 +12,8 @@ add_executable(zumotwin
   camera_check_command.cpp
   kinematic_command.cpp
   skirt_command.cpp
-  skirt_bench_command.cpp)
+  skirt_bench_command.cpp
+  python_tools.cpp)
 target_link_libraries(zumotwin PRIVATE
   zt_experiment
   zt_sim

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace zt::cli {
 
@@ -27,5 +28,7 @@ Command addCameraCheckCommand(CLI::App& app);
 Command addSkirtCommand(CLI::App& app);
 Command addSkirtBenchCommand(CLI::App& app);
 Command addKinematicCommand(CLI::App& app);
+// The subcommands written in Python (python_tools.cpp), one per row of its table.
+std::vector<Command> addPythonToolCommands(CLI::App& app);
 
 }  // namespace zt::cli

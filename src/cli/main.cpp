@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <utility>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -12,7 +13,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"zumotwin: a 3-D rigid-body digital twin of a Zumo 32U4 swarm on a TV"};
   app.require_subcommand(1);
-  const std::vector<zt::cli::Command> commands{
+  std::vector<zt::cli::Command> commands{
       // clang-format off
       zt::cli::addRunCommand(app),
       zt::cli::addListCommand(app),
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
       zt::cli::addKinematicCommand(app),
       // clang-format on
   };
+  for (zt::cli::Command& c : zt::cli::addPythonToolCommands(app)) commands.push_back(std::move(c));
 
   try {
     app.parse(argc, argv);
