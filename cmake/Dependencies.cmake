@@ -1,7 +1,7 @@
 # Every third-party library is found here once; each is then linked by exactly one src/ folder
 # (Bullet: physics; urdfdom, assimp, yaml-cpp: description, which reads every input file; OSMesa:
 # render; CLI11: cli; nlohmann-json: experiment, which writes the outputs). Tests may use any.
-# Traps are in ../shared/reference/engineering-notes.md §2.
+# Traps are in docs/engineering-notes.md §2.
 find_package(PkgConfig REQUIRED)
 
 # Bullet, float precision (btScalar = float). Module mode (CMake's FindBullet) gives absolute paths;

@@ -9,7 +9,7 @@ Writes, bit-identically on every run:
   models/README.md   the mesh table and the mass table (generated so it never drifts from the files).
 
 Python 3 standard library only. Every dimension is a named constant below with its unit and its source
-in /work/shared/reference/hardware.md ("hardware.md §N", confidence H/M/L/EST as defined there).
+in docs/hardware.md ("docs/hardware.md §N", confidence H/M/L/EST as defined there).
 
 Mass properties (mass, COM, inertia about the COM) are computed here from simple solids (boxes,
 cylinders, polygon prisms; hollow parts as a solid minus a solid) combined with the parallel-axis
@@ -25,41 +25,41 @@ import sys
 # =====================================================================================================
 
 # ---- Zumo 32U4 chassis (robot frame: x forward, y left, z up, origin on the floor under the centre) --
-CHASSIS_LENGTH = 0.086        # m, x; hardware.md §1 length without blade ≈ 86 mm (48 axle + 38 sprocket) (M)
+CHASSIS_LENGTH = 0.086        # m, x; docs/hardware.md §1 length without blade ≈ 86 mm (48 axle + 38 sprocket) (M)
 CHASSIS_BODY_WIDTH = 0.072    # m, y; the tub between the tracks: 85 mm gauge − 13 mm track, §2 (M, geometry)
-CHASSIS_BODY_HEIGHT = 0.030   # m, z; hardware.md §15 chassis box height 0.030 m (L/EST)
-CHASSIS_CLEARANCE = 0.005     # m, underside above the floor; hardware.md §15 (L: Pet-Mk-IV uses 6 mm)
+CHASSIS_BODY_HEIGHT = 0.030   # m, z; docs/hardware.md §15 chassis box height 0.030 m (L/EST)
+CHASSIS_CLEARANCE = 0.005     # m, underside above the floor; docs/hardware.md §15 (L: Pet-Mk-IV uses 6 mm)
 MAIN_BOARD_THICKNESS = 0.0016  # m, standard FR-4 PCB thickness (EST)
 COMPONENT_BLOCK_X = 0.060     # m, board components/LCD/standoffs block on the main board (EST, visual only)
 COMPONENT_BLOCK_Y = 0.050     # m, same (EST)
-COMPONENT_TOP_Z = 0.040       # m, top of the board stack; hardware.md §1 height incl. main board 38–40 mm (L)
-CHASSIS_MASS = 0.25           # kg; hardware.md §1: ≈160 g bare + 4 NiMH ≈104–120 g, less the belts (EST)
-CHASSIS_COM_Z = 0.015         # m; hardware.md §1 COM of the bare Zumo ≈ 12–15 mm, cells low in the tub (EST)
+COMPONENT_TOP_Z = 0.040       # m, top of the board stack; docs/hardware.md §1 height incl. main board 38–40 mm (L)
+CHASSIS_MASS = 0.25           # kg; docs/hardware.md §1: ≈160 g bare + 4 NiMH ≈104–120 g, less the belts (EST)
+CHASSIS_COM_Z = 0.015         # m; docs/hardware.md §1 COM of the bare Zumo ≈ 12–15 mm, cells low in the tub (EST)
 
-# ---- Tracks and sprockets (hardware.md §2, §15) ----
-TRACK_GAUGE = 0.085           # m, track centre-to-centre; hardware.md §2 gauge 85 mm (M)
-TRACK_WIDTH = 0.013           # m, belt width (y); hardware.md §2 ≈ 12–13 mm = 98 − 85 (L)
-SPROCKET_DIAMETER = 0.0375    # m, track outer Ø over the sprocket; hardware.md §2 38–39, §3/§4 use 37.5 (M)
-AXLE_SPACING = 0.048          # m, sprocket axle spacing; hardware.md §2 ≈ 48 mm (M)
+# ---- Tracks and sprockets (docs/hardware.md §2, §15) ----
+TRACK_GAUGE = 0.085           # m, track centre-to-centre; docs/hardware.md §2 gauge 85 mm (M)
+TRACK_WIDTH = 0.013           # m, belt width (y); docs/hardware.md §2 ≈ 12–13 mm = 98 − 85 (L)
+SPROCKET_DIAMETER = 0.0375    # m, track outer Ø over the sprocket; docs/hardware.md §2 38–39, §3/§4 use 37.5 (M)
+AXLE_SPACING = 0.048          # m, sprocket axle spacing; docs/hardware.md §2 ≈ 48 mm (M)
 BELT_THICKNESS = 0.0025       # m, silicone belt incl. teeth (EST, visual only)
 SPROCKET_WIDTH = 0.010        # m, sprocket disc width inside the belt (EST, visual only)
 SPROCKET_GAP = 0.0005         # m, radial gap sprocket–belt so the two surfaces never coincide (visual only)
 TRACK_MASS = 0.005            # kg per belt (EST: ≈ 86 × 13 × 2.5 mm of silicone ≈ 4–5 g)
-CONTACT_SPHERE_RADIUS = 0.004  # m; hardware.md §15 Bullet contacts: 3 spheres r 0.004 per track
-CONTACT_SPHERE_X = (-0.024, 0.0, 0.024)  # m; hardware.md §15, under the two axles and midway
+CONTACT_SPHERE_RADIUS = 0.004  # m; docs/hardware.md §15 Bullet contacts: 3 spheres r 0.004 per track
+CONTACT_SPHERE_X = (-0.024, 0.0, 0.024)  # m; docs/hardware.md §15, under the two axles and midway
 
-# ---- Skirt, wedge and acrylic plate (hardware.md §14, §15) ----
-SKIRT_RADIUS = 0.069          # m, circle radius r; hardware.md §14 (L: 40 px × 1.72 mm/px), §15
-WEDGE_APEX_X = 0.119          # m, apex distance L ahead of the centre; hardware.md §14 (L), §15
-SKIRT_BAND_THICKNESS = 0.005  # m, foam board; hardware.md §14 ≈ 5 mm (EST), §15
-SKIRT_BOTTOM_Z = 0.002        # m, floor clearance; hardware.md §15 (EST; must stay below the puck height)
-SKIRT_TOP_Z = 0.027           # m, = bottom + 0.025 band height; hardware.md §15 (EST)
+# ---- Skirt, wedge and acrylic plate (docs/hardware.md §14, §15) ----
+SKIRT_RADIUS = 0.069          # m, circle radius r; docs/hardware.md §14 (L: 40 px × 1.72 mm/px), §15
+WEDGE_APEX_X = 0.119          # m, apex distance L ahead of the centre; docs/hardware.md §14 (L), §15
+SKIRT_BAND_THICKNESS = 0.005  # m, foam board; docs/hardware.md §14 ≈ 5 mm (EST), §15
+SKIRT_BOTTOM_Z = 0.002        # m, floor clearance; docs/hardware.md §15 (EST; must stay below the puck height)
+SKIRT_TOP_Z = 0.027           # m, = bottom + 0.025 band height; docs/hardware.md §15 (EST)
 SKIRT_ARC_SEGMENTS = 64       # segments on the circular arc (≥ 48 points requested; 65 points + apex)
-FOAM_AREAL_DENSITY = 0.3      # kg/m², 5 mm foam board; hardware.md §14 (EST)
+FOAM_AREAL_DENSITY = 0.3      # kg/m², 5 mm foam board; docs/hardware.md §14 (EST)
 ACRYLIC_DENSITY = 1190.0      # kg/m³, PMMA (handbook value); only used to report the implied cut-outs
 PLATE_BOTTOM_Z = COMPONENT_TOP_Z  # m, the acrylic plate rests on the main-board stack
-PLATE_THICKNESS = 0.003       # m; hardware.md §1 "2–3 mm acrylic" (EST)
-SKIRT_MASS = 0.05             # kg, plate + band; hardware.md §1 plate + skirt + mount ≈ 30–70 g (EST)
+PLATE_THICKNESS = 0.003       # m; docs/hardware.md §1 "2–3 mm acrylic" (EST)
+SKIRT_MASS = 0.05             # kg, plate + band; docs/hardware.md §1 plate + skirt + mount ≈ 30–70 g (EST)
 
 # ---- Pixy mount post and robot marker ----
 MOUNT_SIDE = 0.012            # m, square post cross-section (EST)
@@ -71,50 +71,50 @@ MARKER_HEIGHT = 0.035         # m (EST)
 MARKER_CENTRE_Z = 0.065       # m, collar spans 0.0475–0.0825, above the plate, below the Pixy (EST)
 MARKER_MASS = 0.005           # kg (EST)
 
-# ---- Pixy CMUcam5 (hardware.md §8, §15) ----
-PIXY_WIDTH = 0.053            # m, y; hardware.md §8 size 53 × 51 × 36 mm (M)
+# ---- Pixy CMUcam5 (docs/hardware.md §8, §15) ----
+PIXY_WIDTH = 0.053            # m, y; docs/hardware.md §8 size 53 × 51 × 36 mm (M)
 PIXY_HEIGHT = 0.051           # m, z; same
 PIXY_DEPTH = 0.036            # m, x, board stack + lens; same
 LENS_DIAMETER = 0.014         # m, M12 lens barrel (EST)
 LENS_LENGTH = 0.012           # m, lens protrusion in front of the board stack (EST)
 PIXY_BODY_DEPTH = PIXY_DEPTH - LENS_LENGTH  # m, 0.024: board stack, centred on the pixy link origin
-# m, body centre on the centre line (hardware.md §8, §15: EST 80-120 mm high, 20-40 deg down). 0.12 m
+# m, body centre on the centre line (docs/hardware.md §8, §15: EST 80-120 mm high, 20-40 deg down). 0.12 m
 # high and 0.05 m ahead so that the lens sees the top of a puck touching the wedge apex over the
 # 27 mm skirt wall: OC2's puck rule steers by the puck it is pushing. From (0.01, 0, 0.10) the wall
 # hid that puck and the robots swept pucks outwards (docs/oc2-diagnosis.md §3).
 PIXY_POSITION = (0.050, 0.0, 0.120)
-PIXY_PITCH = math.radians(30.0)      # rad, tilt down; hardware.md §15 30° down (EST)
-PIXY_MASS = 0.027             # kg; hardware.md §8 27 g (M)
+PIXY_PITCH = math.radians(30.0)      # rad, tilt down; docs/hardware.md §15 30° down (EST)
+PIXY_MASS = 0.027             # kg; docs/hardware.md §8 27 g (M)
 PIXY_LENS_MASS = 0.003        # kg, share of the 27 g in the lens (EST)
 
-# ---- Sensor frames (hardware.md §5, §15) ----
+# ---- Sensor frames (docs/hardware.md §5, §15) ----
 PROXIMITY_FRONT_POSITION = (0.043, 0.0, 0.020)  # m, chassis front face, mid height (EST; §6 front IR)
-LINE_SENSOR_X = 0.045         # m; hardware.md §5 x ≈ +45 for all (L), §15
-LINE_SENSOR_Z = 0.0035        # m; hardware.md §5 3–4 mm above the floor (L), §15 0.0035
-LINE_SENSOR_Y = (0.045, 0.010, 0.0, -0.010, -0.045)  # m, DN1 … DN5; hardware.md §5 (L), §15
+LINE_SENSOR_X = 0.045         # m; docs/hardware.md §5 x ≈ +45 for all (L), §15
+LINE_SENSOR_Z = 0.0035        # m; docs/hardware.md §5 3–4 mm above the floor (L), §15 0.0035
+LINE_SENSOR_Y = (0.045, 0.010, 0.0, -0.010, -0.045)  # m, DN1 … DN5; docs/hardware.md §5 (L), §15
 
-# ---- Lego pucks (hardware.md §13) ----
-STUD_PITCH = 0.008            # m; hardware.md §13 (H)
-PART_SHORTFALL = 0.0002       # m, parts are 0.2 mm short of n × pitch; hardware.md §13 (H)
-BRICK_HEIGHT = 0.0096         # m, without studs; hardware.md §13 (H)
-PLATE_HEIGHT = 0.0032         # m, without studs; hardware.md §13 (H)
-STUD_DIAMETER = 0.0048        # m; hardware.md §13 4.8–5.0 (H)
-STUD_HEIGHT = 0.0017          # m; hardware.md §13 +1.7–1.8 (H)
-LEGO_WALL = 0.0012            # m, side wall; hardware.md §13 wall 1.2 mm (M)
+# ---- Lego pucks (docs/hardware.md §13) ----
+STUD_PITCH = 0.008            # m; docs/hardware.md §13 (H)
+PART_SHORTFALL = 0.0002       # m, parts are 0.2 mm short of n × pitch; docs/hardware.md §13 (H)
+BRICK_HEIGHT = 0.0096         # m, without studs; docs/hardware.md §13 (H)
+PLATE_HEIGHT = 0.0032         # m, without studs; docs/hardware.md §13 (H)
+STUD_DIAMETER = 0.0048        # m; docs/hardware.md §13 4.8–5.0 (H)
+STUD_HEIGHT = 0.0017          # m; docs/hardware.md §13 +1.7–1.8 (H)
+LEGO_WALL = 0.0012            # m, side wall; docs/hardware.md §13 wall 1.2 mm (M)
 LEGO_TOP = 0.0010             # m, top thickness (EST; common Lego dimension drawings)
 TUBE_OD = 0.00651             # m, underside tube outer Ø (EST; common Lego dimension drawings)
 TUBE_ID = 0.0048              # m, underside tube inner Ø (EST; same)
-ABS_DENSITY = 1050.0          # kg/m³; hardware.md §13 ABS 1.04–1.06 g/cm³ (M)
+ABS_DENSITY = 1050.0          # kg/m³; docs/hardware.md §13 ABS 1.04–1.06 g/cm³ (M)
 STUD_SEGMENTS = 16            # facets per stud (visual)
 
 # ---- LG 75UK6190 arena (arena frame: origin at the screen's bottom-left corner, screen at z = 0) ----
-SCREEN_W = 1.649              # m, active area along x; hardware.md §11 (M geometry, L 74.5")
-SCREEN_H = 0.928              # m, active area along y; hardware.md §11
+SCREEN_W = 1.649              # m, active area along x; docs/hardware.md §11 (M geometry, L 74.5")
+SCREEN_H = 0.928              # m, active area along y; docs/hardware.md §11
 SCREEN_COLLISION_DEPTH = 0.02  # m, collision slab under the screen surface (thick enough for Bullet)
 BEZEL = 0.01                  # m, TV body beyond the active area on each side (EST)
 PANEL_DEPTH = 0.06            # m, TV body thickness below the screen (EST)
 WALL_THICKNESS = 0.02         # m (EST)
-WALL_HEIGHT = 0.03            # m; hardware.md §15 walls 0.03 m high (EST)
+WALL_HEIGHT = 0.03            # m; docs/hardware.md §15 walls 0.03 m high (EST)
 
 # ---- Colours (linear RGBA 0..1; one material per visual) ----
 MATERIALS = {
@@ -125,10 +125,10 @@ MATERIALS = {
     "mount_grey": (0.55, 0.55, 0.57, 1.0),      # camera post
     "pixy_dark": (0.12, 0.12, 0.14, 1.0),       # Pixy board and lens
     # Marker seen by other robots' Pixys: saturated green, the colour farthest from both the red pucks
-    # and the grey screen in the Pixy chroma u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (hardware.md §9);
+    # and the grey screen in the Pixy chroma u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (docs/hardware.md §9);
     # see marker_chroma_note().
     "robot_marker": (0.10, 0.80, 0.10, 1.0),
-    "puck_red": (0.80, 0.05, 0.05, 1.0),        # red Lego; hardware.md §13 (H: red)
+    "puck_red": (0.80, 0.05, 0.05, 1.0),        # red Lego; docs/hardware.md §13 (H: red)
     "tv_screen": (0.0, 0.0, 0.0, 1.0),          # black; the renderer maps the field image onto it
     "tv_panel": (0.15, 0.15, 0.16, 1.0),        # TV body
     "arena_wall": (0.80, 0.80, 0.80, 1.0),      # light-grey walls
@@ -551,7 +551,7 @@ def obj_text(mesh, header):
 # =====================================================================================================
 
 def skirt_outline():
-    """Circle r about the origin plus the tangent triangle with apex at (L, 0) (hardware.md §14,
+    """Circle r about the origin plus the tangent triangle with apex at (L, 0) (docs/hardware.md §14,
     BOTSlab/cwaggle CPlowBody). CCW from the apex; arc points carry radial normals, the apex is a corner.
     At the tangent points the radial normal equals the straight side's normal, so shading is smooth there."""
     r, big_l = SKIRT_RADIUS, WEDGE_APEX_X
@@ -676,7 +676,7 @@ class LegoPart:
         self.title = title
         self.studs = studs                    # studs per side (square parts)
         self.height = height                  # m, body height without studs
-        self.expected_mass = expected_mass    # kg, hardware.md §13 / brief figure, checked to ±10 %
+        self.expected_mass = expected_mass    # kg, docs/hardware.md §13 / brief figure, checked to ±10 %
         self.side = studs * STUD_PITCH - PART_SHORTFALL
 
     def stud_centres(self):
@@ -939,7 +939,7 @@ def zumo_robot():
     # chassis box volume, taken about the given COM.
     base = Link("base_link", [
         "Zumo 32U4 chassis tub with 4 AA NiMH cells and main board. Frame: x forward, y left, z up,",
-        "origin on the floor under the chassis centre. hardware.md 1, 15 (mass and COM EST)."],
+        "origin on the floor under the chassis centre. docs/hardware.md §1, §15 (mass and COM EST)."],
         [Visual(("mesh", "zumo_chassis.obj"), "zumo_black")],
         [Collision("chassis", ("box", body_size), (0, 0, body_centre_z))],
         solid_box_inertial(CHASSIS_MASS, body_size, (0, 0, CHASSIS_COM_Z)))
@@ -949,8 +949,8 @@ def zumo_robot():
 
     def track(side):
         return Link(side + "_track", [
-            "%s silicone track: belt loop over two sprockets (hardware.md 2). Contact = 3 spheres" % side,
-            "on the floor (hardware.md 15): several contacts per track are needed for skid steering."],
+            "%s silicone track: belt loop over two sprockets (docs/hardware.md §2). Contact = 3 spheres" % side,
+            "on the floor (docs/hardware.md §15): several contacts per track are needed for skid steering."],
             [Visual(("mesh", "zumo_track.obj"), "track_silicone")],
             [Collision("%s_track_contact_%d" % (side, k), ("sphere", CONTACT_SPHERE_RADIUS),
                        (x, 0, CONTACT_SPHERE_RADIUS)) for k, x in enumerate(CONTACT_SPHERE_X)],
@@ -958,7 +958,7 @@ def zumo_robot():
 
     skirt = Link("skirt", [
         "Acrylic plate (z 0.040-0.043) and 5 mm foam-board skirt band (z 0.002-0.027) with the pointed",
-        "wedge: circle r 0.069 + tangent triangle, apex 0.119 ahead (hardware.md 14, 15).",
+        "wedge: circle r 0.069 + tangent triangle, apex 0.119 ahead (docs/hardware.md §14, §15).",
         "Collision: a cylinder of radius r (the circle) plus the wedge's triangular prism (a convex",
         "hull of 6 points): together exactly the outline, and exact and cheap for GJK."],
         [Visual(("mesh", "zumo_skirt.obj"), "skirt_foam"),
@@ -978,7 +978,7 @@ def zumo_robot():
     marker = Link("marker", [
         "Robot colour marker (collar round the camera post) that the other robots' Pixys recognise.",
         "Saturated green rgba (0.10, 0.80, 0.10): in the Pixy chroma u=(R-G)/(R+G+B), v=(B-G)/(R+G+B)",
-        "(hardware.md 9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and",
+        "(docs/hardware.md §9) it sits at (u, v) = (-0.12, 0.52), far from the red pucks (0.83, 0.00) and",
         "from the grey screen and white foam (0, 0). See models/README.md."],
         [Visual(("cylinder", MARKER_RADIUS, MARKER_HEIGHT), "robot_marker")],
         [Collision("collar", ("cylinder", MARKER_RADIUS, MARKER_HEIGHT))],
@@ -986,8 +986,8 @@ def zumo_robot():
 
     pixy_box_centre_x = (LENS_LENGTH) / 2   # the 0.036 deep box spans the board stack and the lens
     pixy = Link("pixy", [
-        "Pixy CMUcam5 (hardware.md 8): x = viewing direction. Board stack centred on the origin, lens",
-        "in front; mounted 0.12 m high, 0.05 m ahead, pitched 30 deg down (hardware.md 8, 15, EST)."],
+        "Pixy CMUcam5 (docs/hardware.md §8): x = viewing direction. Board stack centred on the origin, lens",
+        "in front; mounted 0.12 m high, 0.05 m ahead, pitched 30 deg down (docs/hardware.md §8, §15, EST)."],
         [Visual(("mesh", "pixy_cmucam5.obj"), "pixy_dark")],
         [Collision("camera", ("box", (PIXY_DEPTH, PIXY_WIDTH, PIXY_HEIGHT)), (pixy_box_centre_x, 0, 0))],
         pixy_mass_props())
@@ -996,7 +996,7 @@ def zumo_robot():
         "Camera optical frame at the lens front: z = viewing direction, x = image right, y = image down."])
     proximity = Link("proximity_front", ["Front IR proximity sensor frame, x forward (EST position)."])
     line_sensors = [Link("line_sensor_dn%d" % (k + 1), [
-        "Down-facing line/light sensor DN%d (hardware.md 5, 15), z pointing down at the screen." % (k + 1)])
+        "Down-facing line/light sensor DN%d (docs/hardware.md §5, §15), z pointing down at the screen." % (k + 1)])
         for k in range(len(LINE_SENSOR_Y))]
 
     links = [base, track("left"), track("right"), skirt, mount, marker, pixy, optical, proximity] + line_sensors
@@ -1013,7 +1013,7 @@ def zumo_robot():
     ] + [Joint("base_link", "line_sensor_dn%d" % (k + 1), (LINE_SENSOR_X, y, LINE_SENSOR_Z), (math.pi, 0, 0))
          for k, y in enumerate(LINE_SENSOR_Y)]
     header = ["Pololu Zumo 32U4 with acrylic plate, foam-board wedge skirt, Pixy CMUcam5 and colour marker",
-              "(Vardy & Ibrahim swarm). SI units. Sources: /work/shared/reference/hardware.md."]
+              "(Vardy & Ibrahim swarm). SI units. Sources: docs/hardware.md."]
     robot = Robot("zumo32u4", header, links, joints)
     check_zumo_frames(robot)
     return robot
@@ -1061,14 +1061,14 @@ def check_zumo_frames(robot):
 def puck_robot(part, props):
     h = part.height
     link = Link("puck", [
-        "%s, red ABS (hardware.md 13). Origin on the floor at the footprint centre." % part.title,
+        "%s, red ABS (docs/hardware.md §13). Origin on the floor at the footprint centre." % part.title,
         "Collision: the body box only. Studs are omitted: they matter only for stacking, which the",
         "swarm never does, and a plain box is the cheapest and most stable Bullet contact.",
         "Inertial: moulded shell (walls 1.2 mm, top 1.0 mm, studs, underside tubes), ABS 1050 kg/m3."],
         [Visual(("mesh", part.name + ".obj"), "puck_red")],
         [Collision("body", ("box", (part.side, part.side, h)), (0, 0, h / 2))],
         props)
-    header = ["%s puck, %.1f x %.1f x %.1f mm + studs. Sources: /work/shared/reference/hardware.md 13."
+    header = ["%s puck, %.1f x %.1f x %.1f mm + studs. Sources: docs/hardware.md §13."
               % (part.title, part.side * 1e3, part.side * 1e3, h * 1e3)]
     return Robot(part.name, header, [link], [])
 
@@ -1078,7 +1078,7 @@ def arena_robot():
         "Arena frame: origin at the screen's bottom-left corner, x along the long edge, y along the",
         "short edge, screen surface at z = 0. Static: no inertial anywhere (mass 0)."])
     screen = Link("screen", [
-        "Active area %.3f x %.3f m (hardware.md 11). Collision top face exactly z = 0, footprint" % (
+        "Active area %.3f x %.3f m (docs/hardware.md §11). Collision top face exactly z = 0, footprint" % (
             SCREEN_W, SCREEN_H),
         "exactly [0, W] x [0, H]. The visual quad carries texcoords u = x/W, v = y/H for the field image."],
         [Visual(("mesh", "tv_screen.obj"), "tv_screen")],
@@ -1093,14 +1093,14 @@ def arena_robot():
         # wall, and fell through (2 of 960 skirt-bench trials, worlds/skirt/README.md).
         below = SCREEN_COLLISION_DEPTH
         collision_size = (size[0], size[1], size[2] + below)
-        walls.append(Link(name, ["Wall %.2f m thick, %.2f m high (hardware.md 15 EST), inner face on the "
+        walls.append(Link(name, ["Wall %.2f m thick, %.2f m high (docs/hardware.md §15 EST), inner face on the "
                                  "screen edge; its collision box reaches %.2f m below the screen."
                                  % (WALL_THICKNESS, WALL_HEIGHT, below)],
                           wall_segments(size),
                           [Collision(name, ("box", collision_size), (0, 0, -below / 2))]))
         joints.append(Joint("arena", name, centre))
     header = ["LG 75UK6190 television lying flat as the arena floor, with walls (Vardy & Ibrahim).",
-              "Sources: /work/shared/reference/hardware.md 11, 15."]
+              "Sources: docs/hardware.md §11, §15."]
     return Robot("lg_75uk6190", header, [root, screen, panel] + walls, joints)
 
 
@@ -1173,7 +1173,7 @@ def write_file(path, text):
 # =====================================================================================================
 
 def chroma(rgb):
-    """Pixy chroma (hardware.md §9): u = (R − G)/(R + G + B), v = (B − G)/(R + G + B)."""
+    """Pixy chroma (docs/hardware.md §9): u = (R − G)/(R + G + B), v = (B − G)/(R + G + B)."""
     r, g, b = rgb[:3]
     s = r + g + b
     return ((r - g) / s, (b - g) / s)
@@ -1186,11 +1186,11 @@ def marker_chroma_note():
     return (
         "The robot marker (`marker` link, material `robot_marker`, rgba (0.10, 0.80, 0.10, 1)) is a "
         "saturated green, chosen to lie far from the red pucks in the Pixy's chroma plane "
-        "u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (hardware.md §9): marker (u, v) = (%.2f, %.2f), puck "
+        "u = (R−G)/(R+G+B), v = (B−G)/(R+G+B) (docs/hardware.md §9): marker (u, v) = (%.2f, %.2f), puck "
         "rgba (0.80, 0.05, 0.05) → (%.2f, %.2f), distance %.2f; the grey/white screen and the white foam "
         "skirt sit at (0, 0), distance %.2f from the marker. "
         "(A saturated blue (0.10, 0.25, 0.90) → (%.2f, %.2f) lies only %.2f from red and %.2f from grey; "
-        "the paper does not publish the marker colour, hardware.md §15.)"
+        "the paper does not publish the marker colour, docs/hardware.md §15.)"
         % (m[0], m[1], p[0], p[1], dist(m, p), dist(m, grey), blue[0], blue[1], dist(blue, p),
            dist(blue, grey)))
 
@@ -1198,12 +1198,12 @@ def marker_chroma_note():
 def skirt_budget_note():
     band, plate, full_plate_mass = skirt_band_and_plate()
     return (
-        "Zumo link budget (kg): base_link 0.25 (chassis, cells, board; COM z 0.015, hardware.md §1 EST; "
+        "Zumo link budget (kg): base_link 0.25 (chassis, cells, board; COM z 0.015, docs/hardware.md §1 EST; "
         "inertia of the 86 × 72 × 30 mm box about that COM), tracks 2 × 0.005, skirt 0.05 = foam band "
         "%.4f (0.3 kg/m² foam board, §14) + acrylic plate %.4f (a full 3 mm plate at %.0f kg/m³ would be "
         "%.4f, so the budget implies ≈ %.0f %% cut-outs; shape kept, density scaled), pixy_mount 0.005, "
         "pixy 0.027 (§8; lens 0.003 of it, EST), marker 0.005. The whole robot's COM (z ≈ 0.028 m) is "
-        "above hardware.md §15's 0.018 m EST because the 27 g Pixy sits at 0.12 m and the "
+        "above docs/hardware.md §15's 0.018 m EST because the 27 g Pixy sits at 0.12 m and the "
         "plate at 0.04 m on top of the 0.015 m chassis COM. Lego masses: ABS 1050 kg/m³ over the moulded "
         "shell (walls 1.2 mm, top 1.0 mm, solid studs, underside tubes OD 6.51 / ID 4.8 mm), not a solid "
         "box, so the COM is above mid-height."
@@ -1224,11 +1224,11 @@ def readme_text(mesh_rows, mass_rows):
         "comment lines naming its frame and the sources of its dimensions; all carry `vn` normals (flat on",
         "planar faces, smooth on curved ones), `tv_screen.obj` also `vt` texture coordinates. Each OBJ is one",
         "object without groups or materials: the colour comes from the URDF `<material>`. Sections (§) and",
-        "confidence letters (H, M, L, EST) refer to `/work/shared/reference/hardware.md`.",
+        "confidence letters (H, M, L, EST) refer to `docs/hardware.md`.",
         "",
         "## Meshes",
         "",
-        "| File | What it is | Key dimensions | Source (hardware.md, confidence) | Regenerate |",
+        "| File | What it is | Key dimensions | Source (docs/hardware.md section, confidence) | Regenerate |",
         "|---|---|---|---|---|",
     ]
     for name, what, dims, source in mesh_rows:
@@ -1306,7 +1306,7 @@ def readme_text(mesh_rows, mass_rows):
         "  robot's own view and visible all round to the others. The Pixy pose was 0.10 m high at 0.01 m",
         "  until the OC2 diagnosis showed its view of the wedge apex blocked (docs/oc2-diagnosis.md §3).",
         "- The chassis visual adds the main-board PCB (1.6 mm) and a 60 × 50 mm component block up to",
-        "  z = 0.040 m, which is where the acrylic plate rests (hardware.md §1 height 38–40 mm, L).",
+        "  z = 0.040 m, which is where the acrylic plate rests (docs/hardware.md §1 height 38–40 mm, L).",
         "- Track visual: belt 2.5 mm thick, sprockets 10 mm wide just inside it (EST, visual only); the",
         "  track inertial is the 0.0855 × 0.013 × 0.0375 m box of 5 g.",
         "- Lego visuals are closed boxes plus studs (the open underside rests on the screen, never seen);",
@@ -1325,7 +1325,7 @@ def mesh_header(name, what, dims, source, frame):
             "Generated by models/generate.py - do not edit; re-run the generator.",
             "Units: metres. Frame: " + frame + ".",
             "Dimensions: " + dims + ".",
-            "Source: /work/shared/reference/hardware.md " + source + ".",
+            "Source: docs/hardware.md " + source + ".",
             ""]
 
 

@@ -23,7 +23,7 @@
 //
 // The (v, omega) twist goes to setSpeeds through toSetSpeeds (drive.hpp) with params.drive.
 //
-// Differences from the authors' 2D simulator (cwaggle orbital_av @ c37c73a, peer-2d-simulator.md
+// Differences from the authors' 2D simulator (cwaggle orbital_av, docs/peer-2d-simulator.md
 // §8), which this controller deliberately does NOT follow:
 // - goal rule: the simulator turns left when C == 0 exactly; the paper (and this code) when R
 //   indicates black (R < black_threshold) and C >= L. params.simulator_goal_rule switches to the

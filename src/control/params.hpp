@@ -37,12 +37,12 @@ struct WanderParams {
 // (drive.hpp). Calibration constants only: the simulator's motor and contact models are not visible
 // from here.
 struct DriveCalibration {
-  double gauge = 0.085;               // m, track centre-to-centre (hardware.md §2: RadonUlzer
+  double gauge = 0.085;               // m, track centre-to-centre (docs/hardware.md §2: RadonUlzer
                                       // WHEEL_BASE 85, Pet-Mk-IV wheel_axis_width 0.085)
   double steering_efficiency = 0.77;  // 0..1, share of the track-speed difference that becomes yaw
                                       // (skid-steer slip; the twin's robots.drive default)
   double full_speed = 0.65;           // m/s, belt speed at setSpeeds +-400 (75:1 HP gearmotors on
-                                      // 4 x NiMH under load, hardware.md §3 and §15)
+                                      // 4 x NiMH under load, docs/hardware.md §3 and §15)
 };
 
 // Orbital Construction 2.0 (Vardy & Ibrahim, Algorithm 1), oc2.hpp. SI units, omega > 0 turns left.
@@ -53,7 +53,7 @@ struct Oc2Params {
   std::uint8_t puck_mask = 13;   // bits {0, 2, 3}: paper §III, best of the 64 x 64 sweep
   std::uint8_t align_mask = 18;  // bits {1, 4}: paper §III
   // Speeds. v_max makes one 50 Hz control tick (the default robots.control_rate) one step of the
-  // 2D simulator: 2 px x 1.729 mm/px x 50 Hz = 0.173 m/s (peer-2d-simulator.md §1, §4). The turn
+  // 2D simulator: 2 px x 1.729 mm/px x 50 Hz = 0.173 m/s (docs/peer-2d-simulator.md §1). The turn
   // rate is not published for the robots. The 2D simulator's 0.125 rad per step would be
   // 6.25 rad/s, but on the robot's co-linear, queued sensors (a few mm footprint each) that turn
   // makes Algorithm 1 follow the goal band counter-clockwise, against the paper's "clockwise
@@ -74,7 +74,7 @@ struct Oc2Params {
   // where veering left away from the corner is harmless.
   double black_threshold = 0.05;  // calibrated 0..1
   // false: line 17 as the paper writes it (R black and C >= L). true: the authors' 2D simulator's
-  // goal rule (C black -> veer left, peer-2d-simulator.md §8), for comparison.
+  // goal rule (C black -> veer left, docs/peer-2d-simulator.md §8), for comparison.
   bool simulator_goal_rule = false;
   // Which reading line 17's "R indicates black" tests. false: R itself, the queued right sensor
   // (the paper's text: L and R come from the queues). true: the right outer sensor as read this

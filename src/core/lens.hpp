@@ -20,10 +20,10 @@ enum class LensModel {
 struct LensDef {
   LensModel model = LensModel::Equidistant;
   // rad, full horizontal field of view across the image width. Default 110 deg: the robots'
-  // wide-angle lens, equidistant fisheye (hardware.md, Pixy table and §"defaults", EST).
+  // wide-angle lens, equidistant fisheye (docs/hardware.md §8, §15, EST).
   double h_fov = 1.9198621771937625;
   // rad, full vertical field of view (Pinhole only; Equidistant derives it from square pixels:
-  // 200 / 320 x 110 deg = 68.75 deg). Stock lens 47 deg (hardware.md, Pixy table).
+  // 200 / 320 x 110 deg = 68.75 deg). Stock lens 47 deg (docs/hardware.md §8).
   double v_fov = 0.8203047484373349;
   int width = 320;   // px, Pixy block space
   int height = 200;  // px

@@ -972,7 +972,7 @@ std::vector<KeySpec> buildTable() {
                                                      {"pinhole", LensModel::Pinhole}}));
   t.push_back(numberKey(
       "camera.lens.h_fov", "rad",
-      "Full horizontal field of view across the 320 px image (default 110 deg, hardware.md EST)",
+      "Full horizontal field of view across the 320 px image (110 deg, docs/hardware.md §8)",
       ZT_FIELD(camera.lens.h_fov), Range{0, 3.141592653589793, true, true, {}}));
   t.push_back(numberKey(
       "camera.lens.v_fov", "rad",

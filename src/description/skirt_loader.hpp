@@ -2,7 +2,7 @@
 // SKIRT.yaml (yaml-cpp) -> skirt::SkirtDef, and a skirt applied to a robot: in memory (the robot
 // body's skirt-link shapes and visuals replaced) or as URDF text (the stock URDF with its skirt
 // link rewritten, for `zumotwin skirt`). Mass properties stay the URDF's: the foam band is a few
-// grams (0.3 kg/m^2 x ~0.5 m x 25 mm ~ 4 g, hardware.md §14) and the URDF's skirt link lumps it
+// grams (0.3 kg/m^2 x 0.5 m x 25 mm ~ 4 g, docs/hardware.md §14) and the URDF's skirt link lumps it
 // with the acrylic plate.
 //
 // SKIRT.yaml is a flat map of the SkirtDef fields (skirt/skirt.hpp), SI units:

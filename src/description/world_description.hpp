@@ -42,8 +42,8 @@ struct ArenaDef {
   double height = 0.928;  // m, along y
   std::string field;      // PNG shown full-screen (core/arena_image.hpp); "" = uniformly white
   double gamma = 2.2;     // display gamma: luminance ~ (grey / 255)^gamma
-  double peak_luminance = 300.0;  // cd/m^2, full white (hardware.md 11, EST)
-  double black_luminance = 0.3;   // cd/m^2, full black (contrast ~1000:1, hardware.md 11, EST)
+  double peak_luminance = 300.0;  // cd/m^2, full white (docs/hardware.md §11, EST)
+  double black_luminance = 0.3;   // cd/m^2, full black (contrast 1000:1, docs/hardware.md §11, EST)
   ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
   // PNG goal mask for the metric (same pixel size as `field`, same stretch over the screen): a
   // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)
@@ -52,22 +52,22 @@ struct ArenaDef {
 };
 
 // The four modified front sensors (Rohm RPM-075PT phototransistors on the DN1/DN2/DN4/DN5 lines,
-// hardware.md 5, 12), read by RC discharge timing as Zumo32U4LineSensors does with emitters off.
+// docs/hardware.md §5, §12), read by RC discharge timing as Zumo32U4LineSensors does, emitters off.
 struct PhototransistorDef {
   // Frame names in the robot URDF, left to right: outer left (L), the two middle ones (C), outer
   // right (R).
   std::vector<std::string> sensors{"line_sensor_dn1", "line_sensor_dn2", "line_sensor_dn4",
                                    "line_sensor_dn5"};
-  // rad, 60 deg acceptance half-angle (hardware.md 12, EST)
+  // rad, 60 deg acceptance half-angle (docs/hardware.md §12, EST)
   double half_angle = 1.0471975511965976;
   int rays = 16;                // cosine-weighted directions sampled in the cone
-  double responsivity = 2e-7;   // A/lx, photocurrent per illuminance (hardware.md 12, EST)
-  double capacitance = 2.2e-9;  // F, RC timing capacitor (hardware.md 5, EST)
+  double responsivity = 2e-7;   // A/lx, photocurrent per illuminance (docs/hardware.md §12, EST)
+  double capacitance = 2.2e-9;  // F, RC timing capacitor (docs/hardware.md §5, EST)
   double voltage_swing = 3.5;   // V, V_dd - V_IL discharged before the pin reads low
   double timeout = 0.002;       // s, read timeout (Zumo32U4LineSensors default 2000 us)
   double noise = 5e-6;          // s, standard deviation of the read time (EST)
   int queue_length = 6;         // control ticks L and R lag behind (~20 mm at 0.173 m/s,
-                                // 50 Hz; hardware.md 5, EST)
+                                // 50 Hz; docs/hardware.md §5, EST)
 };
 
 struct RobotsDef {
@@ -129,7 +129,7 @@ struct PhysicsDef {
                                   // from (Bullet m_warmstartingFactor)
   double puck_friction = 0.35;    // ABS puck on the screen film
   double puck_puck_friction = 0.4;
-  double skirt_friction = 0.4;        // foam board against pucks and tracks (hardware.md §13, EST)
+  double skirt_friction = 0.4;        // foam board on pucks and tracks (docs/hardware.md §13, EST)
   double skirt_skirt_friction = 0.4;  // foam board against another robot's foam board (EST: the
                                       // paper-faced board on itself, as ABS on foam board)
   double wall_friction = 0.4;         // arena walls against skirts, tracks and pucks (EST)
@@ -154,7 +154,7 @@ enum class CameraMode {
   Rendered,   // an OSMesa render of the robot's view segmented by vision::detectBlocks
 };
 
-// The Pixy CMUcam5 on every robot (hardware.md 8-10, "defaults"): lens, colour connected
+// The Pixy CMUcam5 on every robot (docs/hardware.md §8-§10, §15): lens, colour connected
 // components, block transfer, range limit and latency. The camera sits at the robot URDF's
 // `pixy_optical` frame.
 // How the rendered camera draws the wide-angle lens (render::FisheyeMethod, render/README.md).
@@ -165,7 +165,7 @@ enum class FisheyeRendering { Direct, Warp };
 struct CameraRenderDef {
   // Rendered at supersample x 320 x 200 and averaged in supersample x supersample squares. 1 =
   // block space directly; 2 = the Pixy's 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one
-  // block-space pixel (hardware.md, Pixy): the closer model of a pixel's footprint, ~1.5-1.8x
+  // block-space pixel (docs/hardware.md §8): the closer model of a pixel's footprint, ~1.5-1.8x
   // the cost per frame (zumotwin render-bench).
   int supersample = 1;
   FisheyeRendering fisheye = FisheyeRendering::Direct;
@@ -185,7 +185,7 @@ struct CameraDef {
   int robot_signature = 2;                       // signature id of the robot marker
   // m on the ground from the robot's centre to where the block's ray meets the ground (pucks:
   // bottom centre of the block on z = 0; robots: block centre on the marker's centre height).
-  // Defaults: the regions of the 2D simulator at 1.729 mm/px (peer-2d-simulator.md 7.3, 7.4),
+  // Defaults: the 2D simulator's regions at 1.729 mm/px (docs/peer-2d-simulator.md §7.3, §7.4),
   // whose tests are on the object's disc reaching within the view radius. Pucks: puckViewRadius
   // 420 px; the twin's estimate also reaches the puck's near edge (the block's bottom). Robots:
   // the other robot's disc within robotViewRadius 100 px, i.e. its centre within 100 + 40 px
@@ -197,12 +197,12 @@ struct CameraDef {
   // 0.138 m).
   double puck_range = 0.72618;   // m, 420 px x 1.729 mm/px
   double robot_range = 0.24206;  // m, (100 + 40) px x 1.729 mm/px (0.1729 before 16 Dec 2026)
-  double frame_rate = 50.0;      // Hz, colour connected components run in mode 1 (hardware.md 8)
-  // s from capture to the controller: frame time + processing + I2C transfer (hardware.md 10,
+  double frame_rate = 50.0;      // Hz, colour connected components' mode (docs/hardware.md §8)
+  // s from capture to the controller: frame time + processing + I2C transfer (docs/hardware.md §10,
   // EST 25-45 ms). The controller uses the newest frame captured at least this long ago.
   double latency = 0.03;
-  vision::CccParams ccc;    // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
-  int max_blocks_sent = 8;  // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
+  vision::CccParams ccc;    // firmware parameters (docs/hardware.md §9), vision/ccc.hpp defaults
+  int max_blocks_sent = 8;  // blocks per frame over I2C at 100 kHz (docs/hardware.md §10, EST)
   CameraRenderDef render;
 };
 

@@ -11,7 +11,7 @@
 //             calibrated field value. Off the screen: no light (black).
 //   geometry: Robot = the URDF frames of robots.phototransistors.sensors, C the mean of the middle
 //             two, L and R the outer ones through the queue of queue_length ticks (as the twin);
-//             Simulator = the authors' 2D simulator's triangle (peer-2d-simulator.md §7.1: C
+//             Simulator = the authors' 2D simulator's triangle (docs/peer-2d-simulator.md §7.1: C
 //             0.0726 m ahead, L and R at +-45 deg, 0.0726 m from the centre), all read this tick.
 //   motion:   the controller's setSpeeds become ideal belt speeds (setSpeeds / 400 * full_speed),
 //             v = mean, omega = difference * steering_efficiency / gauge (the firmware's own

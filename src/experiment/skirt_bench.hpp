@@ -43,7 +43,7 @@ inline constexpr double kStuckTurn = 0.05;       // rad, ... or more than this t
 inline constexpr double kSettleTime = 0.5;       // s, stopped before the end state is judged
 // Nominal speed model for scripting (the robot's own calibration, control/params.hpp): belt speed
 // at setSpeeds 400 and the skid-steer yaw share.
-inline constexpr double kFullSpeed = 0.65;  // m/s, hardware.md §3, §15
+inline constexpr double kFullSpeed = 0.65;  // m/s, docs/hardware.md §3, §15
 inline constexpr int kTurnSpeed = 150;      // setSpeeds, per track during the in-place turn
 
 struct SkirtScenario {

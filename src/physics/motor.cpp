@@ -8,9 +8,9 @@
 namespace zt::phys {
 
 GearboxSpec gearboxFor(int nominal_ratio) {
-  // Free speeds: 75:1 from 400-450 rpm x pi x 37.5 mm under a 4 x NiMH load (hardware.md §3, M);
+  // Free speeds: 75:1 from 400-450 rpm x pi x 37.5 mm on 4 x NiMH under load (docs/hardware.md §3);
   // 50:1 and 100:1 scale with the ratio. Stall force per track scales with the ratio from the
-  // 8.2 N that one Webots model uses for 75:1 (hardware.md §3, L).
+  // 8.2 N that one Webots model uses for 75:1 (docs/hardware.md §3, L).
   switch (nominal_ratio) {
     case 50:
       return {51.45, 0.65 * 75.81 / 51.45, 8.2 * 51.45 / 75.81};

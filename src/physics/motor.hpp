@@ -16,9 +16,9 @@
 namespace zt::phys {
 
 struct GearboxSpec {
-  double ratio;        // exact gear ratio (Pololu 0J63 text; hardware.md §3)
-  double free_speed;   // m/s, track surface speed at full duty, no load, 4 x NiMH (hardware.md §3)
-  double stall_force;  // N per track at full duty (0.10-0.16 N m / 18.75 mm; hardware.md §3)
+  double ratio;        // exact gear ratio (Pololu 0J63 text; docs/hardware.md §3)
+  double free_speed;   // m/s, belt speed at full duty, no load, 4 x NiMH (docs/hardware.md §3)
+  double stall_force;  // N per track at full duty (0.10-0.16 N m / 18.75 mm; docs/hardware.md §3)
 };
 
 // Nominal 50, 75 or 100 -> spec; asserts on anything else (the loader validates).

@@ -256,7 +256,7 @@ struct PhysicsWorld::Impl {
 
   Impl(const desc::PhysicsDef& physics, Mode mode) : def(physics), bare(mode == Mode::Bare) {
     dt = 1.0 / def.rate;
-    // Process-wide Bullet globals, set before any shape or proxy exists (engineering-notes §4).
+    // Process-wide Bullet globals, set before any shape or proxy (docs/engineering-notes.md §4).
     gContactBreakingThreshold = static_cast<btScalar>(def.contact_breaking_threshold);
     gDbvtMargin = static_cast<btScalar>(def.broadphase_margin);
     // s a body must stay below its sleeping thresholds before it sleeps; Bullet's 2 s kept about
@@ -525,7 +525,7 @@ struct PhysicsWorld::Impl {
     }
   }
 
-  // The conveyor contact (engineering-notes §5): friction along the robot's forward axis drives
+  // The conveyor contact (docs/engineering-notes.md §5): friction along the robot's heading drives
   // the relative velocity at the contact to the belt speed, lateral friction holds it at zero.
   void driveBelt(btManifoldPoint& p, const Robot& r, Material track, bool robot_is_body0) {
     const btVector3 forward = r.body->getWorldTransform().getBasis() * r.local_forward;
@@ -660,7 +660,7 @@ void PhysicsWorld::setBeltSpeeds(int robot, double left, double right) {
 
 StepHealth PhysicsWorld::step() {
   Impl& m = *impl_;
-  // maxSubSteps = 0: exactly one step of dt, no accumulator rounding (engineering-notes §6).
+  // maxSubSteps = 0: one step of dt, no accumulator rounding (docs/engineering-notes.md §6).
   m.world->stepSimulation(static_cast<btScalar>(m.dt), 0, static_cast<btScalar>(m.dt));
   ++m.steps;
   if (!m.bare) m.health.nan_bodies = m.countNonFinite();

@@ -79,7 +79,7 @@ class PhysicsWorld {
 
   // Closest hit along the segment, skipping one robot (the sensor's own body) when given.
   // Exact uses GJK casts (hits to 0.1 mm; Bullet's default cast misses or hits mm early at this
-  // scale, engineering-notes §7); Fast uses the default cast, for sensors with cm resolution.
+  // scale, docs/engineering-notes.md §7); Fast uses the default cast, for cm-resolution sensors.
   enum class RayAccuracy { Exact, Fast };
   std::optional<RayHit> rayCast(const Vec3& from, const Vec3& to,
                                 std::optional<int> skip_robot = std::nullopt,

@@ -82,8 +82,8 @@ enum class FisheyeMethod {
 struct RenderOptions {
   // Camera images are rendered at supersample x the lens resolution and averaged in
   // supersample x supersample squares. 1 (default) = 320 x 200 directly. 2 = the Pixy's
-  // 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel (hardware.md,
-  // Pixy): the closer model of a pixel's footprint, at ~1.8x the cost per fisheye frame
+  // 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel (docs/hardware.md
+  // §8): the closer model of a pixel's footprint, at ~1.8x the cost per fisheye frame
   // (zumotwin render-bench: 3.0-4.5 against 1.8-2.0 ms; the warped pinhole took 3.2-4.0 ms at
   // 1). A world chooses it with camera.render.supersample (cameraRenderOptions).
   int supersample = 1;

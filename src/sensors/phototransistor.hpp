@@ -1,6 +1,6 @@
 #pragma once
 // The TV as the light source and the four modified front sensors (Rohm RPM-075PT phototransistors,
-// hardware.md 5, 11, 12) read as Zumo32U4LineSensors::read() / readCalibrated() would with the IR
+// docs/hardware.md §5, §11, §12) read as Zumo32U4LineSensors::read() / readCalibrated() do, IR
 // emitters off, turned into the Orbital Construction inputs L, C, R (ctl::Readings).
 //
 //   screen:   L(x, y) = black + (peak - black) * (grey / 255)^gamma, grey = mean of R, G, B of the

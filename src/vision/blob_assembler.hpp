@@ -1,5 +1,5 @@
 #pragma once
-// Step 8 of the Pixy's colour connected components (hardware.md §9): the firmware's run-length
+// Step 8 of the Pixy's colour connected components (docs/hardware.md §9): the firmware's run-length
 // blob assembler (blob.cpp, CBlobAssembler), one instance per signature. Internal to vision/;
 // detectBlocks() is the public entry point.
 //

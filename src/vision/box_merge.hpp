@@ -1,5 +1,5 @@
 #pragma once
-// Step 10 of the Pixy's colour connected components (hardware.md §9): merging nearby boxes of one
+// Step 10 of the Pixy's colour connected components (docs/hardware.md §9): merging close boxes of
 // signature and deleting boxes that lie inside another (blobs.cpp combine2() and combine()).
 // Internal to vision/; detectBlocks() is the public entry point.
 #include <span>

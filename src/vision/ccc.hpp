@@ -1,7 +1,7 @@
 #pragma once
 // The Pixy's colour connected components ("CCC", firmware 2.0.19) on one block-space image:
 // pixels -> signature hits -> horizontal runs -> blobs -> filtered, merged boxes -> blocks.
-// Reference: shared/reference/hardware.md §9 steps 5 and 7-13.
+// Reference: docs/hardware.md §9 steps 5 and 7-13.
 //
 // Coordinates: x = column (0 = left), y = row (0 = top of the image); the input image IS the
 // Pixy's 320 x 200 processing image (one pixel per Bayer quad), so the caller downsamples first.

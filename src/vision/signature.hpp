@@ -1,7 +1,7 @@
 #pragma once
 // Pixy colour signatures (firmware 2.0.19, colorlut.cpp): a signature is an axis-aligned box in
 // brightness-normalised chroma (u, v), taught from an image region and widened by `range` at run
-// time. Reference: shared/reference/hardware.md §9 steps 1-5.
+// time. Reference: docs/hardware.md §9 steps 1-5.
 #include "core/image.hpp"
 
 namespace zt::vision {

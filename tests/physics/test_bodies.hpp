@@ -48,7 +48,7 @@ inline desc::BodyDescription robotBody() {
     b.shapes.push_back(sphere("right_track", kTrackSphereR, Vec3(x, -kGauge / 2, kTrackSphereR)));
   }
   // Skirt as urdf/zumo32u4.urdf has it: a cylinder r 0.069 plus the tangent wedge prism to 0.119,
-  // z 0.002..0.027 (hardware.md §14).
+  // z 0.002..0.027 (docs/hardware.md §14).
   desc::CollisionShape circle;
   circle.link = "skirt";
   circle.kind = desc::ShapeKind::Cylinder;
