@@ -19,6 +19,7 @@ PACKAGES=(
   libbenchmark-dev                     # micro-benchmarks
   clang-format
   python3-matplotlib                   # experiment plots (scripts/plot_experiment.py, /usr/bin/python3)
+  python3-pytest                       # tests of scripts (tests/docs/, /usr/bin/python3)
 )
 
 missing=()

@@ -1,0 +1,11 @@
+# Documentation checks (label docs). Debian's Python, not one on PATH: it has pytest and the
+# packages scripts/ use.
+set(ZT_PYTHON /usr/bin/python3)
+add_test(NAME Docs.EveryCitedFileAndSectionExists
+         COMMAND ${ZT_PYTHON} scripts/check-references.py
+         WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT})
+add_test(NAME Docs.ReferenceCheckerFlagsDanglingReferences
+         COMMAND ${ZT_PYTHON} -m pytest -q -p no:cacheprovider tests/docs/test_check_references.py
+         WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT})
+set_tests_properties(Docs.EveryCitedFileAndSectionExists Docs.ReferenceCheckerFlagsDanglingReferences
+                     PROPERTIES LABELS docs)
