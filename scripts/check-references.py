@@ -4,7 +4,8 @@
     /usr/bin/python3 scripts/check-references.py [ROOT]
 
 Scans the tracked text files of README.md, docs/, src/, tests/, worlds/, scripts/, models/, urdf/
-and cmake/ (every file under ROOT when ROOT is not a git work tree) for:
+and cmake/ (every file under ROOT when ROOT is not a git work tree; not this script and its test,
+whose examples are missing on purpose) for:
   - a path into the repository (docs/x.md, src/..., worlds/..., urdf/..., ...) that does not exist;
   - a bare page name cited by section (`hardware.md §9`), or one of the pages that once lived outside
     the repository (hardware.md, peer-2d-simulator.md, ...), that exists neither beside the citing
@@ -27,6 +28,8 @@ SCANNED_DIRS = ("docs", "src", "tests", "worlds", "scripts", "models", "urdf", "
 SCANNED_FILES = ("README.md",)
 TEXT_SUFFIXES = (".md", ".hpp", ".cpp", ".h", ".py", ".sh", ".yaml", ".yml", ".txt", ".cmake",
                  ".urdf", ".obj", ".supp")
+# The checker and its test cite missing files on purpose, as examples and fixtures.
+NOT_SCANNED = ("scripts/check-references.py", "tests/docs/test_check_references.py")
 # Top-level folders a cited path may start with.
 ROOTS = ("docs", "src", "tests", "worlds", "scripts", "models", "urdf", "renders", "cmake", ".ci")
 
@@ -51,7 +54,8 @@ def scanned_files(root):
             files += [os.path.relpath(os.path.join(d, n), root) for n in names]
     for f in sorted(files):
         top = f.split("/", 1)[0]
-        if (f in SCANNED_FILES or top in SCANNED_DIRS) and f.endswith(TEXT_SUFFIXES):
+        if (f in SCANNED_FILES or top in SCANNED_DIRS) and f.endswith(TEXT_SUFFIXES) \
+                and f not in NOT_SCANNED:
             yield f
 
 
