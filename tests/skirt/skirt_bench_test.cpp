@@ -66,7 +66,7 @@ TEST(SkirtBench, DefaultSkirtFreesACornerPuckInTheDocumentedShare) {
 
 TEST(SkirtBench, DefaultWedgeFreesWallPucksTheRoundSkirtCannot) {
   const SkirtBenchRun run = bench({"default", "nowedge"}, "wall", 6);
-  EXPECT_GE(successes(run, "default"), 2);  // 6 of 20 in the README's run
+  EXPECT_GE(successes(run, "default"), 2);  // 6 of 20 (30 %) in worlds/skirt/README.md
   EXPECT_EQ(successes(run, "nowedge"), 0);
   for (const SkirtTrialResult& r : run.rows) {
     if (r.success) {
