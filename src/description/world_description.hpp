@@ -43,7 +43,7 @@ struct ArenaDef {
   std::string field;      // PNG shown full-screen (core/arena_image.hpp); "" = uniformly white
   double gamma = 2.2;     // display gamma: luminance ~ (grey / 255)^gamma
   double peak_luminance = 300.0;  // cd/m^2, full white (docs/hardware.md §11, EST)
-  double black_luminance = 0.3;   // cd/m^2, full black (contrast 1000:1, docs/hardware.md §11, EST)
+  double black_luminance = 0.3;   // cd/m^2, full black, 1000:1 (docs/hardware.md §11, EST)
   ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
   // PNG goal mask for the metric (same pixel size as `field`, same stretch over the screen): a
   // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)

@@ -21,7 +21,7 @@ namespace {
 constexpr double kNearGoal = 0.15;    // m, "near the goal" distance, as the orbit tests use
 constexpr int kFootprintPoints = 12;  // samples on the disc besides its centre
 
-// The 2D simulator's sensor triangle, robot frame (x ahead, y left), m; docs/peer-2d-simulator.md §7.1
+// The 2D simulator's sensors, robot frame (x ahead, y left), m; docs/peer-2d-simulator.md §7.1
 constexpr double kSimAhead = 0.0726;
 constexpr double kSimSide = 0.0514;
 

@@ -28,7 +28,7 @@ struct SkirtDef {
   std::string name = "default";  // names the generated URDF (zumo32u4_<name>.urdf)
   double radius = 0.069;         // m, circle radius r; docs/hardware.md §14 (L), §15
   WedgeStyle style = WedgeStyle::Tangent;
-  double apex_distance = 0.119;        // m, apex ahead of the centre; docs/hardware.md §14 (L), §15
+  double apex_distance = 0.119;        // m, apex ahead of centre; docs/hardware.md §14, §15 (L)
   double apex_offset = 0.0;            // m, asymmetric: apex to the left (+) or right (-) of x
   double apex_half_angle = 0.6200566;  // rad, wide: half the apex angle; default asin(r/L)
                                        // = 35.5 deg, the tangent wedge's (docs/hardware.md §14)
@@ -36,9 +36,9 @@ struct SkirtDef {
   double blade_width = 0.10;           // m, plough: blade length across the front (EST)
   double blade_distance = 0.09;        // m, plough: blade ahead of the centre (EST)
   double height = 0.025;               // m, band height; docs/hardware.md §15 (EST)
-  double clearance = 0.002;            // m, band bottom above the floor; docs/hardware.md §15 (EST)
+  double clearance = 0.002;            // m, band bottom over the floor; docs/hardware.md §15
   double thickness = 0.005;            // m, foam board; docs/hardware.md §14 (EST)
-  double friction = 0.4;               // -, foam on pucks/robots/walls; docs/hardware.md §15 (EST)
+  double friction = 0.4;               // -, foam on pucks, robots, walls; docs/hardware.md §15
   double plate_bottom = 0.040;         // m, acrylic plate on the board stack (generate.py)
   double plate_thickness = 0.003;      // m, docs/hardware.md §1 "2-3 mm acrylic" (EST)
   int arc_segments = 64;               // segments on the circular arc (generate.py)
