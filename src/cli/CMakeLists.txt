@@ -11,6 +11,7 @@ add_executable(zumotwin
   report_command.cpp
   camera_check_command.cpp
   kinematic_command.cpp
+  world_options.cpp
   skirt_command.cpp
   skirt_bench_command.cpp)
 target_link_libraries(zumotwin PRIVATE

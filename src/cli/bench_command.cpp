@@ -5,33 +5,35 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/world_options.hpp"
 #include "experiment/bench.hpp"
 
 namespace zt::cli {
 namespace {
 
 struct BenchArgs {
-  std::string world = "worlds/line.yaml";
+  WorldOptions world;              // its overrides apply after the bench's own
   double duration = 20.0;          // s simulated per scene
   double rendered_duration = 2.0;  // s simulated with the rendered camera (0 = skip)
-  std::vector<std::string> sets;   // KEY=VALUE world overrides, applied after the bench's own
 };
 
 int runBench(const BenchArgs& a) {
-  std::vector<desc::Override> extra;
-  for (const std::string& s : a.sets) extra.push_back(desc::parseOverride(s));
+  const std::vector<desc::Override> extra = worldOverrides(a.world);
+  const std::string& world = a.world.world;
   const std::vector<exp::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
   std::cout << "Real-time factor, one thread, " << a.duration
-            << " s simulated per scene, robots wandering (" << a.world << ")\n";
-  for (const std::string& s : a.sets) std::cout << "  --set " << s << "\n";
+            << " s simulated per scene, robots wandering (" << world << ")\n";
+  if (!a.world.profile.empty()) std::cout << "  --profile " << a.world.profile << "\n";
+  for (const std::string& s : a.world.sets) std::cout << "  --set " << s << "\n";
+  if (a.world.seed) std::cout << "  --seed " << *a.world.seed << "\n";
   std::cout << "\n";
-  const auto rows = exp::runBenchmark(a.world, cases, a.duration, extra);
+  const auto rows = exp::runBenchmark(world, cases, a.duration, extra);
   exp::printBenchTable(std::cout, rows);
-  std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz, the world's own controller ("
-            << a.world << ")\n\n";
-  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(a.world, false, a.duration, extra)};
+  std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz, the world's own controller (" << world
+            << ")\n\n";
+  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(world, false, a.duration, extra)};
   if (a.rendered_duration > 0)
-    cams.push_back(exp::runCameraBenchmark(a.world, true, a.rendered_duration, extra));
+    cams.push_back(exp::runCameraBenchmark(world, true, a.rendered_duration, extra));
   exp::printCameraBenchTable(std::cout, cams);
   return 0;
 }
@@ -41,7 +43,8 @@ int runBench(const BenchArgs& a) {
 Command addBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Real-time factor vs a bare Bullet loop");
-  cmd->add_option("--world", args->world, "Base world file")->capture_default_str();
+  args->world.world = "worlds/line.yaml";
+  addWorldOptions(cmd, args->world, WorldArg::kFlag);
   cmd->add_option("--duration", args->duration, "Simulated seconds per scene")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -49,9 +52,6 @@ Command addBenchCommand(CLI::App& app) {
                   "Simulated seconds with the rendered camera (0 = skip)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--set", args->sets,
-                  "KEY=VALUE world override after the bench's own, VALUE parsed as YAML "
-                  "(repeatable), e.g. physics.solver_iterations=20");
   return {cmd, [args] { return runBench(*args); }};
 }
 

@@ -6,25 +6,22 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "description/world_loader.hpp"
+#include "cli/world_options.hpp"
 #include "experiment/camera_check.hpp"
 
 namespace zt::cli {
 namespace {
 
 struct CameraCheckArgs {
-  std::string world;
+  WorldOptions world;
   double duration = 10.0;  // s simulated
-  std::vector<std::string> sets;
-  int list = 20;  // disagreements listed
+  int list = 20;           // disagreements listed
 };
 
 int runCameraCheck(const CameraCheckArgs& a) {
-  std::vector<desc::Override> overrides;
-  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
-  overrides.push_back({"camera.mode", "rendered"});  // reads camera.signatures
-  const desc::WorldDescription world = desc::loadWorld(a.world, overrides);
-  std::cout << "Pixy agreement, geometric vs rendered: " << a.world << ", " << a.duration
+  // camera.mode rendered reads camera.signatures.
+  const desc::WorldDescription world = loadWorld(a.world, {{"camera.mode", "rendered"}});
+  std::cout << "Pixy agreement, geometric vs rendered: " << a.world.world << ", " << a.duration
             << " s driven by the geometric camera, flags after range and transfer limits\n\n";
   const exp::CameraCheckResult r = exp::runCameraCheck(world, a.duration);
   exp::printCameraCheck(std::cout, r, static_cast<std::size_t>(a.list));
@@ -37,11 +34,10 @@ Command addCameraCheckCommand(CLI::App& app) {
   auto args = std::make_shared<CameraCheckArgs>();
   CLI::App* cmd = app.add_subcommand(
       "camera-check", "Per-frame agreement of the geometric and the rendered Pixy camera");
-  cmd->add_option("world", args->world, "World file")->required();
+  addWorldOptions(cmd, args->world);
   cmd->add_option("--duration", args->duration, "Simulated seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--set", args->sets, "KEY=VALUE world override (repeatable)");
   cmd->add_option("--list", args->list, "Disagreements to list")->capture_default_str();
   return {cmd, [args] { return runCameraCheck(*args); }};
 }

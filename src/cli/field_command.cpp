@@ -9,10 +9,10 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/world_options.hpp"
 #include "core/error.hpp"
 #include "description/image_file.hpp"
 #include "description/shape_loader.hpp"
-#include "description/world_loader.hpp"
 #include "field/field.hpp"
 #include "sensors/phototransistor.hpp"
 
@@ -26,7 +26,7 @@ struct FieldArgs {
   std::string out;
   int width = 0;
   std::string grey = "reading";
-  std::string world;  // display and sensor model; "" = the defaults
+  WorldOptions world;  // display and sensor model; no file = the keys' defaults
 };
 
 // The calibrated reading of a phototransistor over a uniform screen of each grey, through the
@@ -66,7 +66,7 @@ int runFieldCommand(const FieldArgs& a) {
   std::optional<field::GreyResponse> response;
   if (a.grey == "reading") {
     response =
-        sensorResponse(a.world.empty() ? desc::WorldDescription{} : desc::loadWorld(a.world));
+        sensorResponse(a.world.world.empty() ? desc::WorldDescription{} : loadWorld(a.world));
   }
   const field::FieldImages images = field::generateField(shape, response ? &*response : nullptr);
   fs::create_directories(a.out);
@@ -92,7 +92,7 @@ Command addFieldCommand(CLI::App& app) {
   cmd->add_option("--grey", args->grey,
                   "reading (default): the grey whose calibrated phototransistor reading is "
                   "1 - d/d_max; linear: grey = 255 (1 - d/d_max)");
-  cmd->add_option("--world", args->world,
+  addWorldOptions(cmd, args->world, WorldArg::kFlag,
                   "World file whose arena.* display and robots.phototransistors.* keys the "
                   "reading mode inverts (default: the keys' defaults)");
   return {cmd, [args] { return runFieldCommand(*args); }};

@@ -8,22 +8,21 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/world_options.hpp"
 #include "core/error.hpp"
-#include "description/world_loader.hpp"
 #include "experiment/kinematic.hpp"
 
 namespace zt::cli {
 namespace {
 
 struct KinematicArgs {
-  std::string world;
+  WorldOptions world;
   std::vector<std::string> starts;  // "x,y,yaw"
   std::string geometry = "robot";
   double footprint = 0.0;  // m
   double lag = -1.0;       // s, < 0 = robots.motor.time_constant
   double duration = 120.0;
   double settle = 20.0;
-  std::vector<std::string> sets;
 };
 
 Pose2 parseStart(const std::string& s) {
@@ -36,13 +35,12 @@ Pose2 parseStart(const std::string& s) {
 }
 
 int runKinematicCommand(const KinematicArgs& a) {
-  std::vector<desc::Override> overrides;
-  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
-  const desc::WorldDescription world = desc::loadWorld(a.world, overrides);
+  const desc::WorldDescription world = loadWorld(a.world);
+  const std::string& file = a.world.world;
   if (world.arena.field_image.width == 0)
-    throw InputError(a.world, "arena.field", "a field image (the kinematic model reads it)");
+    throw InputError(file, "arena.field", "a field image (the kinematic model reads it)");
   if (world.arena.eval_image.width == 0)
-    throw InputError(a.world, "arena.eval", "a goal mask (the orbit is measured about it)");
+    throw InputError(file, "arena.eval", "a goal mask (the orbit is measured about it)");
   if (a.geometry != "robot" && a.geometry != "simulator")
     throw InputError("--geometry", "--geometry", "robot or simulator, got " + a.geometry);
   if (!(a.settle < a.duration)) throw InputError("--settle", "--settle", "less than --duration");
@@ -62,7 +60,7 @@ int runKinematicCommand(const KinematicArgs& a) {
   std::printf(
       "kinematic %s: geometry %s, footprint %.4f m, lag %s, %.0f s per start (first %.0f s "
       "not scored)\n",
-      a.world.c_str(), a.geometry.c_str(), a.footprint,
+      file.c_str(), a.geometry.c_str(), a.footprint,
       a.lag < 0 ? "robots.motor.time_constant" : (std::to_string(a.lag) + " s").c_str(), a.duration,
       a.settle);
   std::printf("%-26s %-26s %12s %9s %9s\n", "start [x, y, yaw]", "end [x, y, yaw]", "cw m/s",
@@ -84,7 +82,7 @@ Command addKinematicCommand(CLI::App& app) {
   auto args = std::make_shared<KinematicArgs>();
   CLI::App* cmd = app.add_subcommand(
       "kinematic", "The world's controller on an ideal unicycle over its field (no physics)");
-  cmd->add_option("world", args->world, "World file")->required();
+  addWorldOptions(cmd, args->world);
   cmd->add_option("--start", args->starts, "x,y,yaw start (m, m, rad; repeatable)");
   cmd->add_option("--geometry", args->geometry,
                   "robot (the URDF's phototransistors, L/R queued) or simulator (the 2D "
@@ -101,7 +99,6 @@ Command addKinematicCommand(CLI::App& app) {
   cmd->add_option("--settle", args->settle, "Seconds at the start not scored")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--set", args->sets, "KEY=VALUE world override (repeatable)");
   return {cmd, [args] { return runKinematicCommand(*args); }};
 }
 

@@ -11,9 +11,9 @@
 
 #include "cli/command.hpp"
 #include "cli/scene_from_world.hpp"
+#include "cli/world_options.hpp"
 #include "core/paths.hpp"
 #include "description/signature_file.hpp"
-#include "description/world_loader.hpp"
 #include "render/renderer.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
@@ -24,10 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderBenchArgs {
-  std::string world = "worlds/line.yaml";
+  WorldOptions world;
   int frames = 400;  // timed frames per row
   std::string signatures = "worlds/pixy/signatures.json";
-  std::vector<std::string> sets;
 };
 
 double cpuSeconds() {
@@ -56,9 +55,7 @@ void printRow(const std::string& name, const Cost& c) {
 }
 
 int runRenderBench(const RenderBenchArgs& a) {
-  std::vector<desc::Override> overrides;
-  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
-  const desc::WorldDescription w = desc::loadWorld(a.world, overrides);
+  const desc::WorldDescription w = loadWorld(a.world);
   const std::vector<vision::Signature> sigs =
       desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
   // 50 scenes, one per 50 Hz frame, after 1 s of driving.
@@ -77,7 +74,7 @@ int runRenderBench(const RenderBenchArgs& a) {
                      render::pixyCameraPose(w.robots.body, s.robots[static_cast<std::size_t>(r)])};
   };
   std::printf("Rendered Pixy, one thread, %s (%d robots, %d pucks), %d frames per row\n\n",
-              a.world.c_str(), robots, world.puckCount(), a.frames);
+              a.world.world.c_str(), robots, world.puckCount(), a.frames);
   std::printf("%-50s %9s %9s %9s\n", "per frame (camera output 320 x 200)", "wall ms", "CPU ms",
               "frames/s");
   ImageRgba8 last;
@@ -154,12 +151,12 @@ int runRenderBench(const RenderBenchArgs& a) {
 Command addRenderBenchCommand(CLI::App& app) {
   auto args = std::make_shared<RenderBenchArgs>();
   CLI::App* cmd = app.add_subcommand("render-bench", "Rendered-camera and vision cost per frame");
-  cmd->add_option("--world", args->world, "World file")->capture_default_str();
+  args->world.world = "worlds/line.yaml";
+  addWorldOptions(cmd, args->world, WorldArg::kFlag);
   cmd->add_option("--frames", args->frames, "Timed frames per row")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--signatures", args->signatures, "Pixy signature file")->capture_default_str();
-  cmd->add_option("--set", args->sets, "KEY=VALUE override, VALUE parsed as YAML (repeatable)");
   return {cmd, [args] { return runRenderBench(*args); }};
 }
 

@@ -13,12 +13,12 @@
 
 #include "cli/command.hpp"
 #include "cli/scene_from_world.hpp"
+#include "cli/world_options.hpp"
 #include "core/error.hpp"
 #include "core/lens.hpp"
 #include "core/paths.hpp"
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
-#include "description/world_loader.hpp"
 #include "render/annotate.hpp"
 #include "render/renderer.hpp"
 #include "sim/world.hpp"
@@ -32,11 +32,10 @@ namespace fs = std::filesystem;
 constexpr double kVideoFps = 10.0;  // frames per simulated second in trial.mp4
 
 struct RenderArgs {
-  std::string world;
+  WorldOptions world;
   std::optional<int> robot;
   std::vector<double> times;
   std::string out;
-  std::vector<std::string> sets;
   bool video = false;
   std::string signatures;  // "" = the world's camera.signatures
   int width = 800;         // px, overhead view
@@ -122,19 +121,17 @@ void writeFrames(const RenderArgs& a, const desc::WorldDescription& w, sim::Worl
 }
 
 int runRenderCommand(RenderArgs a) {
-  std::vector<desc::Override> overrides;
-  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
-  const desc::WorldDescription w = desc::loadWorld(a.world, overrides);
+  const desc::WorldDescription w = loadWorld(a.world);
   if (a.times.empty()) a.times = {0.0, w.trial.duration};
   checkArgs(a, w);
   std::sort(a.times.begin(), a.times.end());
   a.times.erase(std::unique(a.times.begin(), a.times.end()), a.times.end());
   const std::vector<vision::Signature> sigs =
       a.signatures.empty()
-          ? desc::loadSignatures(resolvePath(w.camera.signatures, fs::path(a.world)))
+          ? desc::loadSignatures(resolvePath(w.camera.signatures, fs::path(a.world.world)))
           : desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
   const fs::path out =
-      a.out.empty() ? fs::path("renders") / fs::path(a.world).stem() : fs::path(a.out);
+      a.out.empty() ? fs::path("renders") / fs::path(a.world.world).stem() : fs::path(a.out);
   fs::create_directories(out);
 
   sim::World world(w);
@@ -161,11 +158,12 @@ int runRenderCommand(RenderArgs a) {
     world.step();
   }
   if (video) video->close();
-  std::fprintf(stderr, "zumotwin: %s: %zu time(s)%s -> %s\n", a.world.c_str(), a.times.size(),
+  std::fprintf(stderr, "zumotwin: %s: %zu time(s)%s -> %s\n", a.world.world.c_str(), a.times.size(),
                video ? (", trial.mp4 of " + std::to_string(video_frames) + " frames").c_str() : "",
                out.string().c_str());
   if (world.failed()) {
-    std::fprintf(stderr, "zumotwin: %s: trial failed (non-finite body state)\n", a.world.c_str());
+    std::fprintf(stderr, "zumotwin: %s: trial failed (non-finite body state)\n",
+                 a.world.world.c_str());
     return 1;
   }
   return 0;
@@ -176,11 +174,10 @@ int runRenderCommand(RenderArgs a) {
 Command addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Write overhead and Pixy-view PNGs (and an MP4)");
-  cmd->add_option("world", args->world, "World file (worlds/*.yaml)")->required();
+  addWorldOptions(cmd, args->world);
   cmd->add_option("--robot", args->robot, "Only this robot's camera views");
   cmd->add_option("--time", args->times, "Simulated time in s (repeatable; default 0 and the end)");
   cmd->add_option("--out", args->out, "Output folder (default renders/<world name>)");
-  cmd->add_option("--set", args->sets, "KEY=VALUE override, VALUE parsed as YAML (repeatable)");
   cmd->add_flag("--video", args->video, "Also write trial.mp4: the overhead view at 10 fps");
   cmd->add_option(
       "--signatures", args->signatures,

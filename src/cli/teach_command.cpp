@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/world_options.hpp"
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
-#include "description/world_loader.hpp"
 #include "render/annotate.hpp"
 #include "render/teach.hpp"
 
@@ -19,9 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TeachArgs {
-  std::string world;
+  WorldOptions world;
   std::string out;
-  std::vector<std::string> sets;
   std::string frames;  // folder for the teaching frames with their rectangles; "" = none
 };
 
@@ -36,9 +35,7 @@ ImageRgba8 withRegion(const render::TeachSample& s, const vision::Signature& sig
 }
 
 int runTeachCommand(const TeachArgs& a) {
-  std::vector<desc::Override> overrides;
-  for (const std::string& s : a.sets) overrides.push_back(desc::parseOverride(s));
-  const desc::WorldDescription w = desc::loadWorld(a.world, overrides);
+  const desc::WorldDescription w = loadWorld(a.world);
   // Taught through the world's own lens and image formation, as its rendered camera will see.
   render::TeachOptions o;
   o.lens = w.camera.lens;
@@ -56,7 +53,7 @@ int runTeachCommand(const TeachArgs& a) {
   for (const vision::Signature& s : r.signatures)
     std::fprintf(stderr, "zumotwin: signature %d: u %.4f..%.4f, v %.4f..%.4f\n", s.id, s.u_min,
                  s.u_max, s.v_min, s.v_max);
-  std::fprintf(stderr, "zumotwin: %s -> %s\n", a.world.c_str(), a.out.c_str());
+  std::fprintf(stderr, "zumotwin: %s -> %s\n", a.world.world.c_str(), a.out.c_str());
   return 0;
 }
 
@@ -66,9 +63,8 @@ Command addTeachCommand(CLI::App& app) {
   auto args = std::make_shared<TeachArgs>();
   CLI::App* cmd = app.add_subcommand(
       "teach", "Teach the Pixy signatures (puck 1, robot marker 2) from renders");
-  cmd->add_option("world", args->world, "World file (worlds/*.yaml)")->required();
+  addWorldOptions(cmd, args->world);
   cmd->add_option("--out", args->out, "Signature file to write (JSON)")->required();
-  cmd->add_option("--set", args->sets, "KEY=VALUE override, VALUE parsed as YAML (repeatable)");
   cmd->add_option("--frames", args->frames, "Folder for the teaching frames with their regions");
   return {cmd, [args] { return runTeachCommand(*args); }};
 }

@@ -10,7 +10,9 @@ add_library(zt_description
   shape_loader.cpp
   signature_file.cpp
   urdf_loader.cpp
-  world_loader.cpp)
+  world_loader.cpp
+  profile.cpp
+  yaml_file.cpp)
 # control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
 target_link_libraries(zt_description
   PUBLIC zt_core zt_skirt

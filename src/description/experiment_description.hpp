@@ -32,8 +32,12 @@ struct ExperimentDescription {
   std::string report;           // which paper study it reproduces (robots, lshape, perturbation,
                                 // hardware, masks) or "" for none; `zumotwin report` reads it
   std::filesystem::path world;  // base world, resolved relative to the experiment file
-  std::vector<Override> fixed;  // `set:` overrides every run gets, in file order
-  std::vector<GridAxis> grid;   // in file order; conditions are their cartesian product
+  // `profile:` (optional): a profile file (profile.hpp) every run gets before `set:`, resolved
+  // relative to the experiment file; "" = none.
+  std::filesystem::path profile;
+  std::vector<Override> profile_keys;  // its keys, read once
+  std::vector<Override> fixed;         // `set:` overrides every run gets, in file order
+  std::vector<GridAxis> grid;          // in file order; conditions are their cartesian product
   // `cross:` (optional): one value per grid key, the centre of a one-at-a-time sweep. Conditions
   // are then the centre, and each grid key's other values with every other key at the centre,
   // in grid order: 1 + sum(n_k - 1) conditions instead of prod(n_k).

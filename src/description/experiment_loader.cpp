@@ -9,6 +9,7 @@
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/experiment_description.hpp"
+#include "description/profile.hpp"
 
 namespace zt::desc {
 namespace {
@@ -16,9 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardware", "masks"};
-const std::set<std::string> kFields{"name",  "world",   "set",    "grid",
-                                    "cross", "trials",  "seed",   "duration",
-                                    "plots", "heatmap", "report", "description"};
+const std::set<std::string> kFields{"profile", "name",   "world",      "set",      "grid",
+                                    "cross",   "trials", "seed",       "duration", "plots",
+                                    "heatmap", "report", "description"};
 
 YAML::Node readExperimentFile(const fs::path& file) {
   try {
@@ -148,7 +149,8 @@ HeatmapDef readHeatmap(const YAML::Node& n, const ExperimentDescription& e) {
 }
 
 std::vector<Override> baseOverrides(const ExperimentDescription& e) {
-  std::vector<Override> out = e.fixed;
+  std::vector<Override> out = e.profile_keys;
+  out.insert(out.end(), e.fixed.begin(), e.fixed.end());
   if (e.duration) out.push_back({"trial.duration", detail::formatNumber(*e.duration)});
   return out;
 }
@@ -158,6 +160,7 @@ void validateByLoading(const ExperimentDescription& e) {
   try {
     loadWorld(e.world, baseOverrides(e));
   } catch (const InputError& err) {
+    if (!e.profile.empty() && err.file() == e.profile.string()) throw;  // names the profile's key
     throw InputError(e.file, err.file() == "--set" ? "set." + err.field() : "world",
                      err.expected() + " (" + err.file() + ": " + err.field() + ")");
   }
@@ -187,8 +190,8 @@ ExperimentDescription loadExperiment(const fs::path& file) {
     const std::string key = kv.first.as<std::string>();
     if (!kFields.count(key)) {
       throw InputError(e.file, key,
-                       "one of name, world, set, grid, cross, trials, seed, duration, plots, "
-                       "heatmap, report, description");
+                       "one of name, world, profile, set, grid, cross, trials, seed, duration, "
+                       "plots, heatmap, report, description");
     }
   }
   e.name = root["name"] ? scalarText(root["name"], e.file, "name", "a name") : file.stem().string();
@@ -197,6 +200,12 @@ ExperimentDescription loadExperiment(const fs::path& file) {
   e.world = resolvePath(world, file);
   if (!fs::exists(e.world))
     throw InputError(e.file, "world", "an existing world file, got " + world);
+  if (root["profile"]) {
+    const std::string profile =
+        scalarText(root["profile"], e.file, "profile", "the path of a profile file");
+    e.profile = resolvePath(profile, file);
+    e.profile_keys = loadProfile(e.profile);
+  }
   e.fixed = readFixed(root["set"], e.file);
   e.grid = readGrid(root["grid"], e.file);
   if (root["cross"]) e.cross = readCross(root["cross"], e);

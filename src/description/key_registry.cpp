@@ -19,14 +19,14 @@
 namespace zt::desc {
 namespace detail {
 
-ParseContext::ParseContext(std::string file, std::vector<std::string> overridden_keys)
-    : file_(std::move(file)), overridden_(std::move(overridden_keys)) {}
+ParseContext::ParseContext(std::string file,
+                           std::vector<std::pair<std::string, std::string>> overrides)
+    : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
 const std::string& ParseContext::sourceOf(const std::string& key) const {
-  static const std::string kSet = "--set";
   const std::string base = key.substr(0, key.find('['));
-  for (const std::string& o : overridden_) {
-    if (base == o || base.starts_with(o + ".")) return kSet;
+  for (auto o = overrides_.rbegin(); o != overrides_.rend(); ++o) {
+    if (base == o->first || base.starts_with(o->first + ".")) return o->second;
   }
   return file_;
 }

@@ -13,6 +13,7 @@
 #include "description/detail/key_table.hpp"
 #include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
+#include "description/detail/yaml_file.hpp"
 #include "description/signature_file.hpp"
 #include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
@@ -44,18 +45,6 @@ std::vector<std::string> split(const std::string& key) {
   }
 }
 
-YAML::Node readWorldFile(const fs::path& file) {
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), "file",
-                     "a readable YAML world file (yaml-cpp: cannot open the file)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file",
-                     "a readable YAML world file (" + detail::oneLine(e.what()) + ")");
-  }
-}
-
 // An override may name a key or a section (a map of keys); nothing below a plain value.
 void checkOverrideKey(const Override& o) {
   const std::vector<std::string> parts = split(o.key);
@@ -68,14 +57,14 @@ void checkOverrideKey(const Override& o) {
     if (spec != nullptr && spec->info.type != "map") ok = false;
   }
   ok = ok && (detail::findKeySpec(o.key) != nullptr || detail::isSection(o.key));
-  if (!ok) throw InputError(kSet, o.key, detail::unknownKeyExpected(o.key));
+  if (!ok) throw InputError(o.source, o.key, detail::unknownKeyExpected(o.key));
 }
 
 YAML::Node parseValue(const Override& o) {
   try {
     return YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw InputError(kSet, o.key, "a YAML value (" + detail::oneLine(e.what()) + ")");
+    throw InputError(o.source, o.key, "a YAML value (" + detail::oneLine(e.what()) + ")");
   }
 }
 
@@ -147,7 +136,8 @@ void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::strin
                     const char* what, const ParseContext& ctx) {
   if (poses.empty() || static_cast<int>(poses.size()) == count) return;
   const std::string count_key = section + ".count";
-  const std::string from = ctx.sourceOf(count_key) == kSet ? " (from --set)" : "";
+  const std::string& source = ctx.sourceOf(count_key);
+  const std::string from = source != ctx.file() ? " (from " + source + ")" : "";
   ctx.fail(section + ".poses", std::string("one pose per ") + what + ": " + count_key + " is " +
                                    std::to_string(count) + from + ", got " +
                                    std::to_string(poses.size()) + " poses");
@@ -262,7 +252,7 @@ Override parseOverride(const std::string& text) {
 WorldDescription loadWorld(const std::filesystem::path& file,
                            const std::vector<Override>& overrides) {
   const std::string name = file.string();
-  YAML::Node root = readWorldFile(file);
+  YAML::Node root = detail::readYamlFile(file, "world file");
   if (!root.IsNull() && !root.IsMap()) {
     throw InputError(name, "file", "a YAML map of sections (arena, robots, pucks, trial, physics)");
   }
@@ -276,10 +266,10 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   for (const Override& o : overrides) {
     if (o.key != detail::kControllerTypeKey) order.push_back(&o);
   }
-  std::vector<std::string> overridden;
+  std::vector<std::pair<std::string, std::string>> overridden;  // (key, source)
   for (const Override* o : order) {
     applyOverride(root, *o);
-    overridden.push_back(o->key);
+    overridden.emplace_back(o->key, o->source);
   }
 
   const ParseContext ctx(name, overridden);

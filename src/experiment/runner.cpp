@@ -104,6 +104,7 @@ nlohmann::json experimentJson(const desc::ExperimentDescription& e, int trials) 
     for (const desc::Override& o : c.values) values.push_back(o.value);
     j["conditions"].push_back(values);
   }
+  if (!e.profile.empty()) j["profile"] = fs::absolute(e.profile).string();
   j["set"] = nlohmann::json::object();
   for (const desc::Override& o : e.fixed) j["set"][o.key] = o.value;
   if (!e.cross.empty()) {
@@ -313,7 +314,8 @@ std::vector<RunSpec> plannedRuns(const desc::ExperimentDescription& e, int trial
       r.condition = c.index;
       r.trial = t;
       r.seed = runSeed(e.seed, c.index, t);
-      r.overrides = e.fixed;
+      r.overrides = e.profile_keys;
+      r.overrides.insert(r.overrides.end(), e.fixed.begin(), e.fixed.end());
       if (e.duration) r.overrides.push_back({"trial.duration", shortestText(*e.duration)});
       r.overrides.insert(r.overrides.end(), c.values.begin(), c.values.end());
       r.overrides.push_back({"trial.seed", std::to_string(r.seed)});
@@ -328,8 +330,9 @@ std::string runCommand(const desc::ExperimentDescription& e, const RunSpec& run,
                        const fs::path& run_dir) {
   std::string cmd =
       shellQuote(zumotwinProgram()) + " run " + shellQuote(fs::absolute(e.world).string());
+  if (!e.profile.empty()) cmd += " --profile " + shellQuote(fs::absolute(e.profile).string());
   for (const desc::Override& o : run.overrides)
-    cmd += " --set " + shellQuote(o.key + "=" + o.value);
+    if (o.source == "--set") cmd += " --set " + shellQuote(o.key + "=" + o.value);
   return cmd + " --out " + shellQuote(fs::absolute(run_dir).string());
 }
 

@@ -29,7 +29,7 @@ struct RunSpec {
   int condition = 0;
   int trial = 0;
   std::uint64_t seed = 0;                 // trial.seed of the run
-  std::vector<desc::Override> overrides;  // set:, duration, grid values, trial.seed, trial.index
+  std::vector<desc::Override> overrides;  // profile:, set:, duration, grid, trial.seed, trial.index
 };
 
 std::vector<Condition> conditions(const desc::ExperimentDescription& e);

@@ -11,9 +11,11 @@ namespace {
 using exp::test::scratch;
 using exp::test::writeFile;
 
-ExperimentDescription loadText(const std::string& text) {
+// `profile` (if any) is written beside it as p.yaml.
+ExperimentDescription loadText(const std::string& text, const std::string& profile = "") {
   const auto dir = scratch("loader");
   writeFile(dir / "tiny_world.yaml", exp::test::kTinyWorld);
+  if (!profile.empty()) writeFile(dir / "p.yaml", profile);
   return loadExperiment(writeFile(dir / "e.yaml", text));
 }
 
@@ -44,6 +46,27 @@ TEST(ExperimentLoader, ReadsGridSetTrialsSeedAndDurationInFileOrder) {
   EXPECT_EQ(e.name, "e");
   EXPECT_EQ(e.report, "robots");
   EXPECT_TRUE(e.world.filename() == "tiny_world.yaml");
+}
+
+TEST(ExperimentLoader, AProfileGoesBeforeSetIntoEveryRun) {
+  const ExperimentDescription e =
+      loadText("world: tiny_world.yaml\nprofile: p.yaml\nset: {trial.record_rate: 0}\n",
+               "robots: {count: 2}\ntrial.record_rate: 5\n");
+  EXPECT_TRUE(e.profile.filename() == "p.yaml");
+  ASSERT_EQ(e.profile_keys.size(), 2u);
+  EXPECT_EQ(e.profile_keys[0].key, "robots.count");
+  EXPECT_EQ(e.profile_keys[0].source, e.profile.string());
+  ASSERT_EQ(e.fixed.size(), 1u);
+}
+
+TEST(ExperimentLoader, ABadProfileKeyNamesTheProfile) {
+  try {
+    loadText("world: tiny_world.yaml\nprofile: p.yaml\n", "robots.cuont: 2\n");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(e.file().ends_with("p.yaml")) << e.what();
+    EXPECT_EQ(e.field(), "robots.cuont") << e.what();
+  }
 }
 
 TEST(ExperimentLoader, UnknownGridKeyNamesTheFileAndField) {

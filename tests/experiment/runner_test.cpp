@@ -128,6 +128,26 @@ TEST(Runner, TinyExperimentRunsEndToEndAndEachCommandReproducesItsRun) {
             summary["state_hash"]);
 }
 
+TEST(Runner, AnExperimentsProfileReachesEveryRunAndItsCommand) {
+  const fs::path dir = scratch("profile");
+  writeFile(dir / "two_robots.yaml", "robots.count: 2\n");
+  const desc::ExperimentDescription e =
+      desc::loadExperiment(tinyExperiment(dir, 1, 0.5, "profile: two_robots.yaml\n"));
+  const ExperimentResult r = runExperiment(e, quiet(dir / "out", 1));
+  EXPECT_EQ(r.complete, 2);
+  const fs::path run = dir / "out" / "runs" / "c001-t00";
+  const auto summary = nlohmann::json::parse(slurp(run / "summary.json"));
+  EXPECT_EQ(summary["robots"].size(), 2u);
+  std::string cmd = slurp(run / "command");
+  EXPECT_NE(cmd.find(" --profile "), std::string::npos) << cmd;
+  cmd.resize(cmd.rfind(" --out "));
+  cmd.replace(0, cmd.find(" run "), ZUMOTWIN_EXE);
+  const fs::path again = dir / "again";
+  ASSERT_EQ(std::system((cmd + " --out " + again.string() + " 2>/dev/null").c_str()), 0) << cmd;
+  EXPECT_EQ(nlohmann::json::parse(slurp(again / "summary.json"))["state_hash"],
+            summary["state_hash"]);
+}
+
 TEST(Runner, ACrossExperimentRunsItsConditionsAndDrawsEachArm) {
   const fs::path dir = scratch("cross");
   writeFile(dir / "tiny_world.yaml", test::kTinyWorld);

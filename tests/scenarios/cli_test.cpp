@@ -66,6 +66,46 @@ TEST(Cli, BenchSetOfAnUnknownKeyIsBadInput) {
                    "physics.rat");
 }
 
+TEST(Cli, ProfileWithAnUnknownKeyIsBadInputNamingTheProfile) {
+  const auto p = writeFile("typo_profile.yaml", "physics:\n  rat: 100\n");
+  expectInputError("run worlds/line.yaml --profile " + p.string(), p.string(), "physics.rat");
+  expectInputError("bench --duration 0.1 --rendered-duration 0 --profile " + p.string(), p.string(),
+                   "physics.rat");
+}
+
+TEST(Cli, ProfileWithABadValueIsBadInputNamingTheProfile) {
+  const auto p = writeFile("bad_value_profile.yaml", "physics.contact_erp: 1.5\n");
+  expectInputError("kinematic worlds/line.yaml --profile " + p.string(), p.string(),
+                   "physics.contact_erp");
+}
+
+TEST(Cli, MissingProfileIsBadInput) {
+  expectInputError("run worlds/line.yaml --profile no_such_profile.yaml", "no_such_profile.yaml",
+                   "file");
+}
+
+// A profile is the same overlay as --set: the same keys give the same trial, and --set wins.
+TEST(Cli, RunWithAProfileIsRunWithTheSameSets) {
+  const auto p = writeFile("short_profile.yaml", "trial: {duration: 0.5}\nrobots.count: 2\n");
+  const fs::path a = scratch("profile_run"), b = scratch("set_run"), c = scratch("both_run");
+  ASSERT_EQ(zumotwin("run worlds/line.yaml --profile " + p.string() + " --out " + a.string()).code,
+            0);
+  ASSERT_EQ(zumotwin("run worlds/line.yaml --set trial.duration=0.5 --set robots.count=2 --out " +
+                     b.string())
+                .code,
+            0);
+  ASSERT_EQ(zumotwin("run worlds/line.yaml --profile " + p.string() +
+                     " --set robots.count=3 --out " + c.string())
+                .code,
+            0);
+  const auto ja = nlohmann::json::parse(std::ifstream(a / "summary.json"));
+  const auto jb = nlohmann::json::parse(std::ifstream(b / "summary.json"));
+  const auto jc = nlohmann::json::parse(std::ifstream(c / "summary.json"));
+  EXPECT_EQ(ja["state_hash"], jb["state_hash"]);
+  EXPECT_EQ(ja["robots"].size(), 2u);
+  EXPECT_EQ(jc["robots"].size(), 3u);
+}
+
 TEST(Cli, ContactErpAboveOneIsBadInput) {
   expectInputError("run worlds/line.yaml --set physics.contact_erp=1.5", "--set",
                    "physics.contact_erp");

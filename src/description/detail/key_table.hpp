@@ -15,20 +15,21 @@
 
 namespace zt::desc::detail {
 
-// Where a world value came from, so an error names the world file or "--set".
+// Where a world value came from, so an error names the world file, "--set" or a profile file.
 class ParseContext {
  public:
-  ParseContext(std::string file, std::vector<std::string> overridden_keys);
+  // overrides: (dotted key, source) in the order they were applied.
+  ParseContext(std::string file, std::vector<std::pair<std::string, std::string>> overrides);
 
   const std::string& file() const { return file_; }
-  // "--set" when `key` (or the key an element like "robots.poses[2]" belongs to) lies at or below a
-  // key given with --set; the world file otherwise.
+  // The source of the last override at or above `key` (or the key an element like
+  // "robots.poses[2]" belongs to); the world file when none is.
   const std::string& sourceOf(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
 
  private:
   std::string file_;
-  std::vector<std::string> overridden_;
+  std::vector<std::pair<std::string, std::string>> overrides_;
 };
 
 struct KeySpec {

@@ -1,0 +1,55 @@
+// The one YAML file reader (detail/yaml_file.hpp).
+#include "description/detail/yaml_file.hpp"
+
+#include "core/error.hpp"
+#include "description/detail/key_table.hpp"
+
+namespace zt::desc::detail {
+namespace {
+
+void emit(YAML::Emitter& out, const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) {
+    out << YAML::Null;
+  } else if (n.IsScalar()) {
+    if (n.Tag() == "!") {
+      out << YAML::DoubleQuoted << n.Scalar();
+    } else {
+      out << n.Scalar();
+    }
+  } else if (n.IsSequence()) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const YAML::Node& e : n) emit(out, e);
+    out << YAML::EndSeq;
+  } else {
+    out << YAML::Flow << YAML::BeginMap;
+    for (const auto& kv : n) {
+      out << YAML::Key;
+      emit(out, kv.first);
+      out << YAML::Value;
+      emit(out, kv.second);
+    }
+    out << YAML::EndMap;
+  }
+}
+
+}  // namespace
+
+YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string(), "file",
+                     "a readable YAML " + what + " (yaml-cpp: cannot open the file)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), "file",
+                     "a readable YAML " + what + " (" + oneLine(e.what()) + ")");
+  }
+}
+
+std::string yamlText(const YAML::Node& node) {
+  YAML::Emitter out;
+  emit(out, node);
+  return out.c_str();
+}
+
+}  // namespace zt::desc::detail
