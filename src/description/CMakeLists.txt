@@ -5,6 +5,13 @@ add_library(zt_description
   experiment_loader.cpp
   skirt_loader.cpp
   key_registry.cpp
+  keys_arena.cpp
+  keys_robots.cpp
+  keys_controller.cpp
+  keys_pucks.cpp
+  keys_trial.cpp
+  keys_physics.cpp
+  keys_camera.cpp
   mesh.cpp
   png_file.cpp
   shape_loader.cpp

@@ -1,0 +1,67 @@
+// physics.*: step rate, solver and contact parameters.
+#include "description/detail/key_kinds.hpp"
+
+namespace zt::desc::detail {
+
+void addPhysicsKeys(std::vector<KeySpec>& t) {
+  t.push_back(numberKey("physics.rate", "Hz",
+                        "Fixed physics step rate; a trial takes a whole number of steps",
+                        ZT_FIELD(physics.rate), above(0)));
+  t.push_back(numberKey(
+      "physics.solver_iterations", "-",
+      "Bullet constraint solver iterations per step; more gives stiffer contacts and costs time",
+      ZT_FIELD(physics.solver_iterations), atLeast(1)));
+  t.push_back(numberKey("physics.contact_erp", "-",
+                        "Share of a contact's penetration removed per step by the split-impulse "
+                        "pass (Bullet m_erp2); 1 removes it all, without adding velocity",
+                        ZT_FIELD(physics.contact_erp), closed(0, 1)));
+  t.push_back(numberKey("physics.warmstart_factor", "-",
+                        "Share of each contact's last-step impulse the solver starts from (Bullet "
+                        "m_warmstartingFactor); 1 carries it over whole",
+                        ZT_FIELD(physics.warmstart_factor), closed(0, 1)));
+  t.push_back(numberKey("physics.puck_friction", "-",
+                        "Friction coefficient of a puck (ABS) on the screen film",
+                        ZT_FIELD(physics.puck_friction), atLeast(0)));
+  t.push_back(numberKey("physics.puck_puck_friction", "-", "Friction coefficient between two pucks",
+                        ZT_FIELD(physics.puck_puck_friction), atLeast(0)));
+  t.push_back(
+      numberKey("physics.skirt_friction", "-",
+                "Friction coefficient of a robot's foam-board skirt against pucks and tracks",
+                ZT_FIELD(physics.skirt_friction), atLeast(0)));
+  t.push_back(numberKey("physics.skirt_skirt_friction", "-",
+                        "Friction coefficient between the foam-board skirts of two robots",
+                        ZT_FIELD(physics.skirt_skirt_friction), atLeast(0)));
+  t.push_back(numberKey("physics.wall_friction", "-", "Friction coefficient of the arena walls",
+                        ZT_FIELD(physics.wall_friction), atLeast(0)));
+  t.push_back(numberKey("physics.restitution", "-",
+                        "Coefficient of restitution of every contact: 0 = no bounce, 1 = elastic",
+                        ZT_FIELD(physics.restitution), closed(0, 1)));
+  t.push_back(numberKey(
+      "physics.contact_breaking_threshold", "m",
+      "Distance at which Bullet drops a persistent contact point (gContactBreakingThreshold)",
+      ZT_FIELD(physics.contact_breaking_threshold), above(0)));
+  t.push_back(
+      numberKey("physics.broadphase_margin", "m",
+                "Margin added around each body's bounding box in Bullet's broadphase (gDbvtMargin)",
+                ZT_FIELD(physics.broadphase_margin), atLeast(0)));
+  t.push_back(numberKey("physics.collision_margin", "m",
+                        "Bullet collision margin of convex hulls and boxes",
+                        ZT_FIELD(physics.collision_margin), atLeast(0)));
+  t.push_back(numberKey(
+      "physics.speculative_steps", "-",
+      "Polyhedra that could meet within this many time steps, at their current velocities, get "
+      "contact points before they touch, so that a fast approach stops at contact instead of "
+      "overlapping; 0 = Bullet's SAT alone (contacts only once touching)",
+      ZT_FIELD(physics.speculative_steps), atLeast(0)));
+  t.push_back(numberKey("physics.max_contact_depth", "m",
+                        "A contact point deeper than this is a collision-detection failure and is "
+                        "dropped (counted as rejected_contacts in summary.json)",
+                        ZT_FIELD(physics.max_contact_depth), above(0)));
+  t.push_back(boolKey(
+      "physics.sleeping",
+      "Let resting bodies sleep (not simulated until touched): faster, and pucks at rest stay "
+      "exactly still",
+      ZT_FIELD(physics.sleeping)));
+}
+
+}  // namespace zt::desc::detail
