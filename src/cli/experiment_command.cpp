@@ -25,6 +25,7 @@ struct ExperimentArgs {
   bool resume = false;
   std::string shard = "0/1";
   bool quiet = false;
+  bool no_plots = false;
 };
 
 // scripts/plot_experiment.py next to the binary's source tree, or in the source root it was built
@@ -48,7 +49,7 @@ int runExperimentCommand(const ExperimentArgs& a) {
   o.resume = a.resume;
   o.shard = shard;
   o.progress = !a.quiet;
-  o.plotter = plotScript();
+  if (!a.no_plots) o.plotter = plotScript();
   const exp::ExperimentResult r = exp::runExperiment(e, o);
   std::fprintf(stderr,
                "zumotwin: %s: %d runs in this shard: %d complete now, %d skipped (complete), %d "
@@ -78,6 +79,9 @@ Command addExperimentCommand(CLI::App& app) {
   cmd->add_option("--shard", args->shard,
                   "I/N: run only every N-th run from the I-th (cluster jobs)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  cmd->add_flag("--no-plots", args->no_plots,
+                "Write runs.csv and aggregate.csv but no plots (programs that run many small "
+                "experiments)");
   return {cmd, [args] { return runExperimentCommand(*args); }};
 }
 
