@@ -91,7 +91,7 @@ Twist Oc2Controller::decide(const Readings& readings) {
 
   // Lines 1-4: handle getting stuck.
   if (params_.recovery) {
-    if (fieldFrozen(readings.dt)) {
+    if (stuck(readings.dt)) {
       if (!recovering_ || now >= recovery_end_) reverse_ = drawReverse();  // a new recovery
       recovering_ = true;
       recovery_end_ = now + params_.recovery_duration;  // set (or restart) the recovery timer
@@ -136,8 +136,16 @@ Twist Oc2Controller::decide(const Readings& readings) {
 }
 
 void Oc2Controller::record(const Readings& readings) {
-  history_[next_] =
-      Sample{toCounts(readings.left), toCounts(readings.centre), toCounts(readings.right)};
+  // The belt travel the previous tick's command asked for (the twist before toSetSpeeds, both
+  // tracks' speeds from the firmware's own drive calibration).
+  const double half = twist_.omega * params_.drive.gauge /
+                      (2.0 * std::max(params_.drive.steering_efficiency, 1e-6));
+  const double dt = readings.dt > 0.0 && std::isfinite(readings.dt) ? readings.dt : 0.0;
+  const double commanded =
+      (std::fabs(twist_.v - half) + std::fabs(twist_.v + half)) * (count_ > 0 ? dt : 0.0);
+  history_[next_] = Sample{toCounts(readings.left),  toCounts(readings.centre),
+                           toCounts(readings.right), readings.encoder_left,
+                           readings.encoder_right,   static_cast<float>(commanded)};
   next_ = (next_ + 1) % kOc2HistoryTicks;
   if (count_ < kOc2HistoryTicks) ++count_;
 }
@@ -171,6 +179,32 @@ bool Oc2Controller::fieldFrozen(double dt) const {
     if (static_cast<double>(hi[ch] - lo[ch]) > limit) return false;  // this sensor changed
   }
   return true;
+}
+
+bool Oc2Controller::tracksStalled(double dt) const {
+  const std::size_t samples = windowIntervals(dt) + 1;
+  if (count_ < samples) return false;
+  double measured = 0.0;   // counts, both tracks
+  double commanded = 0.0;  // m
+  std::size_t index = next_;
+  for (std::size_t k = 0; k + 1 < samples; ++k) {
+    index = (index + kOc2HistoryTicks - 1) % kOc2HistoryTicks;
+    const Sample& now = history_[index];
+    const Sample& before = history_[(index + kOc2HistoryTicks - 1) % kOc2HistoryTicks];
+    // int16 differences, as the firmware would take them across the counters' wrap
+    measured += std::abs(static_cast<std::int16_t>(now.encoder_left - before.encoder_left));
+    measured += std::abs(static_cast<std::int16_t>(now.encoder_right - before.encoder_right));
+    commanded += now.commanded;
+  }
+  if (!(commanded > 0.0)) return false;  // nothing asked of the motors: not a stall
+  return measured / params_.encoder_counts_per_metre <
+         params_.recovery_stall_fraction * commanded;
+}
+
+bool Oc2Controller::stuck(double dt) const {
+  if (!(params_.recovery_stall_fraction > 0.0)) return fieldFrozen(dt);
+  if (params_.recovery_encoders_gate) return fieldFrozen(dt) && tracksStalled(dt);
+  return fieldFrozen(dt) || tracksStalled(dt);
 }
 
 Twist Oc2Controller::drawReverse() {

@@ -102,11 +102,17 @@ class Oc2Controller final : public Controller {
     std::uint16_t left;
     std::uint16_t centre;
     std::uint16_t right;
+    std::int16_t encoder_left;   // counts at this tick
+    std::int16_t encoder_right;  // counts
+    float commanded = 0.0f;      // m of belt travel (both tracks) the last command asked for
+                                 // since the previous tick
   };
 
   Twist decide(const Readings& readings);
   void record(const Readings& readings);
   bool fieldFrozen(double dt) const;
+  bool tracksStalled(double dt) const;
+  bool stuck(double dt) const;
   std::size_t windowIntervals(double dt) const;
   Twist drawReverse();
 

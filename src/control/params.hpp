@@ -103,6 +103,17 @@ struct Oc2Params {
   double recovery_omega_min = -3.125;  // rad/s, uniform in [min, max]: half the 2D simulator's
   double recovery_omega_max = 3.125;   //   turn rate, a heading change of up to +-90 deg over the
                                        //   recovery
+  // A recovery that also reads the encoders (not in the paper, which names the field sensors only;
+  // docs/oc2-diagnosis.md §4: near the goal a flat field cannot tell "stuck" from "orbiting"). The
+  // tracks count as stalled when, over the recovery window, the encoders report less than
+  // recovery_stall_fraction of the belt travel the commands asked for. 0 = encoders unused (the
+  // paper's recovery). recovery_encoders_gate false: stalled tracks start a recovery as a frozen
+  // field does (either); true: a recovery needs both, so a robot whose tracks run free (orbiting,
+  // or pushing with its tracks slipping) never reverses.
+  double recovery_stall_fraction = 0.0;  // 0..1 of the commanded belt travel
+  bool recovery_encoders_gate = false;
+  double encoder_counts_per_metre = 7721.6;  // counts per m of belt: 12 CPR x 75.81:1 per
+                                             // sprocket turn of 2 pi 0.01875 m (docs/hardware.md)
   DriveCalibration drive;              // (v, omega) -> setSpeeds
   std::uint64_t seed = 0;              // set per robot by the simulator; drives the recovery draws
 };

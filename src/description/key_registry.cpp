@@ -641,6 +641,21 @@ std::vector<KeySpec> buildTable() {
                    ZT_FIELD(arena.eval)));
   t.push_back(numberKey("arena.gamma", "-", "Display gamma: luminance grows as (grey / 255)^gamma",
                         ZT_FIELD(arena.gamma), above(0)));
+  t.push_back(numberKey(
+      "arena.wall_offset", "m",
+      "How far the walls stand outside the screen's active area: the strip between is the TV's "
+      "unlit bezel, flush with the screen (0 = walls on the screen edge)",
+      ZT_FIELD(arena.wall_offset), closed(0, 0.1)));
+  t.push_back(numberKey("arena.blemish.x", "m", "Centre of a blemish in the picture, arena x",
+                        ZT_FIELD(arena.blemish.x), anyValue()));
+  t.push_back(numberKey("arena.blemish.y", "m", "Centre of the blemish, arena y",
+                        ZT_FIELD(arena.blemish.y), anyValue()));
+  t.push_back(numberKey("arena.blemish.radius", "m",
+                        "Radius of a disc where the screen shows arena.blemish.grey whatever the "
+                        "field says (seen by the phototransistors, not in renders); 0 = none",
+                        ZT_FIELD(arena.blemish.radius), closed(0, 0.5)));
+  t.push_back(numberKey("arena.blemish.grey", "-", "Grey level 0..255 shown inside the blemish",
+                        ZT_FIELD(arena.blemish.grey), closed(0, 255)));
   t.push_back(numberKey("arena.peak_luminance", "cd/m^2", "Screen luminance of a full-white pixel",
                         ZT_FIELD(arena.peak_luminance), above(0)));
   t.push_back(
@@ -676,6 +691,15 @@ std::vector<KeySpec> buildTable() {
       "Controller ticks per second (the Pixy camera's frame rate); physics.rate must be a whole "
       "multiple of it",
       ZT_FIELD(robots.control_rate), above(0)));
+  t.push_back(numberKey("robots.marker.radius", "m",
+                        "Radius of the colour marker (the collar the other robots' Pixys see), "
+                        "replacing the robot URDF's `marker` cylinder",
+                        ZT_FIELD(robots.marker.radius), openClosed(0, 0.069)));
+  t.push_back(numberKey("robots.marker.length", "m", "Height of the marker cylinder, bottom to top",
+                        ZT_FIELD(robots.marker.length), openClosed(0, 0.1)));
+  t.push_back(numberKey("robots.marker.height", "m",
+                        "Height of the marker's centre above the screen",
+                        ZT_FIELD(robots.marker.height), openClosed(0, 0.2)));
   t.push_back(controllerMapKey());
   t.push_back(controllerTypeKey());
   t.push_back(
@@ -763,6 +787,20 @@ std::vector<KeySpec> buildTable() {
   t.push_back(controllerKey("recovery_omega_max", "rad/s",
                             "largest turn rate of a recovery (uniform draw)",
                             &Oc2Params::recovery_omega_max, Range{}));
+  t.push_back(controllerKey(
+      "recovery_stall_fraction", "-",
+      "a recovery that also reads the encoders: the tracks count as stalled when they report less "
+      "than this share of the commanded belt travel over the recovery window; 0 = encoders "
+      "unused (the paper's recovery)",
+      &Oc2Params::recovery_stall_fraction, closed(0, 1)));
+  t.push_back(controllerKey(
+      "recovery_encoders_gate", "-",
+      "false: stalled tracks start a recovery as a frozen field does; true: a recovery needs a "
+      "frozen field and stalled tracks (no effect while recovery_stall_fraction is 0)",
+      &Oc2Params::recovery_encoders_gate, Range{}));
+  t.push_back(controllerKey("encoder_counts_per_metre", "1/m",
+                            "firmware's encoder counts per metre of belt travel (75:1 gearmotors)",
+                            &Oc2Params::encoder_counts_per_metre, above(0)));
   t.push_back(controllerKeyAt<Oc2Params>(
       "gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
       [](Oc2Params& p) -> double& { return p.drive.gauge; }, above(0)));
@@ -1038,6 +1076,11 @@ std::vector<KeySpec> buildTable() {
       "Blocks the robot reads per frame (I2C at 100 kHz: about 8-10 per 20 ms frame); the rest "
       "of the frame's list, pucks first then robots, is lost",
       ZT_FIELD(camera.max_blocks_sent), atLeast(0)));
+  t.push_back(numberKey(
+      "camera.dropout", "-",
+      "Probability that the Pixy misses a block it would report (each block of each frame, "
+      "independently, seeded per robot); 0 = none",
+      ZT_FIELD(camera.dropout), closed(0, 1)));
   t.push_back(numberKey(
       "camera.render.supersample", "-",
       "Rendered camera: render at N x 320 x 200 and average N x N squares (2 = the Pixy's "

@@ -49,6 +49,19 @@ struct ArenaDef {
   // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)
   std::string eval;
   ImageRgba8 eval_image;  // loaded from `eval`; empty when `eval` is ""
+  // m, the walls moved this far outwards from the screen edge (and lengthened to close the
+  // corners); the strip between is the TV's bezel: flush with the screen, no light (the
+  // phototransistors read black there). 0 = the TV URDF's walls on the edge.
+  double wall_offset = 0.0;
+  // A blemish in the picture (the paper blames one for pucks gathered just outside the goal): a
+  // disc where the screen shows `grey` whatever the field image says. Seen by the phototransistors
+  // only (renders show the field image). radius 0 = none.
+  struct Blemish {
+    double x = 0.8245;  // m, arena frame: below the middle of the line field's goal band,
+    double y = 0.39;    //   0.074 m from the line (just outside the band's 0.05 m)
+    double radius = 0.0;  // m
+    int grey = 0;         // 0..255, shown inside the disc (0 = black, reads as goal)
+  } blemish;
 };
 
 // The four modified front sensors (Rohm RPM-075PT phototransistors on the DN1/DN2/DN4/DN5 lines,
@@ -70,6 +83,16 @@ struct PhototransistorDef {
                                 // 50 Hz; hardware.md 5, EST)
 };
 
+// The robot colour marker (the URDF's `marker` link, a cylinder round the camera post): what the
+// other robots' Pixys see of a robot. Its size and height are the twin's choice (the paper does
+// not publish them); the loader puts this cylinder in place of the URDF's. Defaults: the stock
+// urdf/zumo32u4.urdf's.
+struct MarkerDef {
+  double radius = 0.025;  // m
+  double length = 0.035;  // m, bottom to top
+  double height = 0.065;  // m, centre above the screen
+};
+
 struct RobotsDef {
   int count = 4;
   std::string urdf = "urdf/zumo32u4.urdf";
@@ -85,6 +108,7 @@ struct RobotsDef {
   MotorDef motor;
   DriveDef drive;
   PhototransistorDef phototransistors;
+  MarkerDef marker;
   BodyDescription body;       // loaded, with the robots.skirt skirt when one is named
   skirt::SkirtDef skirt_def;  // loaded from robots.skirt; the defaults (= the stock URDF) when ""
 };
@@ -203,6 +227,10 @@ struct CameraDef {
   double latency = 0.03;
   vision::CccParams ccc;    // firmware parameters (hardware.md 9), vision/ccc.hpp defaults
   int max_blocks_sent = 8;  // blocks, per frame over I2C at 100 kHz (hardware.md 10, EST 8-10)
+  // Detection drop-outs: the probability that the Pixy misses a block it would report, each
+  // block of each frame independently (lighting flicker, motion blur, the colour threshold at its
+  // edge). 0 = every block reported (the firmware's pipeline alone).
+  double dropout = 0.0;
   CameraRenderDef render;
 };
 

@@ -250,6 +250,60 @@ void checkEvalSize(const WorldDescription& w, const ParseContext& ctx) {
                              "), got " + w.arena.eval + ", " + size(e));
 }
 
+// arena.wall_offset: every wall_* link moved outwards by `offset` along its normal, its collision
+// box lengthened by 2 offset to close the corners, and the screen slab widened under the strip
+// (flush with the screen; the screen model gives no light outside the active area).
+void moveWalls(BodyDescription& tv, double offset) {
+  if (!(offset > 0.0)) return;
+  auto outward = [](const std::string& link) -> Vec3 {
+    if (link == "wall_south") return {0, -1, 0};
+    if (link == "wall_north") return {0, 1, 0};
+    if (link == "wall_west") return {-1, 0, 0};
+    if (link == "wall_east") return {1, 0, 0};
+    return Vec3::Zero();
+  };
+  for (CollisionShape& s : tv.shapes) {
+    const Vec3 n = outward(s.link);
+    if (s.link == "screen" && s.kind == ShapeKind::Box) {
+      s.box_size += Vec3(2 * offset, 2 * offset, 0);
+    } else if (!n.isZero() && s.kind == ShapeKind::Box) {
+      s.pose.translation() += offset * n;
+      // the box's long axis (in its own frame) is the one across the normal
+      const Vec3 along = s.pose.linear().transpose() * Vec3(std::abs(n.y()), std::abs(n.x()), 0);
+      s.box_size += 2 * offset * along.cwiseAbs();
+    }
+  }
+  for (Visual& v : tv.visuals) v.pose.translation() += offset * outward(v.link);
+  for (Frame& f : tv.frames) f.pose.translation() += offset * outward(f.name);
+}
+
+// robots.marker: the marker link's cylinder (collision and visual) and frame put at the given size
+// and centre height.
+void placeMarker(BodyDescription& robot, const MarkerDef& m) {
+  double r0 = 0.0, l0 = 0.0;
+  for (CollisionShape& s : robot.shapes) {
+    if (s.link != "marker" || s.kind != ShapeKind::Cylinder) continue;
+    r0 = s.radius;
+    l0 = s.length;
+    s.radius = m.radius;
+    s.length = m.length;
+    s.pose.translation().z() = m.height;
+  }
+  if (!(r0 > 0.0 && l0 > 0.0)) return;  // no marker cylinder: nothing to resize
+  for (Visual& v : robot.visuals) {
+    if (v.link != "marker") continue;
+    const float sr = static_cast<float>(m.radius / r0), sl = static_cast<float>(m.length / l0);
+    for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3) {
+      v.mesh.positions[i] *= sr;
+      v.mesh.positions[i + 1] *= sr;
+      v.mesh.positions[i + 2] *= sl;
+    }
+    v.pose.translation().z() = m.height;
+  }
+  for (Frame& f : robot.frames)
+    if (f.name == "marker") f.pose.translation().z() = m.height;
+}
+
 }  // namespace
 
 Override parseOverride(const std::string& text) {
@@ -292,7 +346,9 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   const detail::ScreenArea area = detail::screenArea(w.arena.body);
   w.arena.width = area.width;
   w.arena.height = area.height;
+  moveWalls(w.arena.body, w.arena.wall_offset);
   w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
+  placeMarker(w.robots.body, w.robots.marker);
   checkSensorFrames(w, ctx);
   if (!w.robots.skirt.empty()) {
     w.robots.skirt_def = loadSkirtFile(resolvePath(w.robots.skirt, file));

@@ -45,7 +45,8 @@ TvScreen::TvScreen(const desc::ArenaDef& arena)
       width_(arena.width),
       height_(arena.height),
       peak_(arena.peak_luminance),
-      black_(arena.black_luminance) {
+      black_(arena.black_luminance),
+      blemish_(arena.blemish) {
   for (std::size_t sum = 0; sum < by_rgb_sum_.size(); ++sum) {
     const double grey = static_cast<double>(sum) / 3.0 / 255.0;
     by_rgb_sum_[sum] = black_ + (peak_ - black_) * std::pow(grey, arena.gamma);
@@ -54,6 +55,8 @@ TvScreen::TvScreen(const desc::ArenaDef& arena)
 
 double TvScreen::luminance(double x, double y) const {
   if (!(x >= 0.0 && x <= width_ && y >= 0.0 && y <= height_)) return 0.0;
+  if (blemish_.radius > 0.0 && std::hypot(x - blemish_.x, y - blemish_.y) < blemish_.radius)
+    return by_rgb_sum_[3 * static_cast<std::size_t>(blemish_.grey)];
   if (image_ == nullptr) return peak_;
   const PixelPos p = arenaToPixel(x, y, width_, height_, image_->width, image_->height);
   const int i = std::clamp(static_cast<int>(std::floor(p.x)), 0, image_->width - 1);

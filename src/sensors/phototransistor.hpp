@@ -53,6 +53,7 @@ class TvScreen {
   double height_ = 0.0;
   double peak_ = 0.0;
   double black_ = 0.0;
+  desc::ArenaDef::Blemish blemish_;
   std::array<double, 766> by_rgb_sum_{};  // luminance by R + G + B
 };
 

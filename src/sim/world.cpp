@@ -67,6 +67,7 @@ struct World::Robot {
   ctl::MotorCommand command;
   std::pair<double, double> belts_used{0.0, 0.0};
   bool recovering_before = false;  // the last control tick was a recovery tick
+  Rng dropout{0};                  // camera.dropout draws: deriveSeed(.., robot, "pixy.dropout")
 };
 
 double Health::depthQuantile(double q) const {
@@ -110,6 +111,8 @@ World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensi
                   {},
                   {},
                   {}});
+    r->dropout = Rng(deriveSeed(world.trial.seed, world.trial.index,
+                                static_cast<std::int64_t>(i), "pixy.dropout"));
     if (std::holds_alternative<ctl::Oc2Params>(controller)) {
       r->oc2 = static_cast<const ctl::Oc2Controller*>(r->controller.get());
     }
@@ -149,6 +152,10 @@ ctl::Readings World::sense(int i, double control_dt) {
   const double t = time();
   if ((every_sensor_ || r.controller->readsCamera()) && r.pixy.frameDue(t)) {
     r.pixy_blocks = camera_->frame(sensors::WorldView{*physics_, desc_}, i);
+    if (desc_.camera.dropout > 0.0) {
+      std::erase_if(r.pixy_blocks,
+                    [&](const vision::Block&) { return r.dropout.uniform() < desc_.camera.dropout; });
+    }
     r.pixy.push(sensors::receive(r.pixy_blocks, t, desc_.camera, *pixy_range_));
   }
   r.pixy_frame = r.pixy.current(t);
