@@ -9,6 +9,7 @@ add_library(zt_description
   png_file.cpp
   shape_loader.cpp
   signature_file.cpp
+  unknowns.cpp
   urdf_loader.cpp
   world_loader.cpp)
 # control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
