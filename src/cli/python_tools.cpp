@@ -30,6 +30,7 @@ struct PythonTool {
 const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
+      {"calibrate", "calibrate", "Fit the register's unknowns to the hardware's Table I (optuna)"},
       // clang-format on
   };
   return tools;
