@@ -160,6 +160,17 @@ def test_a_killed_calibration_resumes_without_repeating_an_evaluation(tmp_path):
     assert sum(s.values()) == 6
 
 
+def _study_exists(db, name):
+    """Whether the first worker has created its study (the database may still be half made)."""
+    if not db.exists():
+        return False
+    try:
+        with sqlite3.connect(db) as c:
+            return (name,) in c.execute("select study_name from studies").fetchall()
+    except sqlite3.OperationalError:
+        return False
+
+
 def test_two_workers_on_one_study_evaluate_no_candidate_twice(tmp_path):
     # Five candidates in all (pucks.count 4..8): the samplers of two workers propose the same
     # ones again and again; each is evaluated once and reused after.
@@ -168,9 +179,7 @@ def test_two_workers_on_one_study_evaluate_no_candidate_twice(tmp_path):
                     set={"pucks.min_wall_distance": 0.2}, confirm={"candidates": 0})
     a = subprocess.Popen(_cmd([cal, "--out", out, "-j", "1"]), env=_env(), cwd=REPO,
                          stderr=subprocess.PIPE, text=True)
-    while not (out / "study.db").exists() or "frame" not in str(
-            sqlite3.connect(out / "study.db").execute("select * from studies").fetchall()
-            if (out / "study.db").exists() else ""):
+    while not _study_exists(out / "study.db", "frame"):
         time.sleep(0.05)
     b = subprocess.Popen(_cmd([cal, "--out", out, "--resume", "-j", "1"]), env=_env(), cwd=REPO,
                          stderr=subprocess.PIPE, text=True)
