@@ -462,6 +462,10 @@ def _runs_wall(folder, fallback):
         return fallback
 
 
+def _eval_wall(out, t):
+    return _runs_wall(Path(out) / "evals" / t.user_attrs["candidate"], t.user_attrs["wall_s"])
+
+
 def _result_file(out, h):
     return Path(out) / "evals" / h / "result.json"
 
@@ -600,7 +604,7 @@ def write_evaluations(study, cal, out):
     for t in sorted(evaluations(study), key=lambda t: t.number):
         a = t.user_attrs
         w.writerow([t.number, a["candidate"], *[t.params[k] for k in keys], repr(t.value),
-                    repr(a["nll"]), repr(a["mean_z2"]), f"{a['wall_s']:.1f}",
+                    repr(a["nll"]), repr(a["mean_z2"]), f"{_eval_wall(out, t):.1f}",
                     *[f"{obj.mean_and_var(a[f'pucks_{r}'])[0]:.2f}" for r in cal["counts"]],
                     *[" ".join(map(str, a[f"pucks_{r}"])) for r in cal["counts"]],
                     *[f"{obj.mean_and_var(a[f'stuck_{r}'])[0]:.1f}" for r in cal["counts"]]])
@@ -629,8 +633,9 @@ def write_importance(study, cal, out):
     ev = evaluations(study)
     path = Path(out) / "importance.csv"
     if len(cal["unknowns"]) < 2 or len(ev) < 3:
+        why = "one unknown" if len(cal["unknowns"]) < 2 else f"{len(ev)} evaluations (< 3)"
         write_atomic(path, "key,importance\n" + "".join(
-            f"{u['key']},\n" for u in cal["unknowns"]))
+            f"{u['key']},not computed: {why}\n" for u in cal["unknowns"]))
         return None
     try:
         imp = optuna.importance.get_param_importances(
@@ -650,6 +655,7 @@ def write_plot(study, cal, out):
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("zumotwin: calibrate: no matplotlib: convergence.png not drawn", file=sys.stderr)
         return
@@ -671,6 +677,7 @@ def write_plot(study, cal, out):
         b.plot(xs, means, ".-", color=f"C{i}", lw=0.6, label=f"{r} robot(s)")
         b.axhline(obj.mean_and_var(hw[r])[0], color=f"C{i}", ls="--", lw=1)
     b.set_xlabel("evaluation")
+    b.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
     b.set_ylabel("twin mean pucks in goal (dashed: hardware)")
     b.legend(fontsize=8)
     fig.tight_layout()
@@ -719,6 +726,15 @@ def _interval(xs):
     return m, lo, hi
 
 
+def _held_out_line(r, winner, hw):
+    """Leave one count out: the prediction on fresh seeds against the hardware, rule 4 pucks."""
+    predicted = obj.mean_and_var(winner["design"][r]["pucks_in_goal"])[0]
+    measured = obj.mean_and_var(hw[r])[0]
+    verdict = "holds" if abs(predicted - measured) <= 4 else "does not hold"
+    return (f"{r} robots predicted {predicted:.1f} against the hardware's {measured:.1f} "
+            f"(rule: within 4 pucks: {verdict})")
+
+
 def write_report(study, cal, out, rows, imp, wall_s):
     """report.md: the search, the confirmation, Table I on fresh seeds, the held-out counts."""
     ev = evaluations(study)
@@ -729,9 +745,8 @@ def write_report(study, cal, out, rows, imp, wall_s):
              f"{len(cal['counts'])} counts x {cal['duration']:g} s, seed {cal['seed']}, "
              f"common random numbers), objective `{cal['objective']}` on counts "
              f"{cal['fit_counts']}; sampler {cal['sampler']['type']}; "
-             f"run time of the evaluations (summed over their runs) "
-             f"{sum(t.user_attrs['wall_s'] for t in ev) / 60:.1f} min"
-             f" (this process's wall time {wall_s / 60:.1f} min).")
+             f"run time of the evaluations (summed over their runs, resumes included) "
+             f"{sum(_eval_wall(out, t) for t in ev) / 60:.1f} min.")
     L += ["", "| unknown | unit | range | fitted |", "|---|---|---|---|"]
     winner = rows[0] if rows else None
     for u in cal["unknowns"]:
@@ -758,6 +773,7 @@ def write_report(study, cal, out, rows, imp, wall_s):
         for r in cal["counts"]:
             xs = winner["design"][r]["pucks_in_goal"]
             m, lo, hi = _interval(xs)
+            lo, hi = max(lo, 0.0), min(hi, float(cal["hardware"]["pucks"]))  # counts are bounded
             hm = obj.mean_and_var(hw[r])[0]
             inside = lo is not None and lo <= hm <= hi
             L.append(f"| {r} | {' '.join(map(str, hw[r]))} | {hm:.1f} | {m:.1f} | "
@@ -766,12 +782,7 @@ def write_report(study, cal, out, rows, imp, wall_s):
                      f"{'yes' if r in cal['fit_counts'] else 'no (held out)'} |")
         held = [r for r in cal["counts"] if r not in cal["fit_counts"]]
         if held:
-            L += ["", "Held out: " + "; ".join(
-                f"{r} robots predicted "
-                f"{obj.mean_and_var(winner['design'][r]['pucks_in_goal'])[0]:.1f} against the "
-                f"hardware's {obj.mean_and_var(hw[r])[0]:.1f} (rule: within 4 pucks: "
-                f"{'holds' if abs(obj.mean_and_var(winner['design'][r]['pucks_in_goal'])[0] - obj.mean_and_var(hw[r])[0]) <= 4 else 'does not hold'})"
-                for r in held)]
+            L += ["", "Held out: " + "; ".join(_held_out_line(r, winner, hw) for r in held)]
         L += ["", "## The twin's trial noise (fresh seeds)", "",
               "| candidate | robots | n | mean fresh | mean on search seeds | per-trial SD |",
               "|---|---|---|---|---|---|"]
@@ -789,10 +800,12 @@ def write_report(study, cal, out, rows, imp, wall_s):
             except RuntimeError as e:
                 L.append(f"| {name} | | {e} | not measured |")
                 continue
-            ok = orbits_clockwise(res)
             for fp, vs in res.items():
+                every = all(v > 0 for v in vs)
                 L.append(f"| {name} | {fp * 1000:.0f} mm | {' '.join(f'{v:+.3f}' for v in vs)} | "
-                         f"{'clockwise' if ok else 'contradicts the paper'} |")
+                         f"{'every start clockwise' if every else 'not every start'} |")
+            verdict = "holds" if orbits_clockwise(res) else "contradicts the paper"
+            L.append(f"| {name} | both | | **{verdict}** |")
     write_atomic(Path(out) / "report.md", "\n".join(L) + "\n")
 
 
