@@ -16,6 +16,7 @@ add_library(zt_description
   png_file.cpp
   shape_loader.cpp
   signature_file.cpp
+  unknowns.cpp
   urdf_loader.cpp
   world_loader.cpp
   profile.cpp

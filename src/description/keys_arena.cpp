@@ -23,6 +23,21 @@ void addArenaKeys(std::vector<KeySpec>& t) {
                    ZT_FIELD(arena.eval)));
   t.push_back(numberKey("arena.gamma", "-", "Display gamma: luminance grows as (grey / 255)^gamma",
                         ZT_FIELD(arena.gamma), above(0)));
+  t.push_back(numberKey(
+      "arena.wall_offset", "m",
+      "How far the walls stand outside the screen's active area: the strip between is the TV's "
+      "unlit bezel, flush with the screen (0 = walls on the screen edge)",
+      ZT_FIELD(arena.wall_offset), closed(0, 0.1)));
+  t.push_back(numberKey("arena.blemish.x", "m", "Centre of a blemish in the picture, arena x",
+                        ZT_FIELD(arena.blemish.x), anyValue()));
+  t.push_back(numberKey("arena.blemish.y", "m", "Centre of the blemish, arena y",
+                        ZT_FIELD(arena.blemish.y), anyValue()));
+  t.push_back(numberKey("arena.blemish.radius", "m",
+                        "Radius of a disc where the screen shows arena.blemish.grey whatever the "
+                        "field says (seen by the phototransistors, not in renders); 0 = none",
+                        ZT_FIELD(arena.blemish.radius), closed(0, 0.5)));
+  t.push_back(numberKey("arena.blemish.grey", "-", "Grey level 0..255 shown inside the blemish",
+                        ZT_FIELD(arena.blemish.grey), closed(0, 255)));
   t.push_back(numberKey("arena.peak_luminance", "cd/m^2", "Screen luminance of a full-white pixel",
                         ZT_FIELD(arena.peak_luminance), above(0)));
   t.push_back(

@@ -89,6 +89,11 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       "of the frame's list, pucks first then robots, is lost",
       ZT_FIELD(camera.max_blocks_sent), atLeast(0)));
   t.push_back(numberKey(
+      "camera.dropout", "-",
+      "Probability that the Pixy misses a block it would report (each block of each frame, "
+      "independently, seeded per robot); 0 = none",
+      ZT_FIELD(camera.dropout), closed(0, 1)));
+  t.push_back(numberKey(
       "camera.render.supersample", "-",
       "Rendered camera: render at N x 320 x 200 and average N x N squares (2 = the Pixy's "
       "640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel; ~1.5-1.8x the "

@@ -267,6 +267,20 @@ void addControllerKeys(std::vector<KeySpec>& t) {
   t.push_back(controllerKey("recovery_omega_max", "rad/s",
                             "largest turn rate of a recovery (uniform draw)",
                             &Oc2Params::recovery_omega_max, Range{}));
+  t.push_back(controllerKey(
+      "recovery_stall_fraction", "-",
+      "a recovery that also reads the encoders: the tracks count as stalled when they report less "
+      "than this share of the commanded belt travel over the recovery window; 0 = encoders "
+      "unused (the paper's recovery)",
+      &Oc2Params::recovery_stall_fraction, closed(0, 1)));
+  t.push_back(controllerKey(
+      "recovery_encoders_gate", "-",
+      "false: stalled tracks start a recovery as a frozen field does; true: a recovery needs a "
+      "frozen field and stalled tracks (no effect while recovery_stall_fraction is 0)",
+      &Oc2Params::recovery_encoders_gate, Range{}));
+  t.push_back(controllerKey("encoder_counts_per_metre", "1/m",
+                            "firmware's encoder counts per metre of belt travel (75:1 gearmotors)",
+                            &Oc2Params::encoder_counts_per_metre, above(0)));
   t.push_back(controllerKeyAt<Oc2Params>(
       "gauge", "m", "firmware's track centre-to-centre distance for (v, omega) -> setSpeeds",
       [](Oc2Params& p) -> double& { return p.drive.gauge; }, above(0)));

@@ -33,6 +33,15 @@ void addRobotKeys(std::vector<KeySpec>& t) {
       "Controller ticks per second (the Pixy camera's frame rate); physics.rate must be a whole "
       "multiple of it",
       ZT_FIELD(robots.control_rate), above(0)));
+  t.push_back(numberKey("robots.marker.radius", "m",
+                        "Radius of the colour marker (the collar the other robots' Pixys see), "
+                        "replacing the robot URDF's `marker` cylinder",
+                        ZT_FIELD(robots.marker.radius), openClosed(0, 0.069)));
+  t.push_back(numberKey("robots.marker.length", "m", "Height of the marker cylinder, bottom to top",
+                        ZT_FIELD(robots.marker.length), openClosed(0, 0.1)));
+  t.push_back(numberKey("robots.marker.height", "m",
+                        "Height of the marker's centre above the screen",
+                        ZT_FIELD(robots.marker.height), openClosed(0, 0.2)));
   addControllerKeys(t);
   t.push_back(numberKey(
       "robots.motor.gear_ratio", "-",
