@@ -19,6 +19,8 @@ PACKAGES=(
   libbenchmark-dev                     # micro-benchmarks
   clang-format
   python3-matplotlib                   # experiment plots (scripts/plot_experiment.py, /usr/bin/python3)
+  slurm-wlm munge                      # the Slurm test: a one-node cluster (scripts/slurm/local-cluster.sh)
+  clang libclang-rt-14-dev             # libFuzzer + ASan/UBSan runtimes (scripts/fuzz.sh, fuzz/)
 )
 
 missing=()

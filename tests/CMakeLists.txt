@@ -27,7 +27,7 @@ function(zt_add_test name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
-foreach(dir core skirt control vision description field physics render sensors sim experiment scenarios)
+foreach(dir core skirt control vision description field physics render sensors sim experiment scenarios slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
