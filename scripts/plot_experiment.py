@@ -19,6 +19,13 @@ import sys
 MAX_LINES = 12  # more conditions than this make a line plot unreadable: heatmap or none
 
 
+
+def save(fig, path):
+    """The figure to path.part, then renamed: a killed plotter leaves no half-written PNG."""
+    part = f"{path}.{os.getpid()}.part"
+    fig.savefig(part, dpi=120, format="png")
+    os.replace(part, path)
+
 def read_csv(path):
     """Its rows, or [] when the file does not exist."""
     if not os.path.exists(path):
@@ -68,7 +75,7 @@ def line_plot(plt, exp, rows, metric, path):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize="small")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save(fig, path)
     plt.close(fig)
 
 
@@ -121,7 +128,7 @@ def heatmap(plt, exp, finals, spec, path):
                 markeredgecolor="red", markeredgewidth=2, label="paper: (13, 18)")
         ax.legend(loc="upper right", fontsize="small")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save(fig, path)
     plt.close(fig)
 
 
@@ -149,7 +156,7 @@ def cross_plot(plt, exp, rows, metric, path):
     axes[0, 0].set_title(f"{exp.get('name', '')}: final {metric}, mean and 95 % interval "
                          "along each key through the centre")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save(fig, path)
     plt.close(fig)
 
 

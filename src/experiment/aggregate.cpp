@@ -1,8 +1,12 @@
 // runs.csv and aggregate.csv from an experiment folder, then plots. Reads only what the runner
 // left on disk (experiment.json, runs/*), so shards run elsewhere merge the same way.
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -243,8 +247,21 @@ void plot(const fs::path& dir, const fs::path& plotter) {
     return;
   }
   const std::string cmd = "/usr/bin/python3 '" + plotter.string() + "' '" + dir.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0)
+  // fork + exec, not std::system: the plotter must die with a killed aggregate, not go on
+  // writing plots/ after it (PR_SET_PDEATHSIG), and no shell parses the folder name.
+  std::fflush(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    ::execl("/usr/bin/python3", "python3", plotter.c_str(), dir.c_str(), nullptr);
+    ::_exit(127);
+  }
+  int status = 0;
+  while (pid > 0 && ::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (pid < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     std::fprintf(stderr, "zumotwin: warning: plotting failed (%s): no plots\n", cmd.c_str());
 }
 
