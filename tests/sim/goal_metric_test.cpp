@@ -58,6 +58,20 @@ TEST(GoalMetric, TheFootprintTurnsWithThePuck) {
   EXPECT_EQ(on(brick(0.38, 0.25, std::numbers::pi / 4)), MaskOverlap::Partial);
 }
 
+// A brick turned 45 deg is a diamond: its bounding box reaches 2.5 mm into the goal pixel's corner
+// (x >= 0.4, y >= 0.2) while the diamond stops 17.5 mm short of it (|dx| + |dy| = 40 mm against a
+// half-diagonal of 22.5 mm). Judged by its bounding box alone (the polygon's own edge axes
+// skipped) it would touch.
+TEST(GoalMetric, ARotatedBrickWhoseBoundingBoxOverlapsTheGoalButItsFootprintDoesNotIsOut) {
+  ImageRgba8 m = ImageRgba8::filled(10, 5, Rgba8{255, 255, 255, 255});
+  m.set(4, 2, Rgba8{0, 0, 0, 255});  // x in [0.4, 0.5], y in [0.2, 0.3]
+  EXPECT_EQ(footprintOnMask(brick(0.38, 0.18, std::numbers::pi / 4), m, 1.0, 0.5),
+            MaskOverlap::None);
+  // Moved 20 mm towards the pixel along the diagonal, the diamond's tip is inside it.
+  EXPECT_EQ(footprintOnMask(brick(0.395, 0.195, std::numbers::pi / 4), m, 1.0, 0.5),
+            MaskOverlap::Partial);
+}
+
 TEST(GoalMetric, OffTheImageIsNotGoal) {
   ImageRgba8 all = ImageRgba8::filled(10, 5, Rgba8{0, 0, 0, 255});
   EXPECT_EQ(footprintOnMask(brick(0.5, 0.25), all, 1.0, 0.5), MaskOverlap::Whole);

@@ -75,6 +75,26 @@ TEST(TrackedRobot, SpinsInPlaceAtTheRateTheCalibratedTrackWidthPredicts) {
   EXPECT_NEAR(b.y, 0.46, 0.03);
 }
 
+// The spin's absolute figures, against what a free belt would give: the ground's lateral friction
+// loads the motors, so in a spin at +-200 the belts run at 0.822 of the unloaded speed and the robot
+// turns at 4.93 rad/s (measured with the shipped URDF and motor). The bounds sit a few per cent
+// around those; a motor that ignored its traction load would run its belts at the unloaded speed
+// (1.0) and turn 1.22 times faster (about 6.0 rad/s), far outside them.
+TEST(TrackedRobot, ASpinLoadsTheMotorsSoTheBeltsRunBelowTheirUnloadedSpeed) {
+  constexpr double kBelt = 0.822;  // of the unloaded belt speed, measured 0.8224
+  constexpr double kRate = 4.93;   // rad/s, measured 4.935
+  World w(oneRobot("[0.8, 0.46, 0.0]", -200, 200));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 0.5);
+  const Pose2 b = w.robot(0).pose;
+  const auto [left, right] = w.beltSpeedsUsed(0);
+  const double belt_ratio = 0.5 * (right - left) / beltSpeedFor(200);
+  const double rate = wrap(b.yaw - a.yaw) / 0.5;  // rad/s
+  EXPECT_NEAR(belt_ratio, kBelt, 0.03);
+  EXPECT_NEAR(rate, kRate, 0.05 * kRate);
+}
+
 TEST(TrackedRobot, ArcsForUnequalCommands) {
   World w(oneRobot("[0.8, 0.6, 0.0]", 300, 100));
   runFor(w, 0.5);
