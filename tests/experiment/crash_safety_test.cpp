@@ -46,8 +46,10 @@ bool groupAlive(pid_t pgid) {
   return ::kill(-pgid, 0) == 0;
 }
 
-// Waits for the process group to empty; false when something in it still runs after `limit`.
-bool groupEnds(pid_t pgid, std::chrono::milliseconds limit = std::chrono::milliseconds(3000)) {
+// Waits for the process group to empty; false when something in it still runs after `limit`. A
+// run's child dies with its runner (PR_SET_PDEATHSIG), within milliseconds; one that outlived it
+// would go on for the rest of its run, a second or so.
+bool groupEnds(pid_t pgid, std::chrono::milliseconds limit = std::chrono::milliseconds(500)) {
   const auto end = std::chrono::steady_clock::now() + limit;
   while (groupAlive(pgid)) {
     if (std::chrono::steady_clock::now() > end) return false;
@@ -63,16 +65,35 @@ int runToEnd(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Every file under `dir` with its size and modification time.
+std::string snapshot(const fs::path& dir) {
+  std::string out;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const auto size = it->file_size(ec);
+    const auto time = it->last_write_time(ec).time_since_epoch().count();
+    out += it->path().string() + " " + std::to_string(size) + " " + std::to_string(time) + "\n";
+  }
+  return out;
+}
+
 // Starts the command and SIGKILLs it after `delay`; true when the kill found it still running.
-// The command's process group must be empty soon after: no orphan left writing.
-bool killAfter(const std::vector<std::string>& args, std::chrono::microseconds delay) {
+// The command's process group must be empty soon after, and nothing under `watched` may change
+// after the kill: no orphan left writing (into a .part folder --resume is about to redo).
+bool killAfter(const std::vector<std::string>& args, std::chrono::microseconds delay,
+               const fs::path& watched) {
   const pid_t pid = spawn(args);
   std::this_thread::sleep_for(delay);
   int status = 0;
   const bool alive = ::waitpid(pid, &status, WNOHANG) == 0;
   if (alive) ::kill(pid, SIGKILL);
   ::waitpid(pid, &status, 0);
+  const std::string before = snapshot(watched);
   EXPECT_TRUE(groupEnds(pid)) << "a process of the killed command still runs";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(snapshot(watched), before) << "files changed after the kill";
   ::kill(-pid, SIGKILL);  // never leave one behind, even when the expectation failed
   return alive && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
@@ -138,7 +159,7 @@ TEST(CrashSafety, AnExperimentKilledTwentyTimesAndResumedEqualsAnUninterruptedRu
   int kills = 0, attempts = 0;
   while (kills < 20 && attempts < 100) {
     ++attempts;
-    if (killAfter(args, std::chrono::microseconds(delay_us(rng)))) ++kills;
+    if (killAfter(args, std::chrono::microseconds(delay_us(rng)), out)) ++kills;
   }
   ASSERT_GE(kills, 20) << "the experiment finished before 20 kills hit it";
   ASSERT_EQ(runToEnd(args), 0);
@@ -163,7 +184,8 @@ TEST(CrashSafety, AggregateAndReportKilledLeaveTheirOutputsWholeOrAbsent) {
   for (int i = 0; i < 6; ++i) {
     fs::remove(runs_csv), fs::remove(aggregate_csv), fs::remove(report);
     fs::remove_all(f.clean / "plots");
-    kills += killAfter({"aggregate", f.clean.string()}, std::chrono::microseconds(delay_us(rng)));
+    kills += killAfter({"aggregate", f.clean.string()}, std::chrono::microseconds(delay_us(rng)),
+                       f.clean);
     if (fs::exists(runs_csv)) {
       EXPECT_EQ(slurp(runs_csv), runs);
     }
@@ -178,7 +200,7 @@ TEST(CrashSafety, AggregateAndReportKilledLeaveTheirOutputsWholeOrAbsent) {
     }
     ASSERT_EQ(runToEnd({"aggregate", f.clean.string()}), 0);
     kills += killAfter({"report", f.clean.string(), "--out", report.string()},
-                       std::chrono::microseconds(delay_us(rng) / 20));
+                       std::chrono::microseconds(delay_us(rng) / 20), f.clean);
     if (fs::exists(report)) {
       EXPECT_EQ(slurp(report), report_text);
     }
