@@ -66,7 +66,9 @@ TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
                                                         {"trial.record_rate", "0"}});
     World w(d);
     const Circulation c = circulation(w, 120.0);
-    EXPECT_GT(c.clockwise_speed, 0.01) << pose;
+    // Measured: 0.0928, 0.1099 and 0.0947 m/s clockwise, 0.927, 0.930 and 0.897 near (in pose
+    // order); the bars sit within a factor 1.6 and 1.06 below the slowest.
+    EXPECT_GT(c.clockwise_speed, 0.06) << pose;
     EXPECT_GT(c.near_fraction, 0.85) << pose;
     EXPECT_FALSE(w.failed());
   }

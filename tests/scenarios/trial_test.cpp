@@ -135,9 +135,10 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   const auto j = nlohmann::json::parse(std::ifstream(outDir("stress") / "summary.json"));
   EXPECT_EQ(j["nan_count"], 0);
   EXPECT_EQ(j["escaped_pucks"], 0);
-  EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(),
-            0.002);                                        // no puck pressed into the TV
-  EXPECT_LT(j["max_penetration_m"].get<double>(), 0.015);  // no body passes through another
+  // Bounds about twice what this trial measures (0.60 mm into the TV, 2.74 mm deepest contact):
+  // no puck pressed into the TV, no body passing through another, and room for a compiler's drift.
+  EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(), 0.0012);
+  EXPECT_LT(j["max_penetration_m"].get<double>(), 0.005);
 }
 
 }  // namespace
