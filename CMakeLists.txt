@@ -12,6 +12,7 @@ endif()
 option(ZUMOTWIN_WERROR "Treat warnings as errors (CI sets this)" OFF)
 option(ZUMOTWIN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ZUMOTWIN_TESTS "Build the GoogleTest suite" ON)
+option(ZUMOTWIN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan; scripts/fuzz.sh)" OFF)
 
 # Reproducible floating point: no fused multiply-add contraction, so the same source gives the same
 # bits whatever the optimiser decides (docs: architecture.md, "Habits").
@@ -21,6 +22,15 @@ if(ZUMOTWIN_WERROR)
 endif()
 if(ZUMOTWIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ZUMOTWIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ZUMOTWIN_FUZZ needs clang (libFuzzer): CXX=clang++ (scripts/fuzz.sh)")
+  endif()
+  # Coverage for libFuzzer in every library, not only in the targets; -fsanitize=fuzzer links it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -39,4 +49,7 @@ endforeach()
 if(ZUMOTWIN_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ZUMOTWIN_TESTS OR ZUMOTWIN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
