@@ -25,9 +25,11 @@ set(cli_libs zt_fuzz_cli_commands)
 set(world_seeds worlds/line.yaml worlds/lshape.yaml worlds/stress_16x100.yaml worlds/calibration
     worlds/skirt/clearance.yaml worlds/skirt/corner.yaml worlds/skirt/wedge.yaml
     tests/data/description/worlds)
+# Not masks.yaml nor masks-cross.yaml: the loader loads the base world once per grid value (128
+# and 127 times), 12 s in a release build and over a minute under ASan, so libFuzzer reports them
+# as hangs (a known slowness, listed in fuzz/README.md).
 set(experiment_seeds worlds/experiments/robots.yaml worlds/experiments/lshape.yaml
-    worlds/experiments/masks-cross.yaml worlds/experiments/perturbation.yaml
-    worlds/experiments/hardware.yaml)
+    worlds/experiments/perturbation.yaml worlds/experiments/hardware.yaml)
 set(shape_seeds worlds/fields/line/shape.yaml worlds/fields/L/shape.yaml
     worlds/fields/ring/shape.yaml worlds/fields/square/shape.yaml)
 set(skirt_seeds worlds/skirt/skirts)

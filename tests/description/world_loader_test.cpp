@@ -416,13 +416,15 @@ TEST(WorldLoaderCamera, ImpossibleLensIsRejected) {
       loadWorld(kMinimal, {{"camera.lens.model", "pinhole"}, {"camera.lens.h_fov", "1.309"}}));
 }
 
-TEST(WorldLoaderCamera, UnreadableSignatureFileIsRejectedInRenderedMode) {
+TEST(WorldLoaderCamera, UnreadableSignatureFileIsRejectedWhateverTheCameraMode) {
   const std::vector<Override> rendered{{"camera.mode", "rendered"},
                                        {"camera.signatures", "no_such_signatures.json"}};
   const InputError e = inputError([&] { loadWorld(kMinimal, rendered); });
   EXPECT_TRUE(endsWith(e.file(), "no_such_signatures.json")) << e.file();
-  // Geometric mode does not read the file.
-  EXPECT_NO_THROW(loadWorld(kMinimal, {{"camera.signatures", "no_such_signatures.json"}}));
+  // Geometric mode does not use the file, but a world naming a bad one is still bad input.
+  const InputError g =
+      inputError([&] { loadWorld(kMinimal, {{"camera.signatures", "no_such_signatures.json"}}); });
+  EXPECT_TRUE(endsWith(g.file(), "no_such_signatures.json")) << g.file();
 }
 
 TEST(WorldLoaderCamera, PuckAndRobotSignaturesMustDiffer) {

@@ -42,8 +42,21 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
+// Whether a live process of the group is left. Zombies do not count: a child killed with its
+// parent is a zombie until init reaps it, which on a busy machine takes a while, but it is dead
+// and writes nothing.
 bool groupAlive(pid_t pgid) {
-  return ::kill(-pgid, 0) == 0;
+  if (::kill(-pgid, 0) != 0) return false;
+  for (const auto& d : fs::directory_iterator("/proc")) {
+    const std::string stat = slurp(d.path() / "stat");  // "pid (comm) S ppid pgrp ..."
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    char state = 0;
+    long ppid = 0, pgrp = 0;
+    if (rest >> state >> ppid >> pgrp && pgrp == pgid && state != 'Z' && state != 'X') return true;
+  }
+  return false;
 }
 
 // Waits for the process group to empty; false when something in it still runs after `limit`. A
