@@ -10,285 +10,14 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/geometry.hpp"
+#include "sensors/pixy_geometry.hpp"
 #include "sensors/robot_solid.hpp"
 
 namespace zt::sensors {
 namespace {
 
-constexpr double kTimeEps = 1e-9;  // s, frame times are sums of periods; ticks are exact multiples
 constexpr std::uint16_t kEmpty = 0;
-
-// Unit directions: a Fibonacci sphere of 48 plus the 6 axes. Support points in these directions
-// outline a mesh's silhouette to within a few percent of its size from any viewpoint.
-std::vector<Vec3> supportDirections() {
-  std::vector<Vec3> dirs = {Vec3::UnitX(),  -Vec3::UnitX(), Vec3::UnitY(),
-                            -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
-  constexpr int kSpiral = 48;
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < kSpiral; ++i) {
-    const double z = 1.0 - (2.0 * i + 1.0) / kSpiral;
-    const double r = std::sqrt(1.0 - z * z);
-    dirs.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
-  }
-  return dirs;
-}
-
-// An object's drawable outline in its body frame: support points and the box around its mesh.
-struct Outline {
-  std::vector<Vec3> points;  // m, body frame
-  Vec3 lo = Vec3::Zero();    // m, box of every visual vertex, body frame
-  Vec3 hi = Vec3::Zero();
-  Vec3 centre() const { return 0.5 * (lo + hi); }
-  double radius() const { return 0.5 * (hi - lo).norm(); }
-  bool empty() const { return points.empty(); }
-};
-
-// Outline of the body's visuals on `link` ("" = every visual).
-Outline outlineOf(const desc::BodyDescription& body, const std::string& link) {
-  std::vector<Vec3> verts;
-  for (const desc::Visual& v : body.visuals) {
-    if (!link.empty() && v.link != link) continue;
-    const auto& p = v.mesh.positions;
-    for (std::size_t k = 0; k + 2 < p.size(); k += 3)
-      verts.push_back(v.pose * Vec3(p[k], p[k + 1], p[k + 2]));
-  }
-  Outline o;
-  if (verts.empty()) return o;
-  o.lo = o.hi = verts.front();
-  for (const Vec3& v : verts) {
-    o.lo = o.lo.cwiseMin(v);
-    o.hi = o.hi.cwiseMax(v);
-  }
-  std::set<std::size_t> chosen;
-  for (const Vec3& d : supportDirections()) {
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < verts.size(); ++k) {
-      if (verts[k].dot(d) > verts[best].dot(d)) best = k;
-    }
-    chosen.insert(best);
-  }
-  for (std::size_t k : chosen) o.points.push_back(verts[k]);
-  return o;
-}
-
-// Corners of a box bounding each collision shape, in the body frame.
-std::vector<Vec3> shapeCorners(const desc::CollisionShape& s) {
-  if (s.kind == desc::ShapeKind::ConvexHull) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : s.hull_points) out.push_back(s.pose * p);
-    return out;
-  }
-  Vec3 half;
-  if (s.kind == desc::ShapeKind::Box)
-    half = 0.5 * s.box_size;
-  else if (s.kind == desc::ShapeKind::Sphere)
-    half = Vec3::Constant(s.radius);
-  else
-    half = Vec3(s.radius, s.radius, 0.5 * s.length);
-  std::vector<Vec3> out;
-  for (int c = 0; c < 8; ++c) {
-    out.push_back(s.pose * Vec3((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
-                                (c & 4) ? half.z() : -half.z()));
-  }
-  return out;
-}
-
-// The triangles of one visual, in the body frame, with the box around them (a ray that misses
-// the box cannot hit one of them).
-struct Cap {
-  std::vector<std::array<Vec3, 3>> triangles;
-  Vec3 lo = Vec3::Zero();  // m
-  Vec3 hi = Vec3::Zero();  // m
-};
-
-// Whether the ray (o, d) passes through the box [lo, hi], padded by 1 um so that a triangle on
-// its face is never missed by rounding, at a distance in [0, limit] (slab test).
-bool rayMeetsBox(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi, double limit) {
-  constexpr double kPad = 1e-6;  // m
-  double t0 = 0.0, t1 = limit;
-  for (int k = 0; k < 3; ++k) {
-    const double a = lo[k] - kPad, b = hi[k] + kPad;
-    if (d[k] == 0.0) {
-      if (o[k] < a || o[k] > b) return false;
-      continue;
-    }
-    double ta = (a - o[k]) / d[k], tb = (b - o[k]) / d[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-// The robot's visuals (not the marker) reaching above the marker's bottom, in the body frame:
-// on the Zumo the Pixy and its post, which hide the marker's top seen from the front. Visual
-// meshes, not collision boxes, so that the hidden part matches the renderer's.
-std::vector<Cap> capsOf(const desc::BodyDescription& body, double marker_bottom) {
-  std::vector<Cap> out;
-  for (const desc::Visual& v : body.visuals) {
-    if (v.link == "marker" || v.rgba[3] < 1.0f) continue;
-    const auto& p = v.mesh.positions;
-    const auto vert = [&](std::uint32_t i) {
-      return v.pose * Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-    };
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k + 2 < p.size(); k += 3)
-      top = std::max(top, vert(static_cast<std::uint32_t>(k / 3)).z());
-    if (top <= marker_bottom) continue;
-    Cap cap;
-    const auto& idx = v.mesh.indices;
-    for (std::size_t k = 0; k + 2 < idx.size(); k += 3)
-      cap.triangles.push_back({vert(idx[k]), vert(idx[k + 1]), vert(idx[k + 2])});
-    if (cap.triangles.empty()) continue;
-    cap.lo = cap.hi = cap.triangles.front()[0];
-    for (const auto& tri : cap.triangles) {
-      for (const Vec3& p : tri) {
-        cap.lo = cap.lo.cwiseMin(p);
-        cap.hi = cap.hi.cwiseMax(p);
-      }
-    }
-    out.push_back(std::move(cap));
-  }
-  return out;
-}
-
-// Möller-Trumbore: distance along the ray (o, d) to the triangle, if it is hit in front.
-std::optional<double> triangleHit(const Vec3& o, const Vec3& d, const std::array<Vec3, 3>& t) {
-  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-  const Vec3 pv = d.cross(e2);
-  const double det = e1.dot(pv);
-  if (std::abs(det) < 1e-15) return std::nullopt;
-  const double inv = 1.0 / det;
-  const Vec3 tv = o - t[0];
-  const double u = tv.dot(pv) * inv;
-  if (u < 0 || u > 1) return std::nullopt;
-  const Vec3 qv = tv.cross(e1);
-  const double v = d.dot(qv) * inv;
-  if (v < 0 || u + v > 1) return std::nullopt;
-  const double dist = e2.dot(qv) * inv;
-  if (dist < 0) return std::nullopt;
-  return dist;
-}
-
-struct Sphere {
-  Vec3 centre = Vec3::Zero();  // m, body frame
-  double radius = 0.0;         // m
-};
-
-Sphere boundingSphere(const desc::BodyDescription& body) {
-  std::vector<Vec3> pts;
-  for (const auto& s : body.shapes) {
-    const auto c = shapeCorners(s);
-    pts.insert(pts.end(), c.begin(), c.end());
-  }
-  Sphere sp;
-  if (pts.empty()) return sp;
-  Vec3 lo = pts.front(), hi = pts.front();
-  for (const Vec3& p : pts) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  sp.centre = 0.5 * (lo + hi);
-  for (const Vec3& p : pts) sp.radius = std::max(sp.radius, (p - sp.centre).norm());
-  return sp;
-}
-
-// A vertical cylinder in a body frame, z from 0 to top: a cheap bound of some of its parts.
-struct Column {
-  double x = 0.0;       // m, axis
-  double y = 0.0;       // m
-  double radius = 0.0;  // m
-  double top = 0.0;     // m
-  // Whether the segment a-b (body frame), fattened by `margin`, passes through the column.
-  bool crossedBy(const Vec3& a, const Vec3& b, double margin) const {
-    const double dx = b.x() - a.x(), dy = b.y() - a.y();
-    const double ox = a.x() - x, oy = a.y() - y;
-    const double r = radius + margin;
-    const double qa = dx * dx + dy * dy, qb = 2 * (ox * dx + oy * dy),
-                 qc = ox * ox + oy * oy - r * r;
-    double s0 = 0.0, s1 = 1.0;
-    if (qa < 1e-18) {
-      if (qc > 0) return false;
-    } else {
-      const double disc = qb * qb - 4 * qa * qc;
-      if (disc < 0) return false;
-      const double root = std::sqrt(disc);
-      s0 = std::max(0.0, (-qb - root) / (2 * qa));
-      s1 = std::min(1.0, (-qb + root) / (2 * qa));
-      if (s0 > s1) return false;
-    }
-    const double z0 = a.z() + s0 * (b.z() - a.z()), z1 = a.z() + s1 * (b.z() - a.z());
-    return std::min(z0, z1) <= top + margin;
-  }
-};
-
-// Two columns around a robot's collision shapes: those wholly below `split` (skirt, chassis,
-// tracks) and the rest (marker, post, Pixy).
-std::vector<Column> columnsOf(const desc::BodyDescription& body, double split) {
-  std::vector<Column> out;
-  for (bool low : {true, false}) {
-    std::vector<Vec3> pts;
-    for (const auto& s : body.shapes) {
-      const auto c = shapeCorners(s);
-      double top = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : c) top = std::max(top, p.z());
-      if ((top <= split) == low) pts.insert(pts.end(), c.begin(), c.end());
-    }
-    if (pts.empty()) continue;
-    double x0 = pts[0].x(), x1 = x0, y0 = pts[0].y(), y1 = y0, top = pts[0].z();
-    for (const Vec3& p : pts) {
-      x0 = std::min(x0, p.x());
-      x1 = std::max(x1, p.x());
-      y0 = std::min(y0, p.y());
-      y1 = std::max(y1, p.y());
-      top = std::max(top, p.z());
-    }
-    Column col{0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0, top};
-    for (const Vec3& p : pts)
-      col.radius = std::max(col.radius, std::hypot(p.x() - col.x, p.y() - col.y));
-    out.push_back(col);
-  }
-  return out;
-}
-
-constexpr double kNoLimit = std::numeric_limits<double>::infinity();  // m, an unbounded ray
-
-// Entry distance of the ray (o, unit d) into the upright cylinder inscribed in the box [lo, hi]
-// (the marker collar); nullopt when it misses.
-std::optional<double> collarEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi) {
-  return uprightCylinderEntry(o, d, 0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()),
-                              0.25 * ((hi.x() - lo.x()) + (hi.y() - lo.y())), lo.z(), hi.z(),
-                              kNoLimit);
-}
-
-struct P2 {
-  double x = 0.0;
-  double y = 0.0;
-};
-
-double cross(const P2& o, const P2& a, const P2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Andrew's monotone chain; pts is reordered. Returns the hull, no repeated end point.
-std::vector<P2> convexHull(std::vector<P2> pts) {
-  std::sort(pts.begin(), pts.end(),
-            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  if (pts.size() < 3) return pts;
-  std::vector<P2> h(2 * pts.size());
-  std::size_t k = 0;
-  for (const P2& p : pts) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p) <= 0) --k;
-    h[k++] = p;
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 struct PixelBox {
   int x0 = std::numeric_limits<int>::max();
@@ -319,9 +48,9 @@ struct GeometricPixy::Impl {
   int width = 0;
   int height = 0;
   Iso3 camera_in_body = Iso3::Identity();
-  Outline puck;    // puck body frame
-  Outline marker;  // robot body frame
-  Sphere robot_bound;
+  Outline puck;                       // puck body frame
+  Outline marker;                     // robot body frame
+  Sphere robot_bound;                 // robot body frame, around the collision shapes
   std::vector<Cap> caps;              // robot body frame, see capsOf
   std::vector<Column> robot_columns;  // body frame: low body (skirt, chassis) and the parts above
   RobotSolid robot_solid;             // body frame: the collision shapes, for exact sight lines
@@ -363,7 +92,7 @@ struct GeometricPixy::Impl {
     camera_in_body = cam->pose;
     puck = outlineOf(w.pucks.body, "");
     marker = outlineOf(w.robots.body, "marker");
-    robot_bound = boundingSphere(w.robots.body);
+    robot_bound = collisionBound(w.robots.body);
     caps = capsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     robot_columns = columnsOf(w.robots.body, marker.empty() ? 0.0 : marker.lo.z());
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -384,15 +113,15 @@ struct GeometricPixy::Impl {
   void maskTranslucentParts(const desc::BodyDescription& body) {
     for (const desc::Visual& v : body.visuals) {
       if (v.rgba[3] >= 1.0f || v.mesh.positions.empty()) continue;
-      std::vector<P2> xy;
+      std::vector<Vec2> xy;
       double top = -std::numeric_limits<double>::infinity();
       const auto& p = v.mesh.positions;
       for (std::size_t k = 0; k + 2 < p.size(); k += 3) {
         const Vec3 q = v.pose * Vec3(p[k], p[k + 1], p[k + 2]);
-        xy.push_back(P2{q.x(), q.y()});
+        xy.emplace_back(q.x(), q.y());
         top = std::max(top, q.z());
       }
-      const std::vector<P2> outline = convexHull(std::move(xy));
+      const std::vector<Vec2> outline = convexHull(std::move(xy));
       const Vec3 o = camera_in_body.translation();
       if (outline.size() < 3 || !(o.z() > top)) continue;
       for (int y = 0; y < height; ++y) {
@@ -400,7 +129,7 @@ struct GeometricPixy::Impl {
           const Vec3 d = camera_in_body.linear() * lens.unproject(x + 0.5, y + 0.5);
           if (!(d.z() < 0)) continue;
           const double t = (top - o.z()) / d.z();
-          const P2 hit{o.x() + t * d.x(), o.y() + t * d.y()};
+          const Vec2 hit(o.x() + t * d.x(), o.y() + t * d.y());
           bool inside = true;  // counter-clockwise hull: inside = left of every edge
           for (std::size_t k = 0; k < outline.size() && inside; ++k)
             inside = cross(outline[k], outline[(k + 1) % outline.size()], hit) >= 0;
@@ -517,20 +246,20 @@ struct GeometricPixy::Impl {
   // For rows y0..y1, the leftmost and rightmost x where the hull's edges cross the row's pixel
   // centre line (half-open in y, so a vertex on the line counts once): each edge visits only the
   // rows its y span covers, a convex hull's two crossings per row instead of every edge per row.
-  void rowCrossings(const std::vector<P2>& hull, int y0, int y1) {
+  void rowCrossings(const std::vector<Vec2>& hull, int y0, int y1) {
     const auto rows = static_cast<std::size_t>(y1 - y0 + 1);
     row_left.assign(rows, std::numeric_limits<double>::infinity());
     row_right.assign(rows, -std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < hull.size(); ++k) {
-      const P2& a = hull[k];
-      const P2& b = hull[(k + 1) % hull.size()];
+      const Vec2& a = hull[k];
+      const Vec2& b = hull[(k + 1) % hull.size()];
       // A row or so either side of the span; the exact test below decides.
-      const int r0 = std::max(y0, static_cast<int>(std::floor(std::min(a.y, b.y) - 0.5)));
-      const int r1 = std::min(y1, static_cast<int>(std::ceil(std::max(a.y, b.y) - 0.5)));
+      const int r0 = std::max(y0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - 0.5)));
+      const int r1 = std::min(y1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) - 0.5)));
       for (int y = r0; y <= r1; ++y) {
         const double yc = y + 0.5;
-        if ((a.y <= yc && yc < b.y) || (b.y <= yc && yc < a.y)) {
-          const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
+        if ((a.y() <= yc && yc < b.y()) || (b.y() <= yc && yc < a.y())) {
+          const double x = a.x() + (yc - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
           const auto i = static_cast<std::size_t>(y - y0);
           row_left[i] = std::min(row_left[i], x);
           row_right[i] = std::max(row_right[i], x);
@@ -544,18 +273,18 @@ struct GeometricPixy::Impl {
     const Outline& o = *obj.outline;
     const auto sig = static_cast<std::uint8_t>(obj.kind == Kind::Puck ? def.puck_signature
                                                                       : def.robot_signature);
-    std::vector<P2> pts;
+    std::vector<Vec2> pts;
     pts.reserve(o.points.size());
     const Iso3 to_cam = cam_inv * obj.pose;
     for (const Vec3& p : o.points) {
-      if (const auto px = lens.projectUnclipped(to_cam * p)) pts.push_back(P2{px->x, px->y});
+      if (const auto px = lens.projectUnclipped(to_cam * p)) pts.emplace_back(px->x, px->y);
     }
-    const std::vector<P2> hull = convexHull(std::move(pts));
+    const std::vector<Vec2> hull = convexHull(std::move(pts));
     if (hull.size() < 3) return;
-    double ymin = hull[0].y, ymax = hull[0].y;
-    for (const P2& p : hull) {
-      ymin = std::min(ymin, p.y);
-      ymax = std::max(ymax, p.y);
+    double ymin = hull[0].y(), ymax = hull[0].y();
+    for (const Vec2& p : hull) {
+      ymin = std::min(ymin, p.y());
+      ymax = std::max(ymax, p.y());
     }
     const int y0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
     const int y1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
@@ -649,14 +378,14 @@ struct GeometricPixy::Impl {
     const Vec3 bo = to_body * from, bd = to_body.linear() * dir;
     const bool is_marker = obj.kind == Kind::Marker;
     const double entry =
-        (is_marker ? collarEntry(bo, bd, o.lo, o.hi) : boxEntry(bo, bd, o.lo, o.hi, kNoLimit))
+        (is_marker ? collarEntry(bo, bd, o.lo, o.hi) : rayBoxEntry(bo, bd, o.lo, o.hi, kNoLimit))
             .value_or((obj.pose * o.centre() - from).norm());
     // The marker's own robot's parts above it: exact ray-triangle tests in the body frame.
     if (is_marker) {
       for (const Cap& cap : caps) {
         if (!rayMeetsBox(bo, bd, cap.lo, cap.hi, entry)) continue;
         for (const auto& tri : cap.triangles) {
-          const auto t = triangleHit(bo, bd, tri);
+          const auto t = rayTriangleHit(bo, bd, tri);
           if (t && *t < entry) return true;
         }
       }
@@ -767,76 +496,6 @@ int GeometricPixy::lastRayCount() const {
 }
 const std::vector<std::uint8_t>& GeometricPixy::ownBodyMask() const {
   return impl_->own;
-}
-
-// --- range, transfer, latency -------------------------------------------------------------------
-
-PixyRange::PixyRange(const desc::WorldDescription& world) : lens_(world.camera.lens) {
-  const desc::Frame* cam = world.robots.body.findFrame("pixy_optical");
-  const desc::Frame* marker = world.robots.body.findFrame("marker");
-  if (cam == nullptr || marker == nullptr)
-    throw std::invalid_argument("PixyRange: robot URDF lacks pixy_optical or marker");
-  camera_in_body_ = cam->pose;
-  marker_height_ = marker->pose.translation().z();
-}
-
-double PixyRange::rangeAt(double px, double py, double height) const {
-  const Vec3 d = camera_in_body_.linear() * lens_.unproject(px, py);
-  const Vec3 o = camera_in_body_.translation();
-  if (!(d.z() < 0.0) || o.z() <= height) return std::numeric_limits<double>::infinity();
-  const double t = (height - o.z()) / d.z();
-  const Vec3 p = o + t * d;
-  return std::hypot(p.x(), p.y());
-}
-
-// Block fields are the firmware's inclusive-edge ones: left = x - width / 2 (integer division, as
-// x = left + width / 2), right = left + width, top and bottom likewise.
-double PixyRange::puck(const vision::Block& b) const {
-  const int left = b.x - b.width / 2;
-  const int top = b.y - b.height / 2;
-  return rangeAt(left + 0.5 * (b.width + 1), top + b.height + 0.5, 0.0);
-}
-
-double PixyRange::robot(const vision::Block& b) const {
-  const int left = b.x - b.width / 2;
-  const int top = b.y - b.height / 2;
-  return rangeAt(left + 0.5 * (b.width + 1), top + 0.5 * (b.height + 1), marker_height_);
-}
-
-PixyFrame receive(const std::vector<vision::Block>& all, double capture_time,
-                  const desc::CameraDef& def, const PixyRange& range) {
-  PixyFrame f;
-  f.capture_time = capture_time;
-  const std::size_t sent =
-      std::min(all.size(), static_cast<std::size_t>(std::max(def.max_blocks_sent, 0)));
-  for (std::size_t k = 0; k < sent; ++k) {
-    const vision::Block& b = all[k];
-    if (b.signature == def.puck_signature && range.puck(b) > def.puck_range) continue;
-    if (b.signature == def.robot_signature && range.robot(b) > def.robot_range) continue;
-    f.blocks.push_back(b);
-  }
-  f.flags = vision::sideFlags(f.blocks, def.puck_signature, def.robot_signature, def.lens.width);
-  return f;
-}
-
-PixyFeed::PixyFeed(const desc::CameraDef& def)
-    : period_(1.0 / def.frame_rate), latency_(def.latency) {}
-
-bool PixyFeed::frameDue(double t) const {
-  return t + kTimeEps >= static_cast<double>(frames_) * period_;
-}
-
-void PixyFeed::push(PixyFrame frame) {
-  while (static_cast<double>(frames_) * period_ <= frame.capture_time + kTimeEps) ++frames_;
-  queue_.push_back(std::move(frame));
-}
-
-const PixyFrame& PixyFeed::current(double t) {
-  const double seen_before = t - latency_ + kTimeEps;
-  // Drop frames a newer deliverable frame has replaced.
-  while (queue_.size() >= 2 && queue_[1].capture_time <= seen_before) queue_.pop_front();
-  if (queue_.empty() || queue_.front().capture_time > seen_before) return none_;
-  return queue_.front();
 }
 
 }  // namespace zt::sensors

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "sensors/render_scene.hpp"
+
 namespace zt::sensors {
 namespace {
 
@@ -79,9 +81,7 @@ RenderedPixy::~RenderedPixy() = default;
 std::vector<vision::Block> RenderedPixy::frame(const WorldView& view, int robot) {
   Impl& m = *impl_;
   ++m.frames;
-  render::SceneState s;
-  for (int i = 0; i < view.physics.robotCount(); ++i) s.robots.push_back(view.physics.robotPose(i));
-  for (int i = 0; i < view.physics.puckCount(); ++i) s.pucks.push_back(view.physics.puckPose(i));
+  render::SceneState s = sceneOf(view.physics);
   const Iso3 cam =
       render::pixyCameraPose(m.world.robots.body, s.robots[static_cast<std::size_t>(robot)]);
   Impl::Last& l = m.last[robot];

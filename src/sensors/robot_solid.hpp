@@ -1,33 +1,17 @@
 #pragma once
 // A robot's collision shapes as exact solids for the geometric Pixy's line-of-sight tests: the
 // entry distance of a ray in the robot's body frame, computed in closed form per shape (slabs for
-// boxes, face planes for convex hulls, quadrics for cylinders and spheres). It replaces a Bullet
-// ray query per sample ray: that walked the whole broadphase (pucks, arena) and ran a GJK convex
-// cast per shape, and was half of a 16-robot trial's time (perf).
+// boxes, face planes for convex hulls, quadrics for cylinders and spheres: core/geometry.hpp). It
+// replaces a Bullet ray query per sample ray: that walked the whole broadphase (pucks, arena) and
+// ran a GJK convex cast per shape, and was half of a 16-robot trial's time (perf).
 #include <optional>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "core/pose.hpp"
 #include "description/body_description.hpp"
 
 namespace zt::sensors {
-
-struct Plane {
-  Vec3 normal = Vec3::UnitZ();  // unit, outward
-  double offset = 0.0;          // m: inside is normal . x <= offset
-};
-
-// Face planes of the convex hull of points (brute force over point triples: hulls here have tens
-// of points and are built once per world). Coplanar duplicates are merged.
-std::vector<Plane> hullPlanes(const std::vector<Vec3>& points);
-
-// Entry distance (m) of the ray (origin o, unit d) into the box [lo, hi] / into the upright
-// cylinder of radius r about (cx, cy) spanning z in [z0, z1], when it lies within [0, max_t]; 0
-// when o is inside. Frames are the caller's.
-std::optional<double> boxEntry(const Vec3& o, const Vec3& d, const Vec3& lo, const Vec3& hi,
-                               double max_t);
-std::optional<double> uprightCylinderEntry(const Vec3& o, const Vec3& d, double cx, double cy,
-                                           double r, double z0, double z1, double max_t);
 
 class RobotSolid {
  public:

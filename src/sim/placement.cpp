@@ -6,36 +6,13 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 
 namespace zt::sim {
 namespace {
 
 constexpr double kGap = 0.005;   // m, free space kept between placed bodies
 constexpr int kAttempts = 5000;  // random tries per body before giving up
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Andrew's monotone chain.
-Polygon convexHull(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (pts.size() < 3) return pts;
-  Polygon hull(2 * pts.size());
-  std::size_t k = 0;
-  for (const auto& p : pts) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 void addShapeOutline(const desc::CollisionShape& s, std::vector<Eigen::Vector2d>& out) {
   const auto add = [&](const Vec3& local) {
