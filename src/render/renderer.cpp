@@ -1,12 +1,7 @@
-// OSMesa backend of the Renderer: one core-profile GL context per Renderer, every mesh in its own
-// VBO/IBO uploaded once, one small shader (lit / emissive screen / flat label colour), colour and
-// label passes into cached framebuffer objects, read back with one glReadPixels each.
-#define GL_GLEXT_PROTOTYPES 1
+// The Renderer's passes: what is drawn in which order into which framebuffer, for a camera
+// (pinhole, warped fisheye or direct fisheye) or the overhead view. The GL objects they draw with
+// (context, programs, meshes, framebuffers, TV texture) are gl_resources.hpp.
 #include "render/renderer.hpp"
-
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <array>
@@ -18,9 +13,10 @@
 #include <string>
 #include <tuple>
 
-#include "core/arena_image.hpp"
+#include "core/geometry.hpp"
 #include "render/lens_warp.hpp"
 #include "render/lod.hpp"
+#include "render/scene_meshes.hpp"
 #include "render/shaders.hpp"
 
 namespace zt::render {
@@ -34,63 +30,7 @@ using Mat4f = Eigen::Matrix4f;
 constexpr double kLensClipAngle = 100.0 * M_PI / 180.0;
 constexpr int kRayGridCell = 8;  // lens px, cell of the plane's ray grid (kPlaneVertexShader)
 
-enum class Shading { Lit, Screen, Transparent };
-
-struct GpuMesh {
-  GLuint vao = 0, vbo = 0, ibo = 0;
-  GLsizei index_count = 0;
-};
-
-// How a visual is drawn, whatever mesh carries it (lookOf).
-struct VisualLook {
-  Eigen::Matrix4d visual_pose;  // visual frame in the body frame
-  std::array<float, 4> rgba{};
-  Shading shading = Shading::Lit;
-  bool marker = false;  // the robot's "marker" link: its own label id
-  bool cull = false;    // back faces culled (direct fisheye path, opaque, consistent winding)
-};
-
-struct DrawItem : VisualLook {
-  GpuMesh mesh;
-};
-
 enum class BodyKind { Arena, Robot, Puck };
-
-// Whether a mesh's back faces may be culled: its triangles wind counter-clockwise seen from the
-// side their vertex normals point to (models/generate.py writes every mesh so; a mesh from
-// elsewhere that does not is drawn with both faces). Mesh frame, any units.
-bool windsOutward(const desc::Mesh& m) {
-  if (m.normals.size() != m.positions.size()) return false;
-  auto at = [&](const std::vector<float>& v, std::uint32_t i) {
-    return Eigen::Vector3f(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-  };
-  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const std::uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
-    const Eigen::Vector3f face =
-        (at(m.positions, b) - at(m.positions, a)).cross(at(m.positions, c) - at(m.positions, a));
-    if (face.dot(at(m.normals, a) + at(m.normals, b) + at(m.normals, c)) < 0.0f) return false;
-  }
-  return true;
-}
-
-// A visual's pose, colour, shading (the arena's screen is the emissive TV; alpha < 1 is blended),
-// marker id and whether its back faces may be culled.
-VisualLook lookOf(const desc::Visual& v, bool is_arena) {
-  VisualLook l;
-  l.visual_pose = v.pose.matrix();
-  l.rgba = v.rgba;
-  l.marker = !is_arena && v.link == "marker";
-  if (is_arena && v.link == "screen")
-    l.shading = Shading::Screen;
-  else if (v.rgba[3] < 1.0f)
-    l.shading = Shading::Transparent;
-  l.cull = l.shading != Shading::Transparent && windsOutward(v.mesh);
-  return l;
-}
-
-struct Fbo {
-  GLuint fbo = 0, colour = 0, depth = 0;
-};
 
 struct Pass {
   Eigen::Matrix4d view_proj;  // arena frame -> clip
@@ -102,31 +42,6 @@ struct Pass {
   Iso3 camera = Iso3::Identity();  // pixy_optical frame in the arena (direct passes)
   int scale = 1;                   // pass pixels per lens pixel (direct passes)
 };
-
-// A visual for the direct fisheye path: its levels of detail on the GPU, chunk by chunk.
-struct LodItem : VisualLook {
-  LodMesh lod;                            // levels built on first use; their chunk meshes are
-                                          // emptied once on the GPU (spheres kept)
-  std::vector<std::vector<GpuMesh>> gpu;  // [level][chunk], uploaded on first use
-};
-
-void checkShader(GLuint shader, const char* what) {
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return;
-  std::array<char, 1024> log{};
-  glGetShaderInfoLog(shader, log.size(), nullptr, log.data());
-  throw std::runtime_error(std::string("render: ") + what + " shader: " + log.data());
-}
-
-// A shader from its source parts, in order (the first holds the #version line).
-GLuint compile(GLenum type, const std::vector<const char*>& parts, const char* what) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, static_cast<GLsizei>(parts.size()), parts.data(), nullptr);
-  glCompileShader(s);
-  checkShader(s, what);
-  return s;
-}
 
 // OpenGL eye coordinates look along -z with y up; the pixy_optical frame looks along +z with
 // y down.
@@ -162,28 +77,14 @@ Eigen::Matrix4d orthographic(double l, double r, double b, double t, double n, d
   return m;
 }
 
-// Bounding sphere of a body's visuals, body frame.
-struct Sphere {
-  Vec3 centre = Vec3::Zero();
-  double radius = 0.0;
-};
-
-Sphere boundingSphere(const desc::BodyDescription& body) {
-  Eigen::AlignedBox3d box;
+// Every visual vertex of the body, in the body frame.
+std::vector<Vec3> visualVertices(const desc::BodyDescription& body) {
+  std::vector<Vec3> out;
   for (const desc::Visual& v : body.visuals)
     for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
-      box.extend(v.pose *
-                 Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
-  Sphere s;
-  if (box.isEmpty()) return s;
-  s.centre = box.center();
-  for (const desc::Visual& v : body.visuals)
-    for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
-      s.radius = std::max(s.radius, (v.pose * Vec3(v.mesh.positions[i], v.mesh.positions[i + 1],
-                                                   v.mesh.positions[i + 2]) -
-                                     s.centre)
-                                        .norm());
-  return s;
+      out.push_back(v.pose *
+                    Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
+  return out;
 }
 
 // The six clip planes of a view-projection matrix (Gribb & Hartmann), each normalised so that
@@ -225,18 +126,20 @@ LensKey keyOf(const LensDef& d, int sub) {
   return {static_cast<int>(d.model), d.h_fov, d.v_fov, d.width, d.height, sub};
 }
 
+// Label ids from a label pass's RGBA pixels (setLabel's encoding: bytes 0..2 = id bits 0..23).
+std::vector<std::uint32_t> idsOf(const std::vector<std::uint8_t>& rgba) {
+  std::vector<std::uint32_t> ids(rgba.size() / 4);
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = std::uint32_t{rgba[i * 4]} | (std::uint32_t{rgba[i * 4 + 1]} << 8) |
+             (std::uint32_t{rgba[i * 4 + 2]} << 16);
+  return ids;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
   const RenderOptions& opt;
-  OSMesaContext ctx = nullptr;
-  std::vector<std::uint8_t> dummy_buffer = std::vector<std::uint8_t>(8 * 8 * 4, 0);
-  struct Program {
-    GLuint id = 0;
-    GLint mvp, model, rgba, to_light, ambient, directional, inv_gamma, field, uv_map, black, label;
-    GLint model_view, lens, viewport, cos_clip, cam_rot, cam_pos, screen_rect, panel_rect,
-        panel_rgba, label_mode;
-  };
+  OffscreenContext context;  // first made, last destroyed: every GL object below lives in it
   std::map<LensKey, GpuMesh> ray_grids;  // per lens and pass scale: the plane's grid of lens rays
   Program lit, screen, flat, lens_lit, lens_flat, plane;
   std::vector<LodItem> arena_lod, robot_lod, puck_lod;  // direct fisheye path
@@ -251,17 +154,12 @@ struct Renderer::Impl {
   const Program* current = nullptr;
   std::vector<DrawItem> arena, robot, puck;
   Sphere robot_sphere, puck_sphere;
-  GLuint field_texture = 0;
-  bool field_uploaded = false;
-  std::uint64_t field_uploads = 0;
-  const ImageRgba8* field_ptr = nullptr;
-  std::uint64_t field_version = 0;
-  std::array<float, 4> uv_map{};
+  FieldTexture field;
   float black_level = 0.0f;
   const ImageRgba8& description_field;
   double arena_w, arena_h;
   Eigen::AlignedBox3d arena_bounds;
-  std::map<std::pair<int, int>, Fbo> fbos;
+  FramebufferCache fbos;
   struct Warp {
     PinholeIntrinsics pinhole;
     WarpTable table;
@@ -275,128 +173,57 @@ struct Renderer::Impl {
         description_field(world.arena.field_image),
         arena_w(world.arena.width),
         arena_h(world.arena.height) {
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           24,
-                           OSMESA_STENCIL_BITS,
-                           0,
-                           OSMESA_ACCUM_BITS,
-                           0,
-                           OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           3,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           3,
-                           0};
-    ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (ctx == nullptr) throw std::runtime_error("render: OSMesaCreateContextAttribs failed");
     makeCurrent();
     buildProgram();
-    arena = upload(world.arena.body, /*is_arena=*/true);
-    robot = upload(world.robots.body, false);
-    puck = upload(world.pucks.body, false);
+    arena = uploadBody(world.arena.body, /*is_arena=*/true);
+    robot = uploadBody(world.robots.body, false);
+    puck = uploadBody(world.pucks.body, false);
     if (opt.fisheye == FisheyeMethod::Direct) {
-      arena_lod = uploadLod(world.arena.body, true);
-      robot_lod = uploadLod(world.robots.body, false);
-      puck_lod = uploadLod(world.pucks.body, false);
+      arena_lod = uploadBodyLod(world.arena.body, true);
+      robot_lod = uploadBodyLod(world.robots.body, false);
+      puck_lod = uploadBodyLod(world.pucks.body, false);
       setPanel(world.arena.body);
       if (const desc::Frame* f = world.robots.body.findFrame("pixy_optical")) {
         pixy_in_robot = f->pose;
         has_pixy = true;
       }
     }
-    robot_sphere = boundingSphere(world.robots.body);
-    puck_sphere = boundingSphere(world.pucks.body);
-    arena_bounds = boundsOf(world.arena.body);
+    robot_sphere = boundingSphere(visualVertices(world.robots.body));
+    puck_sphere = boundingSphere(visualVertices(world.pucks.body));
+    arena_bounds = boundsOf(visualVertices(world.arena.body));
     const double black_rel = world.arena.black_luminance / world.arena.peak_luminance;
     black_level =
         static_cast<float>(std::pow(std::clamp(black_rel, 0.0, 1.0), 1.0 / world.arena.gamma));
-    glGenTextures(1, &field_texture);
+    field.create();
   }
 
   ~Impl() {
-    if (ctx == nullptr) return;
     makeCurrent();
-    auto release = [](GpuMesh& g) {
-      glDeleteBuffers(1, &g.vbo);
-      glDeleteBuffers(1, &g.ibo);
-      glDeleteVertexArrays(1, &g.vao);
-    };
     for (auto* items : {&arena, &robot, &puck})
-      for (DrawItem& d : *items) release(d.mesh);
+      for (DrawItem& d : *items) releaseMesh(d.mesh);
     for (auto& [key, items] : own_views)
-      for (DrawItem& d : items) release(d.mesh);
+      for (DrawItem& d : items) releaseMesh(d.mesh);
     for (auto* items : {&arena_lod, &robot_lod, &puck_lod})
       for (LodItem& d : *items)
         for (auto& level : d.gpu)
-          for (GpuMesh& g : level) release(g);
-    for (auto& [size, f] : fbos) {
-      glDeleteFramebuffers(1, &f.fbo);
-      glDeleteRenderbuffers(1, &f.colour);
-      glDeleteRenderbuffers(1, &f.depth);
-    }
-    glDeleteTextures(1, &field_texture);
-    for (auto& [key, grid] : ray_grids) release(grid);
+          for (GpuMesh& g : level) releaseMesh(g);
+    fbos.release();
+    field.release();
+    for (auto& [key, grid] : ray_grids) releaseMesh(grid);
     for (const Program* p : {&lit, &screen, &flat, &lens_lit, &lens_flat, &plane})
       if (p->id != 0) glDeleteProgram(p->id);
-    OSMesaDestroyContext(ctx);
   }
 
-  void makeCurrent() {
-    if (!OSMesaMakeCurrent(ctx, dummy_buffer.data(), GL_UNSIGNED_BYTE, 8, 8))
-      throw std::runtime_error("render: OSMesaMakeCurrent failed");
-  }
-
-  static Program link(const std::vector<const char*>& vertex_parts, const char* fragment_source,
-                      const char* what) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_parts, "vertex");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, {fragment_source}, what);
-    Program p;
-    p.id = glCreateProgram();
-    glAttachShader(p.id, vs);
-    glAttachShader(p.id, fs);
-    glLinkProgram(p.id);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE)
-      throw std::runtime_error(std::string("render: ") + what + " program does not link");
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    auto loc = [&](const char* n) { return glGetUniformLocation(p.id, n); };
-    p.mvp = loc("u_mvp");
-    p.model = loc("u_model");
-    p.rgba = loc("u_rgba");
-    p.to_light = loc("u_to_light");
-    p.ambient = loc("u_ambient");
-    p.directional = loc("u_directional");
-    p.inv_gamma = loc("u_inv_gamma");
-    p.field = loc("u_field");
-    p.uv_map = loc("u_uv_map");
-    p.black = loc("u_black");
-    p.label = loc("u_label");
-    p.model_view = loc("u_model_view");
-    p.lens = loc("u_lens");
-    p.viewport = loc("u_viewport");
-    p.cos_clip = loc("u_cos_clip");
-    p.cam_rot = loc("u_cam_rot");
-    p.cam_pos = loc("u_cam_pos");
-    p.screen_rect = loc("u_screen_rect");
-    p.panel_rect = loc("u_panel_rect");
-    p.panel_rgba = loc("u_panel_rgba");
-    p.label_mode = loc("u_label_mode");
-    return p;
-  }
+  void makeCurrent() { context.makeCurrent(); }
 
   void buildProgram() {
-    lit = link({kMeshVertexCommon, kVertexShader}, kLitFragment, "lit");
-    screen = link({kMeshVertexCommon, kVertexShader}, kScreenFragment, "screen");
-    flat = link({kMeshVertexCommon, kVertexShader}, kFlatFragment, "label");
+    lit = linkProgram({kMeshVertexCommon, kVertexShader}, kLitFragment, "lit");
+    screen = linkProgram({kMeshVertexCommon, kVertexShader}, kScreenFragment, "screen");
+    flat = linkProgram({kMeshVertexCommon, kVertexShader}, kFlatFragment, "label");
     if (opt.fisheye != FisheyeMethod::Direct) return;
-    lens_lit = link({kMeshVertexCommon, kLensVertexShader}, kLitFragment, "lens lit");
-    lens_flat = link({kMeshVertexCommon, kLensVertexShader}, kFlatFragment, "lens label");
-    plane = link({kPlaneVertexShader}, kPlaneFragment, "plane");
+    lens_lit = linkProgram({kMeshVertexCommon, kLensVertexShader}, kLitFragment, "lens lit");
+    lens_flat = linkProgram({kMeshVertexCommon, kLensVertexShader}, kFlatFragment, "lens label");
+    plane = linkProgram({kPlaneVertexShader}, kPlaneFragment, "plane");
   }
 
   // Per-pass uniforms of every program (unused ones have location -1, which GL ignores).
@@ -412,7 +239,8 @@ struct Renderer::Impl {
       glUniform1f(p->directional, L.directional);
       glUniform1f(p->inv_gamma, 1.0f / L.encoding_gamma);
       glUniform1f(p->black, black_level);
-      glUniform4f(p->uv_map, uv_map[0], uv_map[1], uv_map[2], uv_map[3]);
+      const std::array<float, 4>& uv = field.uvMap();
+      glUniform4f(p->uv_map, uv[0], uv[1], uv[2], uv[3]);
       glUniform1i(p->field, 0);
     }
     current = nullptr;
@@ -438,39 +266,12 @@ struct Renderer::Impl {
     setLabel(p, kLabelArena);
   }
 
-  // The plane's mesh for a direct pass: vertices every kRayGridCell lens pixels (and on the far
-  // edges), NDC position and the exact camera-frame lens ray there; made once per lens and scale.
+  // The plane's grid of lens rays for a direct pass (uploadRayGrid), made once per lens and scale.
   const GpuMesh& rayGrid(const Lens& lens, int scale) {
     const LensKey key = keyOf(lens.def(), scale);
     auto it = ray_grids.find(key);
     if (it != ray_grids.end()) return it->second;
-    LensDef fine_def = lens.def();
-    fine_def.width *= scale;
-    fine_def.height *= scale;
-    const Lens fine(fine_def);
-    const int cell = kRayGridCell * scale;
-    auto ticks = [cell](int size) {
-      std::vector<int> t;
-      for (int v = 0; v < size; v += cell) t.push_back(v);
-      t.push_back(size);
-      return t;
-    };
-    const std::vector<int> xs = ticks(fine_def.width), ys = ticks(fine_def.height);
-    desc::Mesh m;
-    for (int py : ys)
-      for (int px : xs) {
-        const Vec3 ray = fine.unproject(px, py);
-        m.positions.insert(m.positions.end(), {float(2.0 * px / fine_def.width - 1.0),
-                                               float(1.0 - 2.0 * py / fine_def.height), 0.0f});
-        m.normals.insert(m.normals.end(), {float(ray.x()), float(ray.y()), float(ray.z())});
-      }
-    const auto nx = static_cast<std::uint32_t>(xs.size());
-    for (std::uint32_t j = 0; j + 1 < ys.size(); ++j)
-      for (std::uint32_t i = 0; i + 1 < nx; ++i) {
-        const std::uint32_t a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-        m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
-      }
-    return ray_grids.emplace(key, uploadMesh(m)).first->second;
+    return ray_grids.emplace(key, uploadRayGrid(lens, scale, kRayGridCell)).first->second;
   }
 
   // One item's uniforms: `transform` into `transform_loc` (u_mvp of the pinhole programs,
@@ -487,77 +288,10 @@ struct Renderer::Impl {
       glUniform4f(p.rgba, rgba[0], rgba[1], rgba[2], rgba[3]);
   }
 
-  static void setLabel(const Program& p, std::uint32_t label) {
-    glUniform4f(p.label, float(label & 0xFF) / 255.0f, float((label >> 8) & 0xFF) / 255.0f,
-                float((label >> 16) & 0xFF) / 255.0f, 1.0f);
-  }
-
   void use(const Program& p) {
     if (current == &p) return;
     glUseProgram(p.id);
     current = &p;
-  }
-
-  static GpuMesh uploadMesh(const desc::Mesh& m) {
-    GpuMesh g;
-    std::vector<float> interleaved;
-    const std::size_t n = m.positions.size() / 3;
-    interleaved.reserve(n * 6);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) interleaved.push_back(m.positions[i * 3 + k]);
-      for (int k = 0; k < 3; ++k)
-        interleaved.push_back(m.normals.size() == m.positions.size() ? m.normals[i * 3 + k]
-                                                                     : (k == 2 ? 1.0f : 0.0f));
-    }
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
-    glGenBuffers(1, &g.vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-                 interleaved.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &g.ibo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-                 m.indices.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glBindVertexArray(0);
-    g.index_count = static_cast<GLsizei>(m.indices.size());
-    return g;
-  }
-
-  static std::vector<DrawItem> upload(const desc::BodyDescription& body, bool is_arena) {
-    std::vector<DrawItem> items;
-    for (const desc::Visual& v : body.visuals) {
-      if (v.mesh.indices.empty()) continue;
-      DrawItem d;
-      static_cast<VisualLook&>(d) = lookOf(v, is_arena);
-      d.mesh = uploadMesh(v.mesh);
-      items.push_back(d);
-    }
-    return items;
-  }
-
-  // The direct fisheye path's copies of a body's visuals, each at the levels of detail it is
-  // drawn at (built and uploaded on first use). The arena's screen and panel are left out: the
-  // plane grid draws the plane z = 0 they lie in exactly (the panel's sides and bottom are below
-  // the screen, out of the cameras' sight behind the walls).
-  static std::vector<LodItem> uploadLod(const desc::BodyDescription& body, bool is_arena) {
-    std::vector<LodItem> items;
-    for (const desc::Visual& v : body.visuals) {
-      if (v.mesh.indices.empty()) continue;
-      if (is_arena && (v.link == "screen" || v.link == "panel")) continue;
-      LodItem d;
-      static_cast<VisualLook&>(d) = lookOf(v, is_arena);
-      d.lod = LodMesh(v.mesh);
-      d.gpu.resize(d.lod.levelCount());
-      items.push_back(std::move(d));
-    }
-    return items;
   }
 
   // The bezel: the panel visual's outline in the arena and the colour of its top face (lit as
@@ -584,63 +318,10 @@ struct Renderer::Impl {
     }
   }
 
-  static Eigen::AlignedBox3d boundsOf(const desc::BodyDescription& body) {
-    Eigen::AlignedBox3d box;
-    for (const desc::Visual& v : body.visuals)
-      for (std::size_t i = 0; i + 2 < v.mesh.positions.size(); i += 3)
-        box.extend(v.pose *
-                   Vec3(v.mesh.positions[i], v.mesh.positions[i + 1], v.mesh.positions[i + 2]));
-    return box;
-  }
-
-  // The TV texture: uploaded only when the shown image (pointer or version) changes.
+  // The TV shows the scene's field, else the description's.
   void updateField(const SceneState& s) {
     const ImageRgba8* img = s.field != nullptr ? s.field : &description_field;
-    const std::uint64_t version = s.field != nullptr ? s.field_version : 0;
-    if (field_uploaded && img == field_ptr && version == field_version) return;
-    static const ImageRgba8 white = ImageRgba8::filled(1, 1, Rgba8{255, 255, 255, 255});
-    const ImageRgba8& shown = img->width > 0 && img->height > 0 ? *img : white;
-    if (!shown.valid()) throw std::invalid_argument("render: field image buffer/size mismatch");
-    glBindTexture(GL_TEXTURE_2D, field_texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    // Row 0 of the image (its top) becomes texture row t = 0, so t = pixel row / height.
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, shown.width, shown.height, 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, shown.rgba.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    // Texture coordinates from core/arena_image (affine in x and y): pixel = a * x + b.
-    const PixelPos p0 = arenaToPixel(0.0, 0.0, arena_w, arena_h, shown.width, shown.height);
-    const PixelPos p1 = arenaToPixel(1.0, 1.0, arena_w, arena_h, shown.width, shown.height);
-    uv_map = {
-        static_cast<float>((p1.x - p0.x) / shown.width), static_cast<float>(p0.x / shown.width),
-        static_cast<float>((p1.y - p0.y) / shown.height), static_cast<float>(p0.y / shown.height)};
-    field_uploaded = true;
-    ++field_uploads;
-    field_ptr = img;
-    field_version = version;
-  }
-
-  const Fbo& framebuffer(int w, int h) {
-    auto it = fbos.find({w, h});
-    if (it != fbos.end()) return it->second;
-    Fbo f;
-    glGenFramebuffers(1, &f.fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
-    glGenRenderbuffers(1, &f.colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, f.colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.colour);
-    glGenRenderbuffers(1, &f.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, f.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("render: incomplete framebuffer " + std::to_string(w) + "x" +
-                               std::to_string(h));
-    return fbos.emplace(std::pair{w, h}, f).first->second;
+    field.show(img, s.field != nullptr ? s.field_version : 0, arena_w, arena_h);
   }
 
   void drawItem(const DrawItem& d, const Eigen::Matrix4d& body, const Pass& pass,
@@ -692,17 +373,6 @@ struct Renderer::Impl {
     return off_axis - std::asin(radius / dist) > max_angle;
   }
 
-  // Level k of a visual, built and uploaded on first use.
-  const std::vector<MeshChunk>& chunksOf(LodItem& d, std::size_t k) {
-    LodLevel& level = d.lod.level(k);
-    if (d.gpu[k].empty())
-      for (MeshChunk& c : level.chunks) {
-        d.gpu[k].push_back(uploadMesh(c.mesh));
-        c.mesh = {};
-      }
-    return level.chunks;
-  }
-
   // One visual at the coarsest level whose edges subtend at most lod_angle from the camera,
   // only the chunks inside the lens's cone.
   void drawLod(LodItem& d, const Eigen::Matrix4d& body, const Eigen::Matrix4d& view,
@@ -716,7 +386,7 @@ struct Renderer::Impl {
     const double edge =
         opt.lod_angle * std::max(d.lod.distanceToBounds(camera_in_mesh), opt.near_clip);
     const std::size_t level = d.lod.chooseLevel(edge);
-    const std::vector<MeshChunk>& chunks = chunksOf(d, level);
+    const std::vector<MeshChunk>& chunks = levelChunks(d, level);
     const Program& p = pass.labels ? lens_flat : lens_lit;
     bool uniforms_set = false;
     for (std::size_t k = 0; k < chunks.size(); ++k) {
@@ -838,11 +508,9 @@ struct Renderer::Impl {
     return p;
   }
 
-  // One pass into a w x h framebuffer; returns the pixels top row first.
-  const std::vector<std::uint8_t>& renderPass(const SceneState& s, const Pass& pass) {
-    makeCurrent();
-    if (!pass.labels) updateField(s);
-    const Fbo& f = framebuffer(pass.width, pass.height);
+  // Binds the pass's framebuffer and clears it, with the fixed state every pass starts from.
+  void beginPass(const Pass& pass) {
+    const Fbo& f = fbos.get(pass.width, pass.height);
     glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
     glViewport(0, 0, pass.width, pass.height);
     glDisable(GL_DITHER);
@@ -857,33 +525,38 @@ struct Renderer::Impl {
     else
       glClearColor(L.background.r / 255.0f, L.background.g / 255.0f, L.background.b / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  // The opaque parts, then (colour passes only) the transparent ones blended over them without
+  // depth writes.
+  void drawOpaqueThenTransparent(const SceneState& s, const Pass& pass) {
+    drawAny(s, pass, false);
+    if (pass.labels) return;
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    drawAny(s, pass, true);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  // One pass into a w x h framebuffer; returns the pixels top row first.
+  const std::vector<std::uint8_t>& renderPass(const SceneState& s, const Pass& pass) {
+    makeCurrent();
+    if (!pass.labels) updateField(s);
+    beginPass(pass);
     setPassUniforms(pass);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, field_texture);
+    glBindTexture(GL_TEXTURE_2D, field.id());
     if (pass.direct != nullptr) {
       glEnable(GL_CLIP_DISTANCE0);
       glEnable(GL_CLIP_DISTANCE1);
     }
-    drawAny(s, pass, false);
-    if (!pass.labels) {
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      glDepthMask(GL_FALSE);
-      drawAny(s, pass, true);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
-    }
+    drawOpaqueThenTransparent(s, pass);
     glBindVertexArray(0);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_CLIP_DISTANCE1);
-    const std::size_t row = static_cast<std::size_t>(pass.width) * 4;
-    readback.resize(row * static_cast<std::size_t>(pass.height));
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, pass.width, pass.height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
-    for (int y = 0; y < pass.height / 2; ++y)
-      std::swap_ranges(readback.begin() + static_cast<std::ptrdiff_t>(y * row),
-                       readback.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                       readback.begin() + static_cast<std::ptrdiff_t>((pass.height - 1 - y) * row));
+    readTopRowFirst(pass.width, pass.height, readback);
     return readback;
   }
 
@@ -892,6 +565,54 @@ struct Renderer::Impl {
     const Eigen::Matrix4d view = opticalToEye() * camera_in_arena.inverse().matrix();
     return {pinholeProjection(p, opt.near_clip, opt.far_clip) * view, p.width, p.height, labels,
             skip_robot};
+  }
+
+  // A camera image through the lens drawn directly (Pass::direct), supersampled; the label
+  // pass at the lens resolution.
+  ImageRgba8 directCamera(const SceneState& s, const Iso3& camera_in_arena, const Lens& lens,
+                          LabelImage* labels, int skip_robot) {
+    const int ss = opt.supersample;
+    ImageRgba8 fine;
+    fine.width = lens.def().width * ss;
+    fine.height = lens.def().height * ss;
+    fine.rgba = renderPass(s, directPass(camera_in_arena, lens, ss, false, skip_robot));
+    ImageRgba8 out = averageDown(fine, ss);
+    if (labels != nullptr) {
+      labels->width = lens.def().width;
+      labels->height = lens.def().height;
+      labels->ids = idsOf(renderPass(s, directPass(camera_in_arena, lens, 1, true, skip_robot)));
+    }
+    return out;
+  }
+
+  // A camera image through a pinhole: the lens's own, or for an equidistant lens the pinhole
+  // holding its rays, resampled through the warp table (bilinear colour, nearest label).
+  ImageRgba8 pinholeCamera(const SceneState& s, const Iso3& camera_in_arena, const Lens& lens,
+                           LabelImage* labels, int skip_robot) {
+    const int ss = opt.supersample;
+    const bool warped = lens.def().model == LensModel::Equidistant;
+    const Warp& colour_warp = warpFor(lens, ss);
+    const auto& pixels =
+        renderPass(s, cameraPass(camera_in_arena, colour_warp.pinhole, false, skip_robot));
+    ImageRgba8 fine;
+    if (warped) {
+      fine = warpBilinear(pixels, colour_warp.pinhole, colour_warp.table);
+    } else {
+      fine.width = colour_warp.pinhole.width;
+      fine.height = colour_warp.pinhole.height;
+      fine.rgba = pixels;
+    }
+    ImageRgba8 out = averageDown(fine, ss);
+    if (labels != nullptr) {
+      const Warp& label_warp = warpFor(lens, 1);
+      std::vector<std::uint32_t> ids =
+          idsOf(renderPass(s, cameraPass(camera_in_arena, label_warp.pinhole, true, skip_robot)));
+      labels->width = lens.def().width;
+      labels->height = lens.def().height;
+      labels->ids =
+          warped ? warpNearest(ids, label_warp.pinhole, label_warp.table) : std::move(ids);
+    }
+    return out;
   }
 
   const Warp& warpFor(const Lens& lens, int sub) {
@@ -929,57 +650,12 @@ ImageRgba8 Renderer::renderCamera(const SceneState& s, const Iso3& camera_in_are
   const std::string problem = Lens::validate(lens_def);
   if (!problem.empty()) throw std::invalid_argument("render: lens: " + problem);
   const Lens lens(lens_def);
-  const int ss = options_.supersample;
-  const bool warped = lens_def.model == LensModel::Equidistant;
-  if (warped && options_.fisheye == FisheyeMethod::Direct) {
+  if (lens_def.model == LensModel::Equidistant && options_.fisheye == FisheyeMethod::Direct) {
     const std::string why = Lens::renderable(lens_def);
     if (!why.empty()) throw std::invalid_argument("render: lens: " + why);
-    ImageRgba8 fine;
-    fine.width = lens_def.width * ss;
-    fine.height = lens_def.height * ss;
-    fine.rgba =
-        impl_->renderPass(s, impl_->directPass(camera_in_arena, lens, ss, false, skip_robot));
-    ImageRgba8 out = averageDown(fine, ss);
-    if (labels != nullptr) {
-      const auto& ids_rgba =
-          impl_->renderPass(s, impl_->directPass(camera_in_arena, lens, 1, true, skip_robot));
-      labels->width = lens_def.width;
-      labels->height = lens_def.height;
-      labels->ids.resize(ids_rgba.size() / 4);
-      for (std::size_t i = 0; i < labels->ids.size(); ++i)
-        labels->ids[i] = std::uint32_t{ids_rgba[i * 4]} |
-                         (std::uint32_t{ids_rgba[i * 4 + 1]} << 8) |
-                         (std::uint32_t{ids_rgba[i * 4 + 2]} << 16);
-    }
-    return out;
+    return impl_->directCamera(s, camera_in_arena, lens, labels, skip_robot);
   }
-
-  const Impl::Warp& colour_warp = impl_->warpFor(lens, ss);
-  const auto& pixels = impl_->renderPass(
-      s, impl_->cameraPass(camera_in_arena, colour_warp.pinhole, false, skip_robot));
-  ImageRgba8 fine;
-  if (warped) {
-    fine = warpBilinear(pixels, colour_warp.pinhole, colour_warp.table);
-  } else {
-    fine.width = colour_warp.pinhole.width;
-    fine.height = colour_warp.pinhole.height;
-    fine.rgba = pixels;
-  }
-  ImageRgba8 out = averageDown(fine, ss);
-
-  if (labels != nullptr) {
-    const Impl::Warp& label_warp = impl_->warpFor(lens, 1);
-    const auto& ids_rgba = impl_->renderPass(
-        s, impl_->cameraPass(camera_in_arena, label_warp.pinhole, true, skip_robot));
-    std::vector<std::uint32_t> ids(ids_rgba.size() / 4);
-    for (std::size_t i = 0; i < ids.size(); ++i)
-      ids[i] = std::uint32_t{ids_rgba[i * 4]} | (std::uint32_t{ids_rgba[i * 4 + 1]} << 8) |
-               (std::uint32_t{ids_rgba[i * 4 + 2]} << 16);
-    labels->width = lens_def.width;
-    labels->height = lens_def.height;
-    labels->ids = warped ? warpNearest(ids, label_warp.pinhole, label_warp.table) : std::move(ids);
-  }
-  return out;
+  return impl_->pinholeCamera(s, camera_in_arena, lens, labels, skip_robot);
 }
 
 ImageRgba8 Renderer::renderOverhead(const SceneState& s, int width_px) {
@@ -1004,7 +680,7 @@ ImageRgba8 Renderer::renderOverhead(const SceneState& s, int width_px) {
 }
 
 std::uint64_t Renderer::fieldUploads() const {
-  return impl_->field_uploads;
+  return impl_->field.uploads();
 }
 
 Iso3 pixyCameraPose(const desc::BodyDescription& robot, const Iso3& robot_in_arena) {
