@@ -268,18 +268,54 @@ struct GeometricPixy::Impl {
     }
   }
 
-  // Step 2: fills the hull of the projected support points; the own body's pixels stay free.
-  void draw(Object& obj, const Iso3& cam_inv) {
+  // The 2-D hull of the object's support points projected into the image (px).
+  std::vector<Vec2> projectedHull(const Object& obj, const Iso3& cam_inv) const {
     const Outline& o = *obj.outline;
-    const auto sig = static_cast<std::uint8_t>(obj.kind == Kind::Puck ? def.puck_signature
-                                                                      : def.robot_signature);
     std::vector<Vec2> pts;
     pts.reserve(o.points.size());
     const Iso3 to_cam = cam_inv * obj.pose;
     for (const Vec3& p : o.points) {
       if (const auto px = lens.projectUnclipped(to_cam * p)) pts.emplace_back(px->x, px->y);
     }
-    const std::vector<Vec2> hull = convexHull(std::move(pts));
+    return convexHull(std::move(pts));
+  }
+
+  // Columns [a, b] of row y, none of them own, take obj's label and signature.
+  void fillRun(Object& obj, std::uint8_t sig, int y, int a, int b) {
+    if (a > b) return;
+    std::fill(labels.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
+              labels.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, obj.label);
+    std::fill(hits.sig.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
+              hits.sig.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, sig);
+    obj.box.add(a, y);
+    obj.box.add(b, y);
+    widenSpan(y, a, b);
+  }
+
+  // Columns [x0, x1] of row y take obj, except where the robot sees its own body.
+  void fillRowAroundOwnBody(Object& obj, std::uint8_t sig, int y, int x0, int x1) {
+    const OwnSpan& os = own_spans[static_cast<std::size_t>(y)];
+    if (os.single) {  // the row's own pixels are the columns [os.left, os.right] (maybe none)
+      fillRun(obj, sig, y, x0, std::min(x1, os.left - 1));
+      fillRun(obj, sig, y, std::max(x0, os.right + 1), x1);
+      return;
+    }
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = at(x, y);
+      if (own[i]) continue;
+      labels[i] = obj.label;
+      hits.sig[i] = sig;
+      obj.box.add(x, y);
+      widenSpan(y, x, x);
+    }
+  }
+
+  // Step 2: fills the hull of the projected support points (pixel centres inside); the own
+  // body's pixels stay free.
+  void draw(Object& obj, const Iso3& cam_inv) {
+    const auto sig = static_cast<std::uint8_t>(obj.kind == Kind::Puck ? def.puck_signature
+                                                                      : def.robot_signature);
+    const std::vector<Vec2> hull = projectedHull(obj, cam_inv);
     if (hull.size() < 3) return;
     double ymin = hull[0].y(), ymax = hull[0].y();
     for (const Vec2& p : hull) {
@@ -296,31 +332,7 @@ struct GeometricPixy::Impl {
       if (!(xl <= xr)) continue;
       const int x0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5)));
       const int x1 = std::min(width - 1, static_cast<int>(std::floor(xr - 0.5)));
-      if (x0 > x1) continue;
-      const auto fill = [&](int a, int b) {  // columns [a, b] of row y, none of them own
-        if (a > b) return;
-        std::fill(labels.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
-                  labels.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, obj.label);
-        std::fill(hits.sig.begin() + static_cast<std::ptrdiff_t>(at(a, y)),
-                  hits.sig.begin() + static_cast<std::ptrdiff_t>(at(b, y)) + 1, sig);
-        obj.box.add(a, y);
-        obj.box.add(b, y);
-        widenSpan(y, a, b);
-      };
-      const OwnSpan& os = own_spans[static_cast<std::size_t>(y)];
-      if (os.single) {  // the row's own pixels are the columns [os.left, os.right] (maybe none)
-        fill(x0, std::min(x1, os.left - 1));
-        fill(std::max(x0, os.right + 1), x1);
-        continue;
-      }
-      for (int x = x0; x <= x1; ++x) {
-        const std::size_t i = at(x, y);
-        if (own[i]) continue;
-        labels[i] = obj.label;
-        hits.sig[i] = sig;
-        obj.box.add(x, y);
-        widenSpan(y, x, x);
-      }
+      if (x0 <= x1) fillRowAroundOwnBody(obj, sig, y, x0, x1);
     }
   }
 
