@@ -953,6 +953,29 @@ std::vector<KeySpec> buildTable() {
       "Let resting bodies sleep (not simulated until touched): faster, and pucks at rest stay "
       "exactly still",
       ZT_FIELD(physics.sleeping)));
+  t.push_back(choiceKey(
+      "physics.fidelity",
+      "How Bullet is used: full (the validation model) or fast (the physics.fast.* settings "
+      "replace physics.rate and physics.solver_iterations; for sweeps and calibration, "
+      "held equivalent on outcomes in docs/equivalence/)",
+      ZT_FIELD(physics.fidelity),
+      std::vector<std::pair<std::string, Fidelity>>{{"full", Fidelity::Full},
+                                                    {"fast", Fidelity::Fast}}));
+  t.push_back(numberKey("physics.fast.rate", "Hz",
+                        "physics.rate when physics.fidelity is fast (docs/fidelity.md)",
+                        ZT_FIELD(physics.fast.rate), above(0)));
+  t.push_back(numberKey("physics.fast.solver_iterations", "-",
+                        "physics.solver_iterations when physics.fidelity is fast",
+                        ZT_FIELD(physics.fast.solver_iterations), atLeast(1)));
+  t.push_back(numberKey("physics.fast.cylinder_sides", "-",
+                        "With physics.fidelity fast, faces of the prism each collision cylinder "
+                        "(the skirt circle, the camera collar) collides as; full uses 32",
+                        ZT_FIELD(physics.fast.cylinder_sides), closed(3, 256)));
+  t.push_back(boolKey("physics.fast.planar",
+                      "With physics.fidelity fast, robots and pucks turn about the vertical "
+                      "only (no pitch or roll); off by default: it breaks the track drive, "
+                      "docs/fidelity.md",
+                      ZT_FIELD(physics.fast.planar)));
 
   t.push_back(choiceKey(
       "camera.mode",

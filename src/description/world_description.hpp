@@ -115,7 +115,25 @@ struct TrialDef {
                                      // §IV-A perturbation, its step 2500 = 50 s); 0 = never
 };
 
+// How Bullet is used (physics.fidelity, docs/fidelity.md). Full is the validation model every
+// reference hash and example report uses; Fast trades contact stiffness for speed (sweeps and
+// calibration) and is held equivalent to Full on outcomes by `zumotwin equivalence`.
+enum class Fidelity { Full, Fast };
+
+// The settings Fast replaces (physics.fast.*, docs/fidelity.md has each one's measured gain and
+// cost). Applied over PhysicsDef by the world loader when physics.fidelity is fast.
+struct FastPhysicsDef {
+  double rate = 100.0;         // Hz, two physics steps per 50 Hz control tick
+  int solver_iterations = 10;  // Bullet's default
+  int cylinder_sides = 32;     // faces of the prism a cylinder (skirt circle, collar) collides as
+  // Robots and pucks turn about the vertical only (Bullet angular factor 0 0 1). Off: measured,
+  // it breaks the track drive (docs/fidelity.md).
+  bool planar = false;
+};
+
 struct PhysicsDef {
+  Fidelity fidelity = Fidelity::Full;
+  FastPhysicsDef fast;  // used when fidelity is Fast
   double rate = 250.0;  // Hz, fixed step (5 per 50 Hz control tick); >= 240 for squeezes
   // Solver settings (README *Health*): pinned squeezes (a 4 g puck between a 0.35 kg robot and a
   // wall) converge slowly in Gauss-Seidel. Bullet's defaults (10 iterations, erp2 0.2, warm start

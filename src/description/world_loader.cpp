@@ -153,6 +153,14 @@ void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::strin
                                    std::to_string(poses.size()) + " poses");
 }
 
+// Fast replaces the step rate and the solver's sweeps with its own (physics.fast.*); the rest of
+// what it changes is in physics/ (PhysicsWorld reads physics.fidelity).
+void applyFidelity(PhysicsDef& physics) {
+  if (physics.fidelity != Fidelity::Fast) return;
+  physics.rate = physics.fast.rate;
+  physics.solver_iterations = physics.fast.solver_iterations;
+}
+
 void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
   const double ticks = w.physics.rate / w.robots.control_rate;
   if (std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks) ||
@@ -286,6 +294,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   WorldDescription w;
   w.file = name;
   walk(root, "", w, ctx);
+  applyFidelity(w.physics);
   checkCrossKeys(w, ctx);
 
   w.arena.body = loadBody(resolvePath(w.arena.tv, file), BodyRole::Arena);

@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "control/oc2.hpp"
@@ -590,6 +591,18 @@ void plotsSection(std::ostream& out, const std::vector<Study>& studies,
   rendersSection(out, studies, report_dir);
 }
 
+// The physics.fidelity values of a study's runs ("full" for runs.csv written before the column).
+std::string fidelitiesOf(const Csv& runs) {
+  const int c = runs.col("physics_fidelity");
+  if (c < 0) return "full";
+  std::set<std::string> seen;
+  for (const auto& row : runs.rows)
+    if (c < static_cast<int>(row.size())) seen.insert(row[static_cast<std::size_t>(c)]);
+  std::string out;
+  for (const std::string& f : seen) out += (out.empty() ? "" : " and ") + f;
+  return out.empty() ? "full" : out;
+}
+
 }  // namespace
 
 void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
@@ -625,7 +638,7 @@ void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
   for (const Study& s : studies) {
     out << "- `" << s.dir.string() << "`: " << s.exp.value("name", std::string()) << " ("
         << s.exp.value("experiment", std::string()) << "), " << s.runs.rows.size()
-        << " finished runs\n";
+        << " finished runs, physics.fidelity " << fidelitiesOf(s.runs) << "\n";
   }
   out << "\n";
   hardwareSection(out, find("hardware"));

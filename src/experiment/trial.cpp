@@ -115,6 +115,7 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   j["sim_time_s"] = r.sim_time;
   j["steps"] = w.stepCount();
   j["physics_rate_hz"] = world.physics.rate;
+  j["physics_fidelity"] = world.physics.fidelity == desc::Fidelity::Fast ? "fast" : "full";
   j["wall_time_s"] = r.wall_time;
   j["real_time_factor"] = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
   j["robots"] = nlohmann::json::array();

@@ -78,16 +78,21 @@ Iso3 planarPose(const Pose2& p, double z) {
   return t;
 }
 
-// Sides of the prism a cylinder collides as: its faces lie on the cylinder, its edges at most
-// r (1/cos(pi/N) - 1) = 0.33 mm outside it at r = 69 mm. GJK scans every vertex, so sides cost.
+// Sides of the prism a cylinder collides as at full fidelity: its faces lie on the cylinder, its
+// edges at most r (1/cos(pi/N) - 1) = 0.33 mm outside it at r = 69 mm. The SAT's edge-edge axes
+// grow with the sides, so they cost; fast uses physics.fast.cylinder_sides (16: 1.35 mm).
 constexpr int kCylinderSides = 32;
 
+int cylinderSides(const desc::PhysicsDef& def) {
+  return def.fidelity == desc::Fidelity::Fast ? def.fast.cylinder_sides : kCylinderSides;
+}
+
 // Points of a z-axis cylinder's circumscribed prism: its faces lie on the cylinder.
-std::vector<Vec3> cylinderPrism(double radius, double length) {
+std::vector<Vec3> cylinderPrism(double radius, double length, int sides) {
   std::vector<Vec3> pts;
-  const double r = radius / std::cos(std::numbers::pi / kCylinderSides);
-  for (int i = 0; i < kCylinderSides; ++i) {
-    const double a = 2 * std::numbers::pi * (i + 0.5) / kCylinderSides;
+  const double r = radius / std::cos(std::numbers::pi / sides);
+  for (int i = 0; i < sides; ++i) {
+    const double a = 2 * std::numbers::pi * (i + 0.5) / sides;
     for (double z : {-0.5 * length, 0.5 * length})
       pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
   }
@@ -138,7 +143,8 @@ std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Vec3>& points, do
 // polyhedron against polyhedron and collides by SAT + face clipping (m_enableSatConvex). Bullet's
 // GJK/EPA misses a flat puck face pressed against the skirt cylinder or a hull until it is 4-8 mm
 // deep (tests/physics: PuckFacePressedOnTheSkirtGivesAContactAtOnce).
-std::unique_ptr<btCollisionShape> makeShape(const desc::CollisionShape& s, double margin) {
+std::unique_ptr<btCollisionShape> makeShape(const desc::CollisionShape& s, double margin,
+                                            int cylinder_sides) {
   switch (s.kind) {
     case desc::ShapeKind::Box: {
       auto box = std::make_unique<btBoxShape>(toBt(s.box_size * 0.5));
@@ -149,7 +155,7 @@ std::unique_ptr<btCollisionShape> makeShape(const desc::CollisionShape& s, doubl
     case desc::ShapeKind::Sphere:
       return std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));  // margin = radius
     case desc::ShapeKind::Cylinder: {
-      auto prism = hullShape(cylinderPrism(s.radius, s.length), margin);
+      auto prism = hullShape(cylinderPrism(s.radius, s.length, cylinder_sides), margin);
       prism->initializePolyhedralFeatures();
       return prism;
     }
@@ -306,6 +312,14 @@ struct PhysicsWorld::Impl {
                                            &box_sphere);
   }
 
+  // physics.fast.planar: a body turns about the vertical only (Bullet scales each world-frame
+  // component of its angular velocity change by the factor). Measured in docs/fidelity.md: the
+  // robot then no longer drives straight, so it is off by default.
+  void makePlanarIfAsked(btRigidBody& body) const {
+    if (def.fidelity == desc::Fidelity::Fast && def.fast.planar)
+      body.setAngularFactor(btVector3(0, 0, 1));
+  }
+
   void setPair(Material a, Material b, double mu) {
     friction[static_cast<int>(a)][static_cast<int>(b)] = static_cast<btScalar>(mu);
     friction[static_cast<int>(b)][static_cast<int>(a)] = static_cast<btScalar>(mu);
@@ -374,7 +388,7 @@ struct PhysicsWorld::Impl {
     auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.shapes.size()));
     const Iso3 body_in_principal = principal_in_body.inverse();
     for (const desc::CollisionShape& s : body.shapes) {
-      auto child = makeShape(s, def.collision_margin);
+      auto child = makeShape(s, def.collision_margin, cylinderSides(def));
       btVector3 lo, hi;
       child->getAabb(toBt(s.pose), lo, hi);  // in the body frame, origin on the floor
       info.child_bottom.push_back(lo.z() + child->getMargin());
@@ -403,8 +417,9 @@ struct PhysicsWorld::Impl {
                     {s.link == "screen" ? Material::Screen : Material::Wall},
                     {0.0f},
                     {0.0f}};
-      btRigidBody* b = addBody(std::move(info), makeShape(s, def.collision_margin), 0.0,
-                               Vec3::Zero(), toBt(s.pose));
+      btRigidBody* b =
+          addBody(std::move(info), makeShape(s, def.collision_margin, cylinderSides(def)), 0.0,
+                  Vec3::Zero(), toBt(s.pose));
       world->addRigidBody(b);
     }
   }
@@ -601,6 +616,7 @@ int PhysicsWorld::addRobot(const desc::BodyDescription& body, const desc::DriveD
   const int index = static_cast<int>(m.robots.size());
   const Impl::Placed placed = m.addDynamicBody(body, {BodyKind::Robot, index}, pose, z);
   placed.body->setActivationState(DISABLE_DEACTIVATION);  // motors can start at any tick
+  m.makePlanarIfAsked(*placed.body);
   m.world->addRigidBody(placed.body);
   for (Material t : {Material::LeftTrack, Material::RightTrack}) {
     m.setPair(t, Material::Screen, drive.track_friction);
@@ -624,6 +640,7 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   // it moves less than 5 mm/s and turns less than 0.05 rad/s.
   placed.body->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
   if (!m.def.sleeping) placed.body->setActivationState(DISABLE_DEACTIVATION);
+  m.makePlanarIfAsked(*placed.body);
   m.world->addRigidBody(placed.body);
   m.pucks.push_back({placed.body, placed.principal_in_body, placed.principal_in_body.inverse()});
   return index;

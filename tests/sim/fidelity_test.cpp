@@ -1,0 +1,169 @@
+// physics.fidelity: full keeps every reference state, fast loads every shipped world and still
+// drives, spins and squeezes as the tracked-drive calibration says (docs/fidelity.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "description/world_loader.hpp"
+#include "physics/motor.hpp"
+#include "sim/world.hpp"
+
+namespace zt::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kGauge = 0.085;  // m, urdf/zumo32u4.urdf track centres
+
+std::string hex(std::uint64_t v) {
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
+  return s;
+}
+
+void runFor(World& w, double seconds) {
+  const auto steps = std::llround(seconds * w.description().physics.rate);
+  for (long long i = 0; i < steps; ++i) w.step();
+}
+
+double wrap(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
+}
+
+double beltSpeedFor(int command) {
+  return command / 400.0 * phys::gearboxFor(75).free_speed;
+}
+
+// The state hashes of `zumotwin run` before physics.fidelity existed: full must keep them.
+TEST(Fidelity, FullKeepsTheReferenceStateHashes) {
+  {
+    World w(desc::loadWorld("worlds/line.yaml", {{"trial.duration", "5"}}));
+    runFor(w, 5.0);
+    EXPECT_EQ(hex(w.stateHash()), "3f822b14b84db267");
+  }
+  {
+    World w(desc::loadWorld("worlds/stress_16x100.yaml", {{"trial.duration", "2"}}));
+    runFor(w, 2.0);
+    EXPECT_EQ(hex(w.stateHash()), "195513013bb9ca1c");
+  }
+}
+
+TEST(Fidelity, FastReplacesRateAndIterationsAndChangesTheTrial) {
+  const auto full = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "2"}});
+  const auto fast = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "2"},
+                                                         {"physics.fidelity", "fast"},
+                                                         {"physics.fast.rate", "100"},
+                                                         {"physics.fast.solver_iterations", "7"}});
+  EXPECT_EQ(full.physics.rate, 250.0);
+  EXPECT_EQ(fast.physics.rate, 100.0);
+  EXPECT_EQ(fast.physics.solver_iterations, 7);
+  World a(full), b(fast);
+  runFor(a, 2.0);
+  runFor(b, 2.0);
+  EXPECT_NE(a.stateHash(), b.stateHash());
+}
+
+// Every shipped world builds and steps at fast fidelity: one control tick's worth of steps.
+TEST(Fidelity, FastLoadsAndStepsEveryShippedWorld) {
+  const fs::path root(ZT_SOURCE_ROOT);
+  int worlds = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root / "worlds")) {
+    const fs::path& p = e.path();
+    if (!e.is_regular_file() || p.extension() != ".yaml") continue;
+    const std::string parent = p.parent_path().filename().string();
+    if (parent == "experiments" || parent == "skirts" || p.filename() == "shape.yaml") continue;
+    SCOPED_TRACE(p.string());
+    const auto d = desc::loadWorld(p, {{"physics.fidelity", "fast"}, {"camera.mode", "geometric"}});
+    EXPECT_EQ(d.physics.fidelity, desc::Fidelity::Fast);
+    EXPECT_EQ(d.physics.rate, d.physics.fast.rate);
+    World w(d);
+    for (int i = 0; i < 5; ++i) w.step();
+    EXPECT_EQ(w.health().nan_count, 0);
+    ++worlds;
+  }
+  EXPECT_GT(worlds, 5);
+}
+
+class BothFidelities : public ::testing::TestWithParam<const char*> {
+ protected:
+  desc::WorldDescription world(const std::string& file, std::vector<desc::Override> sets = {}) {
+    sets.push_back({"physics.fidelity", GetParam()});
+    return desc::loadWorld(file, sets);
+  }
+};
+
+// worlds/calibration/straight.yaml: 200 of 400 on both tracks.
+TEST_P(BothFidelities, CalibrationStraightRunsAtTheBeltSpeed) {
+  World w(world("worlds/calibration/straight.yaml"));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 1.0);
+  const Pose2 b = w.robot(0).pose;
+  EXPECT_NEAR(b.x - a.x, beltSpeedFor(200), 0.02 * beltSpeedFor(200));
+  EXPECT_NEAR(b.y, 0.464, 0.003);
+  EXPECT_NEAR(b.yaw, 0.0, 0.01);
+}
+
+// worlds/calibration/spin.yaml: -200 / 200, the yaw rate the calibrated track width predicts.
+TEST_P(BothFidelities, CalibrationSpinTurnsAtThePredictedRate) {
+  World w(world("worlds/calibration/spin.yaml"));
+  runFor(w, 1.0);
+  const Pose2 a = w.robot(0).pose;
+  runFor(w, 0.5);
+  const Pose2 b = w.robot(0).pose;
+  const auto [left, right] = w.beltSpeedsUsed(0);
+  const double eta = w.description().robots.drive.steering_efficiency;
+  const double predicted = eta * (right - left) / kGauge;  // rad/s
+  EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.5, predicted, 0.04 * predicted);
+  EXPECT_NEAR(b.x, 0.8245, 0.03);
+  EXPECT_NEAR(b.y, 0.464, 0.03);
+}
+
+// worlds/calibration/scripted_square.yaml: four sides of 1.5 s at 200 with 0.5 s spins of
+// -150 / 150 between them, among four pucks. The pose it ends at is the full model's: each
+// fidelity must end within 3 cm and 0.15 rad of it (the two differ by 0.4-1 cm, measured).
+TEST_P(BothFidelities, CalibrationScriptedSquareEndsWhereFullEnds) {
+  World w(world("worlds/calibration/scripted_square.yaml"));
+  runFor(w, 8.0);
+  World ref(desc::loadWorld("worlds/calibration/scripted_square.yaml"));
+  runFor(ref, 8.0);
+  const Pose2 p = w.robot(0).pose, q = ref.robot(0).pose;
+  EXPECT_NEAR(p.x, q.x, 0.03);
+  EXPECT_NEAR(p.y, q.y, 0.03);
+  EXPECT_NEAR(wrap(p.yaw - q.yaw), 0.0, 0.15);
+  // It did drive a loop: back near its start, not stuck.
+  EXPECT_GT(w.robot(0).encoder_left, 1000);
+  EXPECT_TRUE(w.health().escaped_pucks.empty());
+}
+
+// A puck pinned between a full-speed robot and the wall neither sinks through the screen nor
+// tunnels out, at either fidelity.
+TEST_P(BothFidelities, SqueezedPuckDoesNotSinkOrTunnel) {
+  World w(
+      world("worlds/line.yaml", {{"robots.count", "1"},
+                                 {"robots.poses", "[[1.35, 0.464, 0.0]]"},
+                                 {"robots.controller", "{type: constant, left: 400, right: 400}"},
+                                 {"pucks.count", "1"},
+                                 {"pucks.poses", "[[1.62, 0.464]]"},
+                                 {"trial.duration", "5"}}));
+  runFor(w, 5.0);
+  const Vec3 p = w.puckPosition(0);
+  EXPECT_LT(p.x(), w.description().arena.width);
+  EXPECT_GT(p.z(), -0.0005);
+  EXPECT_LT(w.health().max_puck_screen_penetration, 0.006);
+  EXPECT_TRUE(w.health().escaped_pucks.empty());
+  EXPECT_EQ(w.health().nan_count, 0);
+  EXPECT_EQ(w.health().rejected_contacts, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, BothFidelities, ::testing::Values("full", "fast"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace zt::sim
