@@ -127,6 +127,79 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
   return rows;
 }
 
+namespace {
+
+// Steps both worlds to their end, a simulated second each in turn; returns the wall seconds
+// each took.
+std::pair<double, double> alternate(sim::World& a, sim::World& b, double rate_a, double rate_b) {
+  const std::int64_t chunk_a = std::max<std::int64_t>(1, std::llround(rate_a));
+  const std::int64_t chunk_b = std::max<std::int64_t>(1, std::llround(rate_b));
+  double a_s = 0.0, b_s = 0.0;
+  std::int64_t done_a = 0, done_b = 0;
+  while (done_a < a.totalSteps() || done_b < b.totalSteps()) {
+    const auto t0 = Clock::now();
+    for (std::int64_t s = 0; s < chunk_a && done_a < a.totalSteps(); ++s, ++done_a) a.step();
+    const auto t1 = Clock::now();
+    for (std::int64_t s = 0; s < chunk_b && done_b < b.totalSteps(); ++s, ++done_b) b.step();
+    const auto t2 = Clock::now();
+    a_s += seconds(t0, t1);
+    b_s += seconds(t1, t2);
+  }
+  return {a_s, b_s};
+}
+
+FidelityBenchRow fidelityRow(std::string scene, const desc::WorldDescription& full_world,
+                             const desc::WorldDescription& fast_world, sim::Sensing sensing) {
+  sim::World full(full_world, phys::Mode::Full, sensing);
+  sim::World fast(fast_world, phys::Mode::Full, sensing);
+  const auto [full_s, fast_s] =
+      alternate(full, fast, full_world.physics.rate, fast_world.physics.rate);
+  FidelityBenchRow row;
+  row.scene = std::move(scene);
+  row.sim_seconds = full.time();
+  row.full_rtf = full.time() / full_s;
+  row.fast_rtf = fast.time() / fast_s;
+  row.speedup = full_s / fast_s;
+  return row;
+}
+
+}  // namespace
+
+std::vector<FidelityBenchRow> runFidelityBenchmark(const std::filesystem::path& world_file,
+                                                   const std::vector<BenchCase>& cases,
+                                                   double sim_seconds,
+                                                   const std::vector<desc::Override>& extra) {
+  std::vector<desc::Override> fast_extra = extra;
+  fast_extra.push_back({"physics.fidelity", "fast"});
+  std::vector<FidelityBenchRow> rows;
+  for (const BenchCase& c : cases) {
+    const auto full = benchWorld(world_file, c, sim_seconds, extra, Drivers::kWander);
+    const auto fast = benchWorld(world_file, c, sim_seconds, fast_extra, Drivers::kWander);
+    rows.push_back(fidelityRow(
+        std::to_string(full.robots.count) + " / " + std::to_string(full.pucks.count) + " wander",
+        full, fast, sim::Sensing::kWhatControllersRead));
+  }
+  const auto full =
+      benchWorld(world_file, BenchCase{}, sim_seconds, extra, Drivers::kWorldController);
+  const auto fast =
+      benchWorld(world_file, BenchCase{}, sim_seconds, fast_extra, Drivers::kWorldController);
+  rows.push_back(fidelityRow(std::to_string(full.robots.count) + " / " +
+                                 std::to_string(full.pucks.count) + " world's controller",
+                             full, fast, sim::Sensing::kWhatControllersRead));
+  return rows;
+}
+
+void printFidelityBenchTable(std::ostream& out, const std::vector<FidelityBenchRow>& rows) {
+  out << "| scene | simulated s | full RTF | fast RTF | fast / full |\n"
+      << "|---|---|---|---|---|\n";
+  char line[240];
+  for (const FidelityBenchRow& r : rows) {
+    std::snprintf(line, sizeof line, "| %s | %.0f | %.1fx | %.1fx | %.2fx |\n", r.scene.c_str(),
+                  r.sim_seconds, r.full_rtf, r.fast_rtf, r.speedup);
+    out << line;
+  }
+}
+
 CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool rendered,
                                   double sim_seconds, const std::vector<desc::Override>& extra) {
   const desc::WorldDescription world =

@@ -45,6 +45,24 @@ CameraBenchRow runCameraBenchmark(const std::filesystem::path& world_file, bool 
                                   const std::vector<desc::Override>& extra = {});
 void printCameraBenchTable(std::ostream& out, const std::vector<CameraBenchRow>& rows);
 
+// Full against fast fidelity (physics.fidelity), the same scene and seed, taking turns a
+// simulated second each so both see the same drift of the machine's speed.
+struct FidelityBenchRow {
+  std::string scene;         // e.g. "4 / 40 wander", "4 / 40 OC2 (geometric camera)"
+  double sim_seconds = 0.0;  // s, per fidelity
+  double full_rtf = 0.0;     // simulated s per wall s
+  double fast_rtf = 0.0;
+  double speedup = 0.0;  // full wall time / fast wall time
+};
+
+// The wander scenes of `cases`, then the world file's own trial (its controller, 4 robots / 40
+// pucks, every sensor read as in the camera rows).
+std::vector<FidelityBenchRow> runFidelityBenchmark(const std::filesystem::path& world_file,
+                                                   const std::vector<BenchCase>& cases,
+                                                   double sim_seconds,
+                                                   const std::vector<desc::Override>& extra = {});
+void printFidelityBenchTable(std::ostream& out, const std::vector<FidelityBenchRow>& rows);
+
 std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
                                    const std::vector<BenchCase>& cases, double sim_seconds,
                                    const std::vector<desc::Override>& extra = {});
