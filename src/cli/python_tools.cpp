@@ -30,6 +30,8 @@ struct PythonTool {
 const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
+      {"equivalence", "equivalence", "Two physics fidelities on the same conditions and seeds: "
+                                     "TOST, KS and health per condition"},
       // clang-format on
   };
   return tools;

@@ -1,0 +1,101 @@
+"""zumotwin equivalence on a tiny study: identical sides are equivalent, a planted difference is not."""
+
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from zumotwin import common, equivalence
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def tiny_study(tmp_path):
+    # One robot for 2 s among 100 pucks: the score is mostly where placement put the pucks
+    # (about 6 lie on the goal, +- 2.5), and runs take well under a second each.
+    exp = tmp_path / "tiny.yaml"
+    exp.write_text(f"""name: tiny
+world: {ROOT / 'worlds/line.yaml'}
+set:
+  pucks.count: 100
+  trial.record_rate: 0
+grid:
+  robots.count: [1]
+trials: 8
+seed: 3
+duration: 2
+""")
+    return exp
+
+
+def run(args):
+    return subprocess.run([common.zumotwin_binary(), "equivalence", *map(str, args)],
+                          capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.fixture(scope="module")
+def same(tmp_path_factory):
+    """Both sides run at full: the method's control (identical settings, identical runs)."""
+    tmp = tmp_path_factory.mktemp("same")
+    exp, out = tiny_study(tmp), tmp / "same"
+    r = run([exp, "--out", out, "--fast-fidelity", "full", "--margin", "5"])
+    assert r.returncode == 0, r.stderr
+    return exp, out
+
+
+def test_identical_sides_are_equivalent(same):
+    _, out = same
+    t = pd.read_csv(out / "equivalence.csv")
+    assert len(t) == 1 and t.verdict[0] == "equivalent"
+    assert t["diff"][0] == 0 and t.ks_p[0] == 1.0
+    md = (out / "equivalence.md").read_text()
+    assert "| full | full | 250 | 8 |" in md and "| compared | full | 250 | 8 |" in md
+
+
+def test_planted_difference_is_not_equivalent(same, tmp_path):
+    # The compared side gets 5 pucks instead of 100: about 0.3 on the goal against 6. The full
+    # side is the control's, reused by seed.
+    exp, first = same
+    out = tmp_path / "planted"
+    r = run([exp, "--out", out, "--full", first / "full", "--fast-fidelity", "full",
+             "--margin", "2", "--fast-set", "pucks.count=5"])
+    assert r.returncode == 0, r.stderr
+    t = pd.read_csv(out / "equivalence.csv")
+    assert t.verdict[0].startswith("not equivalent")
+    assert t.ci90_high[0] < -2
+
+
+def test_reused_full_side_is_matched_by_seed(same, tmp_path):
+    # Only the full runs whose seeds the other side ran count; the full side is not run again.
+    exp, first = same
+    out = tmp_path / "reuse"
+    r = run([exp, "--out", out, "--full", first / "full", "--trials", "3",
+             "--fast-fidelity", "full"])
+    assert r.returncode == 0, r.stderr
+    t = pd.read_csv(out / "equivalence.csv")
+    assert t.n_full[0] == 3 and t.n_fast[0] == 3
+    assert not (out / "full").exists()
+
+
+def test_fast_side_runs_say_their_fidelity(same, tmp_path):
+    exp, first = same
+    out = tmp_path / "fast"
+    r = run([exp, "--out", out, "--full", first / "full", "--trials", "2", "--margin", "40"])
+    assert r.returncode == 0, r.stderr
+    runs = pd.read_csv(out / "fast" / "runs.csv")
+    assert set(runs.physics_fidelity) == {"fast"}
+    assert set(runs.physics_rate_hz) == {100.0}
+    assert set(pd.read_csv(first / "full" / "runs.csv").physics_fidelity) == {"full"}
+
+
+def test_bad_margin_is_one_line_and_exit_2(tmp_path):
+    r = run([tiny_study(tmp_path), "--out", tmp_path / "x", "--margin", "0"])
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines() == ["zumotwin: --margin: 0.0: a positive number"]
+
+
+def test_tost_and_power_match_hand_figures():
+    # diff 0, se 1, df large: p = P(T > 4) ~ 3e-5; power at se = 10 sqrt(2/150), margin 4: 0.93.
+    assert equivalence.tost(0.0, 1.0, 1e6, 4.0) == pytest.approx(3.17e-5, rel=1e-2)
+    assert equivalence.power_at_zero(10.0, 150, 150, 4.0) == pytest.approx(0.93, abs=0.01)
