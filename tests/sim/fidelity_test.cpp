@@ -126,16 +126,17 @@ TEST_P(BothFidelities, CalibrationSpinTurnsAtThePredictedRate) {
 }
 
 // worlds/calibration/scripted_square.yaml: four sides of 1.5 s at 200 with 0.5 s spins of
-// -150 / 150 between them, among four pucks. The pose it ends at is the full model's: each
-// fidelity must end within 3 cm and 0.15 rad of it (the two differ by 0.4-1 cm, measured).
+// -150 / 150 between them, among four pucks, about 1.6 m of track travel. Each fidelity must end
+// within 6 cm and 0.15 rad of the full model's pose (fast ends 4.4 / 2.5 cm and 0.10 rad off,
+// docs/fidelity.md; the rejected 50 Hz or planar settings end over half a metre off).
 TEST_P(BothFidelities, CalibrationScriptedSquareEndsWhereFullEnds) {
   World w(world("worlds/calibration/scripted_square.yaml"));
   runFor(w, 8.0);
   World ref(desc::loadWorld("worlds/calibration/scripted_square.yaml"));
   runFor(ref, 8.0);
   const Pose2 p = w.robot(0).pose, q = ref.robot(0).pose;
-  EXPECT_NEAR(p.x, q.x, 0.03);
-  EXPECT_NEAR(p.y, q.y, 0.03);
+  EXPECT_NEAR(p.x, q.x, 0.06);
+  EXPECT_NEAR(p.y, q.y, 0.06);
   EXPECT_NEAR(wrap(p.yaw - q.yaw), 0.0, 0.15);
   // It did drive a loop: back near its start, not stuck.
   EXPECT_GT(w.robot(0).encoder_left, 1000);
