@@ -31,6 +31,8 @@ const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
       {"calibrate", "calibrate", "Fit the register's unknowns to the hardware's Table I (optuna)"},
+      {"equivalence", "equivalence", "Two physics fidelities on the same conditions and seeds: "
+                                     "TOST, KS and health per condition"},
       // clang-format on
   };
   return tools;
