@@ -15,13 +15,15 @@ add_executable(zumotwin
   skirt_command.cpp
   skirt_bench_command.cpp)
 target_link_libraries(zumotwin PRIVATE
+  zt_tools
   zt_experiment
   zt_sim
+  zt_sensors
   zt_render
   zt_vision
-  zt_field
   zt_description
   zt_skirt
+  zt_core
   CLI11::CLI11)
 set_target_properties(zumotwin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -6,7 +6,7 @@
 
 #include "cli/command.hpp"
 #include "cli/world_options.hpp"
-#include "experiment/bench.hpp"
+#include "tools/bench.hpp"
 
 namespace zt::cli {
 namespace {

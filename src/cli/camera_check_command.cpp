@@ -1,5 +1,5 @@
 // `zumotwin camera-check WORLD.yaml`: per-frame agreement of the geometric and the rendered Pixy
-// over a short trial, and why they disagree (experiment/camera_check.hpp).
+// over a short trial, and why they disagree (tools/camera_check.hpp).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,7 +7,7 @@
 
 #include "cli/command.hpp"
 #include "cli/world_options.hpp"
-#include "experiment/camera_check.hpp"
+#include "tools/camera_check.hpp"
 
 namespace zt::cli {
 namespace {

@@ -13,8 +13,8 @@
 #include "core/error.hpp"
 #include "description/image_file.hpp"
 #include "description/shape_loader.hpp"
-#include "field/field.hpp"
 #include "sensors/phototransistor.hpp"
+#include "tools/field.hpp"
 
 namespace zt::cli {
 namespace {

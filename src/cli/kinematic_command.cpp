@@ -1,5 +1,5 @@
 // `zumotwin kinematic WORLD.yaml`: the world's controller on an ideal unicycle over its field, no
-// physics (experiment/kinematic.hpp): the orbit sense and where the robot rides, per start.
+// physics (tools/kinematic.hpp): the orbit sense and where the robot rides, per start.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,7 +10,7 @@
 #include "cli/command.hpp"
 #include "cli/world_options.hpp"
 #include "core/error.hpp"
-#include "experiment/kinematic.hpp"
+#include "tools/kinematic.hpp"
 
 namespace zt::cli {
 namespace {

@@ -1,5 +1,5 @@
 // `zumotwin skirt-bench SKIRT.yaml [SKIRT2.yaml ...] --out DIR`: every skirt through every bench
-// scenario (experiment/skirt_bench.hpp), DIR/bench.csv + DIR/bench.md.
+// scenario (tools/skirt_bench.hpp), DIR/bench.csv + DIR/bench.md.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "experiment/skirt_bench.hpp"
+#include "tools/skirt_bench.hpp"
 
 namespace zt::cli {
 namespace {

@@ -1,5 +1,5 @@
 // `zumotwin teach WORLD.yaml --out FILE`: teach the Pixy's puck (1) and robot-marker (2)
-// signatures from rendered frames (render/teach.hpp) and write them as a signature file.
+// signatures from rendered frames (tools/teach.hpp) and write them as a signature file.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,7 +11,7 @@
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
 #include "render/annotate.hpp"
-#include "render/teach.hpp"
+#include "tools/teach.hpp"
 
 namespace zt::cli {
 namespace {

@@ -20,7 +20,7 @@ add_library(zt_description
   world_loader.cpp
   profile.cpp
   yaml_file.cpp)
-# control/params.hpp and vision/signature.hpp (plain structs) are reached through zt_core's include directory, src/.
+# world_description.hpp holds control/params.hpp and vision/signature.hpp structs.
 target_link_libraries(zt_description
-  PUBLIC zt_core zt_skirt
+  PUBLIC zt_core zt_skirt zt_control zt_vision
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG)

@@ -1,5 +1,5 @@
 // SHAPE.yaml -> ShapeDescription (shape_loader.hpp). Every value is checked once here, so the field
-// generator (src/field/) only ever sees well-formed primitives.
+// generator (src/tools/field.hpp) only ever sees well-formed primitives.
 #include "description/shape_loader.hpp"
 
 #include <yaml-cpp/yaml.h>

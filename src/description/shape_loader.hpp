@@ -38,7 +38,7 @@ struct ShapeDescription {
   double arena_height = 0.928;  // m
   int width_px = 960;           // image columns: the authors' 2D simulator's 960 x 540 (4K / 4)
   int height_px = 540;          // rows, round(width_px * arena_height / arena_width)
-  // f = 1 - (d / d_max)^exponent outside the goal (field/field.hpp): 2 keeps a gradient at the
+  // f = 1 - (d / d_max)^exponent outside the goal (tools/field.hpp): 2 keeps a gradient at the
   // goal band, which OC2 needs to track it, and with omega_max 3 rad/s it orbits clockwise
   // (worlds/fields/README.md, docs/oc2-diagnosis.md §7)
   double exponent = 2.0;

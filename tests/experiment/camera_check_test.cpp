@@ -1,5 +1,5 @@
 // The geometric Pixy agrees with the rendered one (OSMesa: label gl).
-#include "experiment/camera_check.hpp"
+#include "tools/camera_check.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The kinematic model (experiment/kinematic.hpp): the world's controller on an ideal unicycle.
-#include "experiment/kinematic.hpp"
+// The kinematic model (tools/kinematic.hpp): the world's controller on an ideal unicycle.
+#include "tools/kinematic.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The field generator: 0 in the goal region, f = 1 - d/d_max outside (field.hpp), each primitive's
 // distance at hand-computed points.
-#include "field/field.hpp"
+#include "tools/field.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Teaching from rendered frames, and the taught signatures finding the objects again.
-#include "render/teach.hpp"
+#include "tools/teach.hpp"
 
 #include <gtest/gtest.h>
 

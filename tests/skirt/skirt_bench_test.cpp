@@ -1,6 +1,6 @@
 // The skirt bench on a few seeded trials: it must tell a wedge from a round skirt, a skirt that
 // lets pucks under from one that does not, and give the same rows on any thread count.
-#include "experiment/skirt_bench.hpp"
+#include "tools/skirt_bench.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

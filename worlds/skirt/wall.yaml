@@ -1,6 +1,6 @@
 # Skirt bench: a puck flush against a straight wall (the bottom wall, y = 0). The robot drives at it
 # head-on from 0.3 m, pushes, turns 90 deg toward the puck's side in place and backs out; the bench
-# (zumotwin skirt-bench, experiment/skirt_bench.hpp) randomises the approach and scripts the same
+# (zumotwin skirt-bench, tools/skirt_bench.hpp) randomises the approach and scripts the same
 # manoeuvre per trial. Pass: the puck ends >= 0.05 m from every wall. This file alone is one nominal
 # trial at setSpeeds 200 with the default skirt: `zumotwin run worlds/skirt/wall.yaml`.
 robots:

@@ -1,4 +1,4 @@
-#include "experiment/kinematic.hpp"
+#include "tools/kinematic.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "experiment/bench.hpp"
+#include "tools/bench.hpp"
 
 #include <algorithm>
 #include <chrono>

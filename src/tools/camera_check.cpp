@@ -1,4 +1,4 @@
-#include "experiment/camera_check.hpp"
+#include "tools/camera_check.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "experiment/skirt_bench.hpp"
+#include "tools/skirt_bench.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "render/teach.hpp"
+#include "tools/teach.hpp"
 
 #include <algorithm>
 #include <cmath>

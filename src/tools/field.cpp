@@ -1,4 +1,4 @@
-#include "field/field.hpp"
+#include "tools/field.hpp"
 
 #include <algorithm>
 #include <cmath>
