@@ -43,6 +43,12 @@ struct ExperimentDescription {
   std::optional<double> duration;  // s, overrides trial.duration when given
   std::vector<std::string> plots;  // metrics.csv columns drawn over time (default: all)
   std::optional<HeatmapDef> heatmap;
+  // `randomize:` (optional): `all` or a list of keys and groups of the register of unknowns
+  // (worlds/calibration/unknowns.yaml). Every run then draws those unknowns from their ranges,
+  // seeded by (its trial.seed, its trial index, the key); keys the experiment sets or varies
+  // keep the experiment's values.
+  bool randomize = false;
+  std::vector<std::string> randomize_names;  // empty with randomize: every unknown
 };
 
 // Every grid key must be a world key (the table `zumotwin list` prints) and every value must load

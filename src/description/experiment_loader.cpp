@@ -9,6 +9,7 @@
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/experiment_description.hpp"
+#include "description/unknowns.hpp"
 
 namespace zt::desc {
 namespace {
@@ -18,7 +19,8 @@ namespace fs = std::filesystem;
 const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardware", "masks"};
 const std::set<std::string> kFields{"name",  "world",   "set",    "grid",
                                     "cross", "trials",  "seed",   "duration",
-                                    "plots", "heatmap", "report", "description"};
+                                    "plots", "heatmap", "report", "description",
+                                    "randomize"};
 
 YAML::Node readExperimentFile(const fs::path& file) {
   try {
@@ -175,6 +177,25 @@ void validateByLoading(const ExperimentDescription& e) {
   }
 }
 
+// `randomize: all` or a list of register keys and groups; each name checked against the register.
+void readRandomize(const YAML::Node& n, ExperimentDescription& e) {
+  const std::string expected =
+      "all, or a list of keys and groups of the register of unknowns "
+      "(worlds/calibration/unknowns.yaml)";
+  e.randomize = true;
+  if (n.IsScalar() && n.Scalar() == "all") return;
+  if (!n.IsSequence() || n.size() == 0) throw InputError(e.file, "randomize", expected);
+  for (const YAML::Node& v : n) {
+    if (!v.IsScalar()) throw InputError(e.file, "randomize", expected);
+    e.randomize_names.push_back(v.Scalar());
+  }
+  try {
+    selectUnknowns(loadUnknowns(defaultUnknownsFile()), e.randomize_names, "randomize");
+  } catch (const InputError& err) {
+    throw InputError(e.file, "randomize", err.field() + ": " + err.expected());
+  }
+}
+
 }  // namespace
 
 ExperimentDescription loadExperiment(const fs::path& file) {
@@ -188,7 +209,7 @@ ExperimentDescription loadExperiment(const fs::path& file) {
     if (!kFields.count(key)) {
       throw InputError(e.file, key,
                        "one of name, world, set, grid, cross, trials, seed, duration, plots, "
-                       "heatmap, report, description");
+                       "heatmap, report, description, randomize");
     }
   }
   e.name = root["name"] ? scalarText(root["name"], e.file, "name", "a name") : file.stem().string();
@@ -212,6 +233,7 @@ ExperimentDescription loadExperiment(const fs::path& file) {
   }
   e.plots = readPlots(root["plots"], e.file);
   if (root["heatmap"]) e.heatmap = readHeatmap(root["heatmap"], e);
+  if (root["randomize"]) readRandomize(root["randomize"], e);
   if (root["report"]) {
     e.report = scalarText(root["report"], e.file, "report", "a study name");
     if (!kReports.count(e.report)) {

@@ -20,6 +20,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "description/unknowns.hpp"
 #include "experiment/files.hpp"
 #include "experiment/trial.hpp"
 
@@ -302,9 +303,30 @@ std::uint64_t runSeed(std::uint64_t base_seed, int condition, int trial) {
   return deriveSeed(base_seed, static_cast<std::uint64_t>(condition), trial, "trial");
 }
 
+namespace {
+
+// The register's unknowns an experiment randomises: those it names, less the keys it sets or
+// varies itself.
+std::vector<desc::Unknown> randomizedUnknowns(const desc::ExperimentDescription& e) {
+  if (!e.randomize) return {};
+  std::vector<desc::Unknown> picked = desc::selectUnknowns(
+      desc::loadUnknowns(desc::defaultUnknownsFile()), e.randomize_names, e.file);
+  std::erase_if(picked, [&](const desc::Unknown& u) {
+    const auto named = [&](const std::string& k) { return k == u.key || k == u.mirror; };
+    return std::any_of(e.fixed.begin(), e.fixed.end(),
+                       [&](const desc::Override& o) { return named(o.key); }) ||
+           std::any_of(e.grid.begin(), e.grid.end(),
+                       [&](const desc::GridAxis& a) { return named(a.key); });
+  });
+  return picked;
+}
+
+}  // namespace
+
 std::vector<RunSpec> plannedRuns(const desc::ExperimentDescription& e, int trials) {
   const int n = trials > 0 ? trials : e.trials;
   const std::vector<Condition> conds = conditions(e);
+  const std::vector<desc::Unknown> randomized = randomizedUnknowns(e);
   std::vector<RunSpec> runs;
   for (const Condition& c : conds) {
     for (int t = 0; t < n; ++t) {
@@ -314,6 +336,9 @@ std::vector<RunSpec> plannedRuns(const desc::ExperimentDescription& e, int trial
       r.trial = t;
       r.seed = runSeed(e.seed, c.index, t);
       r.overrides = e.fixed;
+      const std::vector<desc::Override> drawn =
+          desc::randomizedOverrides(randomized, r.seed, static_cast<std::uint64_t>(t));
+      r.overrides.insert(r.overrides.end(), drawn.begin(), drawn.end());
       if (e.duration) r.overrides.push_back({"trial.duration", shortestText(*e.duration)});
       r.overrides.insert(r.overrides.end(), c.values.begin(), c.values.end());
       r.overrides.push_back({"trial.seed", std::to_string(r.seed)});
