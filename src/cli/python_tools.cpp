@@ -30,6 +30,7 @@ struct PythonTool {
 const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
+      {"sensitivity", "sensitivity", "Morris elementary effects of the register's unknowns on Table I (CAL.yaml --out DIR [-j N])"},
       // clang-format on
   };
   return tools;
