@@ -156,3 +156,17 @@ def test_the_published_profile_holds_every_unknown_at_todays_value():
         assert same(profile[e["key"]], e["value"]), e["key"]
         if e.get("mirror"):
             assert same(profile[e["mirror"]], -e["value"]), e["mirror"]
+
+
+def test_the_published_profile_applied_to_the_default_trial_changes_nothing(tmp_path):
+    profile = yaml.safe_load((ROOT / "worlds" / "profiles" / "published.yaml").read_text())
+    sets = [f"{k}={str(v).lower() if isinstance(v, bool) else v}" for k, v in profile.items()]
+    tiny = ["trial.duration=0.5", "trial.record_rate=0"]
+    hashes = []
+    for name, extra in (("plain", []), ("published", sets)):
+        out = tmp_path / name
+        subprocess.run([os.environ["ZUMOTWIN_BIN"], "run", str(ROOT / "worlds" / "line.yaml"),
+                        "--out", str(out), "--set", *extra, *tiny], check=True,
+                       capture_output=True)
+        hashes.append(yaml.safe_load((out / "summary.json").read_text())["state_hash"])
+    assert hashes[0] == hashes[1]

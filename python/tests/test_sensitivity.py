@@ -88,3 +88,10 @@ def test_bad_input_is_one_line_exit_2_and_no_folder(tmp_path):
         assert r.returncode == 2, (field, r.stderr)
         assert len(r.stderr.strip().splitlines()) == 1 and f"{field}" in r.stderr
         assert not out.exists()
+
+
+def test_the_shipped_study_files_load():
+    keys = sensitivity.register.world_keys(os.environ["ZUMOTWIN_BIN"])
+    for f in sorted((sensitivity.ROOT / "worlds" / "calibration").glob("sensitivity-*.yaml")):
+        cfg = sensitivity.load_config(f, keys)
+        assert cfg["trajectories"] >= 1 and cfg["entries"], f

@@ -8,8 +8,10 @@
 
 #include "core/error.hpp"
 #include "description/experiment_description.hpp"
+#include "description/key_registry.hpp"
 #include "description/shape_loader.hpp"
 #include "description/skirt_loader.hpp"
+#include "description/unknowns.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -69,6 +71,19 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
         loadSkirtFile(world);  // SKIRT.yaml files (worlds/skirt/skirts/), not worlds
         continue;
       }
+      if (world.filename() == "unknowns.yaml") {  // the register of unknowns: world keys only
+        for (const Unknown& u : loadUnknowns(world)) {
+          EXPECT_TRUE(std::any_of(worldKeys().begin(), worldKeys().end(),
+                                  [&](const KeyInfo& k) { return k.key == u.key; }))
+              << world << ": " << u.key;
+        }
+        continue;
+      }
+      // Profiles (worlds/profiles/) and sensitivity files (worlds/calibration/sensitivity-*)
+      // are not worlds; python/tests/test_register.py and test_sensitivity.py load them.
+      if (world.parent_path().filename() == "profiles" ||
+          world.filename().string().starts_with("sensitivity-"))
+        continue;
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
