@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/world_options.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/experiment_description.hpp"
@@ -26,6 +27,7 @@ struct ExperimentArgs {
   std::string shard = "0/1";
   bool quiet = false;
   bool no_plots = false;
+  bool allow_outside_range = false;
 };
 
 // scripts/plot_experiment.py next to the binary's source tree, or in the source root it was built
@@ -42,6 +44,7 @@ int runExperimentCommand(const ExperimentArgs& a) {
     throw InputError("--jobs", std::to_string(a.jobs),
                      "a number of processes >= 1 (0 = all cores)");
   const desc::ExperimentDescription e = desc::loadExperiment(a.file);
+  if (!a.allow_outside_range) checkProfileRanges(e.profile_keys);
   exp::RunnerOptions o;
   o.out = a.out.empty() ? fs::path("out") / e.name : fs::path(a.out);
   o.jobs = a.jobs;
@@ -79,6 +82,8 @@ Command addExperimentCommand(CLI::App& app) {
   cmd->add_option("--shard", args->shard,
                   "I/N: run only every N-th run from the I-th (cluster jobs)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  cmd->add_flag("--allow-outside-range", args->allow_outside_range,
+                "Let the experiment's profile set unknowns outside their register ranges");
   cmd->add_flag("--no-plots", args->no_plots,
                 "Write runs.csv and aggregate.csv but no plots (programs that run many small "
                 "experiments)");

@@ -9,6 +9,7 @@
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/experiment_description.hpp"
+#include "description/profile.hpp"
 #include "description/unknowns.hpp"
 
 namespace zt::desc {
@@ -17,10 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardware", "masks"};
-const std::set<std::string> kFields{"name",  "world",   "set",    "grid",
-                                    "cross", "trials",  "seed",   "duration",
-                                    "plots", "heatmap", "report", "description",
-                                    "randomize"};
+const std::set<std::string> kFields{"profile", "name",   "world",      "set",      "grid",
+                                    "cross",   "trials", "seed",       "duration", "plots",
+                                    "heatmap", "report", "description", "randomize"};
 
 YAML::Node readExperimentFile(const fs::path& file) {
   try {
@@ -150,7 +150,8 @@ HeatmapDef readHeatmap(const YAML::Node& n, const ExperimentDescription& e) {
 }
 
 std::vector<Override> baseOverrides(const ExperimentDescription& e) {
-  std::vector<Override> out = e.fixed;
+  std::vector<Override> out = e.profile_keys;
+  out.insert(out.end(), e.fixed.begin(), e.fixed.end());
   if (e.duration) out.push_back({"trial.duration", detail::formatNumber(*e.duration)});
   return out;
 }
@@ -160,6 +161,7 @@ void validateByLoading(const ExperimentDescription& e) {
   try {
     loadWorld(e.world, baseOverrides(e));
   } catch (const InputError& err) {
+    if (!e.profile.empty() && err.file() == e.profile.string()) throw;  // names the profile's key
     throw InputError(e.file, err.file() == "--set" ? "set." + err.field() : "world",
                      err.expected() + " (" + err.file() + ": " + err.field() + ")");
   }
@@ -208,8 +210,8 @@ ExperimentDescription loadExperiment(const fs::path& file) {
     const std::string key = kv.first.as<std::string>();
     if (!kFields.count(key)) {
       throw InputError(e.file, key,
-                       "one of name, world, set, grid, cross, trials, seed, duration, plots, "
-                       "heatmap, report, description, randomize");
+                       "one of name, world, profile, set, grid, cross, trials, seed, duration, "
+                       "plots, heatmap, report, description, randomize");
     }
   }
   e.name = root["name"] ? scalarText(root["name"], e.file, "name", "a name") : file.stem().string();
@@ -218,6 +220,12 @@ ExperimentDescription loadExperiment(const fs::path& file) {
   e.world = resolvePath(world, file);
   if (!fs::exists(e.world))
     throw InputError(e.file, "world", "an existing world file, got " + world);
+  if (root["profile"]) {
+    const std::string profile =
+        scalarText(root["profile"], e.file, "profile", "the path of a profile file");
+    e.profile = resolvePath(profile, file);
+    e.profile_keys = loadProfile(e.profile);
+  }
   e.fixed = readFixed(root["set"], e.file);
   e.grid = readGrid(root["grid"], e.file);
   if (root["cross"]) e.cross = readCross(root["cross"], e);

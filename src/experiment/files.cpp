@@ -77,4 +77,12 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   return out;
 }
 
+std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
 }  // namespace zt::exp

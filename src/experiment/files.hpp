@@ -1,6 +1,7 @@
 #pragma once
 // Small file helpers for the runner: whole-file text, written under NAME.part and renamed, so a
 // reader never sees half a file; and CSV fields.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -26,5 +27,7 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
 std::string readTextFile(const std::filesystem::path& path);     // "" when missing
 std::string csvField(const std::string& text);                   // quoted when it needs to be
 std::vector<std::string> splitCsvLine(const std::string& line);  // handles quoted fields
+// FNV-1a of `bytes` continuing from `h` (start: 0xcbf29ce484222325): content hashes of inputs.
+std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes);
 
 }  // namespace zt::exp

@@ -108,6 +108,10 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   const sim::Health& h = w.health();
   nlohmann::json j;
   j["world"] = world.file;
+  if (!world.profile.empty()) {  // which profile, and its content: runs.csv carries both
+    j["profile"] = world.profile;
+    j["profile_hash"] = hex(fnv1a(0xcbf29ce484222325ULL, readTextFile(world.profile)));
+  }
   j["seed"] = world.trial.seed;
   j["trial_index"] = world.trial.index;
   j["status"] = r.ok ? "ok" : "failed";

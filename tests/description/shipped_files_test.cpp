@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "description/experiment_description.hpp"
 #include "description/key_registry.hpp"
+#include "description/profile.hpp"
 #include "description/shape_loader.hpp"
 #include "description/skirt_loader.hpp"
 #include "description/unknowns.hpp"
@@ -79,11 +80,13 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
         }
         continue;
       }
-      // Profiles (worlds/profiles/) and sensitivity files (worlds/calibration/sensitivity-*)
-      // are not worlds; python/tests/test_register.py and test_sensitivity.py load them.
-      if (world.parent_path().filename() == "profiles" ||
-          world.filename().string().starts_with("sensitivity-"))
+      if (world.parent_path().filename() == "profiles") {  // overlays of the default trial
+        loadWorld(root / "worlds" / "line.yaml", loadProfile(world));
         continue;
+      }
+      // Sensitivity files (worlds/calibration/sensitivity-*) are python/zumotwin/sensitivity.py's;
+      // python/tests/test_sensitivity.py loads them.
+      if (world.filename().string().starts_with("sensitivity-")) continue;
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
