@@ -15,12 +15,26 @@ struct BenchArgs {
   WorldOptions world;              // its overrides apply after the bench's own
   double duration = 20.0;          // s simulated per scene
   double rendered_duration = 2.0;  // s simulated with the rendered camera (0 = skip)
+  bool fidelity_only = false;      // only the full-against-fast table
 };
+
+void printFidelity(const BenchArgs& a, const std::vector<exp::BenchCase>& cases,
+                   const std::vector<desc::Override>& extra) {
+  std::cout << "physics.fidelity full against fast, one thread, " << a.duration
+            << " s simulated per scene, same seed, a simulated second each in turn ("
+            << a.world.world << ")\n\n";
+  exp::printFidelityBenchTable(std::cout,
+                               exp::runFidelityBenchmark(a.world.world, cases, a.duration, extra));
+}
 
 int runBench(const BenchArgs& a) {
   const std::vector<desc::Override> extra = worldOverrides(a.world);
   const std::string& world = a.world.world;
   const std::vector<exp::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
+  if (a.fidelity_only) {
+    printFidelity(a, cases, extra);
+    return 0;
+  }
   std::cout << "Real-time factor, one thread, " << a.duration
             << " s simulated per scene, robots wandering (" << world << ")\n";
   if (!a.world.profile.empty()) std::cout << "  --profile " << a.world.profile << "\n";
@@ -35,6 +49,8 @@ int runBench(const BenchArgs& a) {
   if (a.rendered_duration > 0)
     cams.push_back(exp::runCameraBenchmark(world, true, a.rendered_duration, extra));
   exp::printCameraBenchTable(std::cout, cams);
+  std::cout << "\n";
+  printFidelity(a, cases, extra);
   return 0;
 }
 
@@ -52,6 +68,8 @@ Command addBenchCommand(CLI::App& app) {
                   "Simulated seconds with the rendered camera (0 = skip)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--fidelity-only", args->fidelity_only,
+                "Only the physics.fidelity full-against-fast table");
   return {cmd, [args] { return runBench(*args); }};
 }
 

@@ -30,6 +30,9 @@ struct PythonTool {
 const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
+      {"calibrate", "calibrate", "Fit the register's unknowns to the hardware's Table I (optuna)"},
+      {"equivalence", "equivalence", "Two physics fidelities on the same conditions and seeds: "
+                                     "TOST, KS and health per condition"},
       {"sensitivity", "sensitivity", "Morris elementary effects of the register's unknowns on Table I (CAL.yaml --out DIR [-j N])"},
       // clang-format on
   };

@@ -143,6 +143,14 @@ void checkPoseCount(const std::vector<Pose2>& poses, int count, const std::strin
                                    std::to_string(poses.size()) + " poses");
 }
 
+// Fast replaces the step rate and the solver's sweeps with its own (physics.fast.*); the rest of
+// what it changes is in physics/ (PhysicsWorld reads physics.fidelity).
+void applyFidelity(PhysicsDef& physics) {
+  if (physics.fidelity != Fidelity::Fast) return;
+  physics.rate = physics.fast.rate;
+  physics.solver_iterations = physics.fast.solver_iterations;
+}
+
 void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
   const double ticks = w.physics.rate / w.robots.control_rate;
   if (std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks) ||
@@ -333,6 +341,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     if (o.source != "--set" && o.source != "--randomize") w.profile = o.source;
   }
   walk(root, "", w, ctx);
+  applyFidelity(w.physics);
   checkCrossKeys(w, ctx);
 
   w.arena.body = loadBody(resolvePath(w.arena.tv, file), BodyRole::Arena);
@@ -359,8 +368,11 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   if (w.camera.mode == CameraMode::Rendered) {
     const std::string lens = Lens::renderable(w.camera.lens);
     if (!lens.empty()) throw InputError(file.string(), "camera.lens.h_fov", lens);
-    w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
   }
+  // Read in rendered mode only, but checked whatever the mode: a bad file a world names is an
+  // error when the world loads, not when a later run of it switches the camera to rendered.
+  if (!w.camera.signatures.empty())
+    w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
   warnIfPucksFitUnder(w);
 
   checkInside(w.robots.poses, "robots.poses", w.arena, ctx);
