@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "cli/world_options.hpp"
+#include "experiment/files.hpp"
 #include "experiment/trial.hpp"
 
 namespace zt::cli {
@@ -21,10 +22,24 @@ struct RunArgs {
   std::string out;
 };
 
+// --randomize's draws as a profile of world keys (randomized.yaml), so the trial can be repeated
+// without --randomize.
+void writeDraws(const std::vector<desc::Override>& overrides, const fs::path& out) {
+  std::string text;
+  for (const desc::Override& o : overrides)
+    if (o.source == "--randomize") text += o.key + ": " + o.value + "\n";
+  if (text.empty()) return;
+  fs::create_directories(out);
+  exp::writeFileAtomically(out / "randomized.yaml",
+                           "# zumotwin run --randomize: the unknowns drawn for this trial\n" + text);
+}
+
 int runTrialCommand(const RunArgs& a) {
-  const desc::WorldDescription world = loadWorld(a.world);
+  const std::vector<desc::Override> overrides = worldOverrides(a.world);
+  const desc::WorldDescription world = desc::loadWorld(a.world.world, overrides);
   const std::string& file = a.world.world;
   const fs::path out = a.out.empty() ? fs::path("out") / fs::path(file).stem() : fs::path(a.out);
+  writeDraws(overrides, out);
   const exp::TrialResult r = exp::runTrial(world, out);
   std::fprintf(stderr, "zumotwin: %s: %.1f s simulated in %.2f s (%.1fx real time) -> %s\n",
                file.c_str(), r.sim_time, r.wall_time,

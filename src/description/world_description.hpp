@@ -254,6 +254,7 @@ struct CameraDef {
 
 struct WorldDescription {
   std::string file;  // the world file, for error messages
+  std::string profile;  // the profile file whose keys the world was loaded with; "" = none
   ArenaDef arena;
   RobotsDef robots;
   PucksDef pucks;

@@ -337,6 +337,9 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   const ParseContext ctx(name, overridden);
   WorldDescription w;
   w.file = name;
+  for (const Override& o : overrides) {
+    if (o.source != "--set" && o.source != "--randomize") w.profile = o.source;
+  }
   walk(root, "", w, ctx);
   applyFidelity(w.physics);
   checkCrossKeys(w, ctx);

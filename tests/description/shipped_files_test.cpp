@@ -8,8 +8,11 @@
 
 #include "core/error.hpp"
 #include "description/experiment_description.hpp"
+#include "description/key_registry.hpp"
+#include "description/profile.hpp"
 #include "description/shape_loader.hpp"
 #include "description/skirt_loader.hpp"
+#include "description/unknowns.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
 
@@ -69,6 +72,21 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
         loadSkirtFile(world);  // SKIRT.yaml files (worlds/skirt/skirts/), not worlds
         continue;
       }
+      if (world.filename() == "unknowns.yaml") {  // the register of unknowns: world keys only
+        for (const Unknown& u : loadUnknowns(world)) {
+          EXPECT_TRUE(std::any_of(worldKeys().begin(), worldKeys().end(),
+                                  [&](const KeyInfo& k) { return k.key == u.key; }))
+              << world << ": " << u.key;
+        }
+        continue;
+      }
+      if (world.parent_path().filename() == "profiles") {  // overlays of the default trial
+        loadWorld(root / "worlds" / "line.yaml", loadProfile(world));
+        continue;
+      }
+      // Sensitivity files (worlds/calibration/sensitivity-*) are python/zumotwin/sensitivity.py's;
+      // python/tests/test_sensitivity.py loads them.
+      if (world.filename().string().starts_with("sensitivity-")) continue;
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
