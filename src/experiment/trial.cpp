@@ -110,6 +110,9 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   j["world"] = world.file;
   j["seed"] = world.trial.seed;
   j["trial_index"] = world.trial.index;
+  // The screen's active area, so a reader can check or clip poses without the TV's URDF.
+  j["arena_width_m"] = world.arena.width;
+  j["arena_height_m"] = world.arena.height;
   j["status"] = r.ok ? "ok" : "failed";
   if (!r.ok) j["error"] = r.error;
   j["sim_time_s"] = r.sim_time;

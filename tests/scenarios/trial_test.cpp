@@ -60,6 +60,16 @@ TEST(Trial, MetricsCsvIsIdenticalForTheSameSeedAndSampledAtTheMetricRate) {
   EXPECT_DOUBLE_EQ(j["proportion_in_goal"].get<double>(), j["pucks_in_goal"].get<int>() / 40.0);
 }
 
+TEST(Trial, SummaryGivesTheScreensActiveAreaOfTheWorld) {
+  const auto world = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "0.004"},
+                                                          {"trial.record_rate", "0"}});
+  runTrial(world, outDir("arena_size"));
+  const auto j = nlohmann::json::parse(std::ifstream(outDir("arena_size") / "summary.json"));
+  EXPECT_DOUBLE_EQ(j["arena_width_m"].get<double>(), world.arena.width);
+  EXPECT_DOUBLE_EQ(j["arena_height_m"].get<double>(), world.arena.height);
+  EXPECT_GT(world.arena.width, world.arena.height);  // the 75-inch TV lies landscape
+}
+
 TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
   const auto world = desc::loadWorld(
       "worlds/line.yaml",
