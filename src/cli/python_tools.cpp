@@ -30,6 +30,8 @@ struct PythonTool {
 const std::vector<PythonTool>& pythonTools() {
   static const std::vector<PythonTool> tools{
       // clang-format off
+      {"validate", "validate", "Hardware trial records against the twin's ensemble from the same start (docs/validation-records.md)"},
+      {"pseudo-records", "pseudo_records", "Hardware trial records made by the twin itself, to test validate"},
       // clang-format on
   };
   return tools;

@@ -1,0 +1,108 @@
+"""Malformed hardware trial records: one line naming the file, the record and the field, exit 2,
+and nothing written."""
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from zumotwin import common, records
+from zumotwin import validate as validate_mod
+
+ROOT = Path(__file__).resolve().parents[2]
+WORLD = ROOT / "worlds" / "line.yaml"
+
+GOOD = {
+    "start": "{robots: [[0.5, 0.4, 0.0]], pucks: [[0.8, 0.5], [1.0, 0.3, 0.2]]}",
+    "goal": "{4: 1}",
+}
+
+
+def write(tmp_path, start=GOOD["start"], goal=GOOD["goal"], extra=""):
+    f = tmp_path / "lab.yaml"
+    f.write_text(f"defaults:\n  world: {WORLD}\n  duration: 4\n"
+                 f"  uncertainty: {{position: 0.005, yaw: 0.05}}\n"
+                 f"records:\n  - id: ok-1\n    start: {GOOD['start']}\n    pucks_in_goal: {{4: 0}}\n"
+                 f"  - id: t03\n    start: {start}\n    pucks_in_goal: {goal}\n{extra}")
+    return f
+
+
+def validate(*args):
+    return subprocess.run([os.environ["ZUMOTWIN_BIN"], "validate", *map(str, args)],
+                          capture_output=True, text=True)
+
+
+def test_a_well_formed_record_loads_with_its_defaults(tmp_path):
+    recs = records.load_records(write(tmp_path))
+    assert [r.id for r in recs] == ["ok-1", "t03"]
+    assert recs[1].duration == 4 and recs[1].uncertainty.position == 0.005
+    assert recs[1].start_pucks[0] == [0.8, 0.5] and recs[1].pucks_in_goal == {4.0: 1}
+
+
+def test_a_pose_with_its_three_numbers_missing_names_record_and_field(tmp_path):
+    f = write(tmp_path, start="{robots: [[]], pucks: [[0.8, 0.5]]}")
+    r = validate(f, "--out", tmp_path / "out")
+    assert r.returncode == 2
+    assert r.stderr == (f"zumotwin: {f}: records[t03].start.robots[0]: a pose [x, y, yaw] "
+                        "(m, m, rad), got 0 numbers\n")
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_time_past_the_duration_names_record_and_field(tmp_path):
+    f = write(tmp_path, goal="{300: 1}")
+    r = validate(f, "--out", tmp_path / "out")
+    assert r.returncode == 2
+    assert r.stderr == (f"zumotwin: {f}: records[t03].pucks_in_goal[300]: a time in "
+                        "(0, duration = 4] s, got 300\n")
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_puck_off_the_screen_names_record_and_field(tmp_path):
+    f = write(tmp_path, start="{robots: [[0.5, 0.4, 0.0]], pucks: [[0.8, 0.5], [2.5, 0.3]]}")
+    r = validate(f, "--out", tmp_path / "out")
+    assert r.returncode == 2
+    lines = r.stderr.splitlines()
+    assert len(lines) == 1
+    assert lines[0].startswith(f"zumotwin: {f}: records[t03].start.pucks[1]: a position ")
+    assert "got (2.5, 0.3)" in lines[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_end_puck_off_the_screen_is_caught_too(tmp_path):
+    f = write(tmp_path, extra="    end: {pucks: [[0.8, 0.5], [0.3, -0.2]]}\n")
+    r = validate(f, "--out", tmp_path / "out")
+    assert r.returncode == 2
+    assert r.stderr.startswith(f"zumotwin: {f}: records[t03].end.pucks[1]: a position on the "
+                               "screen")
+
+
+def test_an_unknown_profile_key_is_reported_against_the_record(tmp_path):
+    (tmp_path / "p.yaml").write_text("robots.controller.no_such_key: 3\n")
+    f = write(tmp_path, extra="    profile: p.yaml\n")
+    r = validate(f, "--out", tmp_path / "out")
+    assert r.returncode == 2
+    assert r.stderr.startswith(f"zumotwin: {f}: records[t03].world: ")
+    assert len(r.stderr.splitlines()) == 1
+
+
+@pytest.mark.parametrize("body, field", [
+    ("records: []", "records"),
+    ("records:\n  - {id: a, world: nowhere.yaml, duration: 4, start: {robots: [], pucks: []}}",
+     "records[a].world"),
+    ("records:\n  - {id: a b}", "records[0].id"),
+])
+def test_structural_errors_name_their_field(tmp_path, body, field):
+    f = tmp_path / "r.yaml"
+    f.write_text(body + "\n")
+    with pytest.raises(common.InputError) as e:
+        records.load_records(f)
+    assert e.value.field == field
+
+
+def test_the_shipped_example_record_is_well_formed_and_its_start_accepted_by_the_twin():
+    f = ROOT / "worlds" / "validation" / "example-record.yaml"
+    recs = records.load_records(f)
+    assert len(recs) == 1 and len(recs[0].start_pucks) == 5
+    assert sorted(recs[0].paths) == [0, 1] and recs[0].pucks_in_goal == {120.0: 1, 240.0: 3}
+    arena = validate_mod.check_records(recs, f)[recs[0].id]
+    assert arena.width > arena.height > 0.5
