@@ -32,6 +32,7 @@ const std::vector<PythonTool>& pythonTools() {
       // clang-format off
       {"validate", "validate", "Hardware trial records against the twin's ensemble from the same start (docs/validation-records.md)"},
       {"pseudo-records", "pseudo_records", "Hardware trial records made by the twin itself, to test validate"},
+      {"photo-to-arena", "photo", "Puck pixels of an overhead photo in arena metres, from the four screen corners"},
       // clang-format on
   };
   return tools;
