@@ -39,32 +39,21 @@ def test_a_well_formed_record_loads_with_its_defaults(tmp_path):
     assert recs[1].start_pucks[0] == [0.8, 0.5] and recs[1].pucks_in_goal == {4.0: 1}
 
 
-def test_a_pose_with_its_three_numbers_missing_names_record_and_field(tmp_path):
-    f = write(tmp_path, start="{robots: [[]], pucks: [[0.8, 0.5]]}")
+@pytest.mark.parametrize("case, line", [
+    (dict(start="{robots: [[]], pucks: [[0.8, 0.5]]}"),  # a pose with its three numbers missing
+     "records[t03].start.robots[0]: a pose [x, y, yaw] (m, m, rad), got 0 numbers"),
+    (dict(goal="{300: 1}"),  # a time past the duration
+     "records[t03].pucks_in_goal[300]: a time in (0, duration = 4] s, got 300"),
+    (dict(start="{robots: [[0.5, 0.4, 0.0]], pucks: [[0.8, 0.5], [2.5, 0.3]]}"),  # off the screen
+     "records[t03].start.pucks[1]: a position inside the arena, x in [0, 1.649] m and y in "
+     "[0, 0.928] m, got (2.5, 0.3)"),
+])
+def test_a_malformed_record_is_one_line_naming_record_and_field_and_nothing_written(
+        tmp_path, case, line):
+    f = write(tmp_path, **case)
     r = validate(f, "--out", tmp_path / "out")
     assert r.returncode == 2
-    assert r.stderr == (f"zumotwin: {f}: records[t03].start.robots[0]: a pose [x, y, yaw] "
-                        "(m, m, rad), got 0 numbers\n")
-    assert not (tmp_path / "out").exists()
-
-
-def test_a_time_past_the_duration_names_record_and_field(tmp_path):
-    f = write(tmp_path, goal="{300: 1}")
-    r = validate(f, "--out", tmp_path / "out")
-    assert r.returncode == 2
-    assert r.stderr == (f"zumotwin: {f}: records[t03].pucks_in_goal[300]: a time in "
-                        "(0, duration = 4] s, got 300\n")
-    assert not (tmp_path / "out").exists()
-
-
-def test_a_puck_off_the_screen_names_record_and_field(tmp_path):
-    f = write(tmp_path, start="{robots: [[0.5, 0.4, 0.0]], pucks: [[0.8, 0.5], [2.5, 0.3]]}")
-    r = validate(f, "--out", tmp_path / "out")
-    assert r.returncode == 2
-    lines = r.stderr.splitlines()
-    assert len(lines) == 1
-    assert lines[0].startswith(f"zumotwin: {f}: records[t03].start.pucks[1]: a position ")
-    assert "got (2.5, 0.3)" in lines[0]
+    assert r.stderr == f"zumotwin: {f}: {line}\n"
     assert not (tmp_path / "out").exists()
 
 
@@ -72,8 +61,8 @@ def test_an_end_puck_off_the_screen_is_caught_too(tmp_path):
     f = write(tmp_path, extra="    end: {pucks: [[0.8, 0.5], [0.3, -0.2]]}\n")
     r = validate(f, "--out", tmp_path / "out")
     assert r.returncode == 2
-    assert r.stderr.startswith(f"zumotwin: {f}: records[t03].end.pucks[1]: a position on the "
-                               "screen")
+    assert r.stderr == (f"zumotwin: {f}: records[t03].end.pucks[1]: a position inside the "
+                        "arena, x in [0, 1.649] m and y in [0, 0.928] m, got (0.3, -0.2)\n")
 
 
 def test_an_unknown_profile_key_is_reported_against_the_record(tmp_path):

@@ -252,11 +252,11 @@ def check_on_screen(rec, arena, file):
         for i, p in enumerate(poses or []):
             if not (0 <= p[0] <= arena.width and 0 <= p[1] <= arena.height):
                 where.fail(f"{fld}[{i}]",
-                           f"a position on the screen, x in [0, {arena.width:g}] m and y in "
+                           f"a position inside the arena, x in [0, {arena.width:g}] m and y in "
                            f"[0, {arena.height:g}] m, got ({p[0]:g}, {p[1]:g})")
     for r, samples in (rec.paths or {}).items():
         for t, x, y, _ in samples:
             if not (0 <= x <= arena.width and 0 <= y <= arena.height):
                 where.fail(f"paths ({rec.paths_file.name}, robot {r}, t = {t:g} s)",
-                           f"a position on the screen, x in [0, {arena.width:g}] m and y in "
+                           f"a position inside the arena, x in [0, {arena.width:g}] m and y in "
                            f"[0, {arena.height:g}] m, got ({x:g}, {y:g})")

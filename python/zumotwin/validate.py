@@ -131,8 +131,9 @@ def dry_run(rec, records_file):
         try:
             common.run_zumotwin(args, stdout=subprocess.DEVNULL)
         except common.InputError as e:
-            raise common.InputError(records_file, f"records[{rec.id}].{_record_field(e.field)}",
-                                    f"{e.what} ({e.file}: {e.field})")
+            fld = _record_field(e.field)
+            where = "" if fld != "world" else f" ({e.file}: {e.field})"
+            raise common.InputError(records_file, f"records[{rec.id}].{fld}", e.what + where)
         return json.loads((Path(tmp) / "summary.json").read_text())
 
 
