@@ -21,10 +21,10 @@ REPLICAS = 19  # the smallest N whose order-statistic 90 % interval has coverage
 PLANTED_REPLICAS = 9  # enough to place the planted trials at the ensemble's edge
 
 
-def tool(name, *args):
+def tool(name, *args, cwd=None):
     """`zumotwin NAME ARGS` through the binary's Python dispatch."""
     return subprocess.run([os.environ["ZUMOTWIN_BIN"], name, *map(str, args)],
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, cwd=cwd)
 
 
 def ok(r):
@@ -84,7 +84,7 @@ def test_records_made_with_a_planted_cruise_speed_are_judged_atypical(work):
     assert "atypical" in (work / "planted" / "report.md").read_text()
 
 
-def test_replicas_do_not_depend_on_jobs_or_on_how_many_replicas_run(work):
+def test_replicas_do_not_depend_on_jobs_how_many_run_or_where_validate_is_started(work):
     # two of the records, alone in a file beside the others' paths files
     two = yaml.safe_load((work / "same.yaml").read_text())
     two["records"] = [r for r in two["records"] if r["id"] in ("trial-01", "trial-07")]
@@ -99,8 +99,9 @@ def test_replicas_do_not_depend_on_jobs_or_on_how_many_replicas_run(work):
                             "summary.json").read_text())
             assert a["state_hash"] == b["state_hash"]
     # resuming with more replicas runs only the new ones, and a rerun without --resume is refused
-    r = tool("validate", work / "two.yaml", "--out", out, "--replicas", 4, "-j", 2, "-q",
-             "--resume")
+    # from another directory, with relative paths: the same validation
+    r = tool("validate", "two.yaml", "--out", "j1", "--replicas", 4, "-j", 2, "-q", "--resume",
+             cwd=work)
     ok(r)
     assert json.loads((out / "validation.json").read_text())["invocations"][-1]["ran"] == 2
     r = tool("validate", work / "two.yaml", "--out", out, "--replicas", 4, "-q")

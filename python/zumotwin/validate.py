@@ -179,9 +179,11 @@ def validation_hash(records_file, records, seed, randomize):
     files = set()
     for r in records:
         files |= {r.world, r.profile, r.paths_file} - {None}
-    for f in sorted(files, key=str):
-        h.update(str(f).encode())
-        h.update(Path(f).read_bytes())
+    base = Path(records_file).resolve().parent
+    named = {os.path.relpath(Path(f).resolve(), base): f for f in files}
+    for name in sorted(named):  # named relative to the records file: cwd does not matter
+        h.update(name.encode())
+        h.update(Path(named[name]).read_bytes())
     h.update(f"seed={seed} randomize={randomize} format={FORMAT}".encode())
     return h.hexdigest()[:16]
 
@@ -449,7 +451,7 @@ LEVELS = (0.5, 0.9)
 def judge(rec, values, real, seed, one_sided=()):
     """Per outcome: the replicas' values, the real value, its rank and the intervals."""
     rows = []
-    for name in sorted(real):
+    for name in sorted(real, key=_outcome_order):
         x = np.asarray(values[name], dtype=float)
         rng = np.random.default_rng(stable_seed("validate", seed, rec.id, name, "rank"))
         rank = ensemble.randomized_rank(real[name], x, rng)
@@ -581,11 +583,19 @@ def write_record_outcomes(out, rec, values, rows):
 
 def report_markdown(records_file, records, pending, n, rows, summary, walls, meta, failed, args):
     total = sum(len(w) for w in walls.values())
+    counts = sorted({len(w) for w in walls.values()})
+    each = f"{n} replicas each" if counts == [n] else (
+        f"{'-'.join(map(str, sorted({counts[0], counts[-1]})))} replicas each of the {n} planned "
+        "(a partial report: `--report-only --partial`)")
     lines = [f"# Validation of {Path(records_file).name}", "",
-             f"{len(records)} records, {n} replicas each ({total} runs of the twin), seed "
+             f"{len(records)} records, {each} ({total} runs of the twin), seed "
              f"{args.seed}{', unknowns drawn per replica (--randomize)' if args.randomize else ''}. "
              f"Made by `zumotwin validate {records_file} --replicas {n}`; "
              f"folder hash {meta['hash']}.", ""]
+    combos = sorted({(str(r.world), str(r.profile) if r.profile else "none (the world's own "
+                      "values)", json.dumps(r.sets)) for r in records})
+    lines += [f"Twin: world {w}, profile {p}" + (f", set {s}" if s != "{}" else "") + "."
+              for w, p, s in combos] + [""]
     if pending:
         lines += [f"**{len(pending)} records not in yet** (replicas still to run: "
                   f"{', '.join(r.id for r in pending)}); `zumotwin validate {records_file} "
@@ -671,6 +681,9 @@ def main(argv):
     p.add_argument("--seed", type=int, default=1, help="base of every derived seed (default 1)")
     p.add_argument("--report-only", action="store_true",
                    help="run nothing: the report over the records whose replicas are all in")
+    p.add_argument("--partial", action="store_true",
+                   help="with --report-only: judge every record on the replicas it has so far "
+                        "(at least 2), each record's count in the report")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     args = p.parse_args(argv)
     if args.replicas < 2:
@@ -715,9 +728,12 @@ def record_state(reps):
 
 
 def judge_and_write(out, rec, reps, seed):
+    """A record judged on its complete replicas; its outcomes.csv and verdict.csv only once every
+    replica ran, so a partial judgement never looks like a finished one."""
     dirs = [r.dir for r in reps if r.complete()]
     rrows, values, walls, paths = judge_record(rec, dirs, seed)
-    write_record_outcomes(out, rec, values, rrows)
+    if record_state(reps) == "complete":
+        write_record_outcomes(out, rec, values, rrows)
     return rrows, values, walls, paths
 
 
@@ -728,7 +744,8 @@ def write_report(out, records_file, records, replicas, args, meta):
     for rec in records:
         reps = [r for r in replicas if r.rec is rec]
         failed += sum(r.failed() for r in reps)
-        if record_state(reps) != "complete":
+        in_now = sum(r.complete() for r in reps)
+        if record_state(reps) != "complete" and not (args.partial and in_now >= 2):
             pending.append(rec)
             continue
         rrows, values, w, paths = judge_and_write(out, rec, reps, args.seed)
