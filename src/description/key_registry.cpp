@@ -19,14 +19,14 @@
 namespace zt::desc {
 namespace detail {
 
-ParseContext::ParseContext(std::string file, std::vector<std::string> overridden_keys)
-    : file_(std::move(file)), overridden_(std::move(overridden_keys)) {}
+ParseContext::ParseContext(std::string file,
+                           std::vector<std::pair<std::string, std::string>> overrides)
+    : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
 const std::string& ParseContext::sourceOf(const std::string& key) const {
-  static const std::string kSet = "--set";
   const std::string base = key.substr(0, key.find('['));
-  for (const std::string& o : overridden_) {
-    if (base == o || base.starts_with(o + ".")) return kSet;
+  for (auto o = overrides_.rbegin(); o != overrides_.rend(); ++o) {
+    if (base == o->first || base.starts_with(o->first + ".")) return o->second;
   }
   return file_;
 }
@@ -972,7 +972,7 @@ std::vector<KeySpec> buildTable() {
                                                      {"pinhole", LensModel::Pinhole}}));
   t.push_back(numberKey(
       "camera.lens.h_fov", "rad",
-      "Full horizontal field of view across the 320 px image (default 110 deg, hardware.md EST)",
+      "Full horizontal field of view across the 320 px image (110 deg, docs/hardware.md §8)",
       ZT_FIELD(camera.lens.h_fov), Range{0, 3.141592653589793, true, true, {}}));
   t.push_back(numberKey(
       "camera.lens.v_fov", "rad",
