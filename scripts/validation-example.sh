@@ -4,7 +4,8 @@
 # twin's published defaults and against the planted profile, N replicas each.
 #   scripts/validation-example.sh run [N] [JOBS]   make the records if missing, run both
 #                                                  validations (resuming), then collect
-#   scripts/validation-example.sh collect [N]      reports over the records that are in, copied
+#   scripts/validation-example.sh collect [N]      reports over the replicas that are in (records
+#                                                  still running judged on what they have), copied
 #                                                  into docs/example-validation/<profile>/
 # The replicas' folders stay in $WORK (default out/example-validation); rerunning resumes them.
 set -euo pipefail
@@ -33,7 +34,7 @@ collect() {
   for against in published planted; do
     [[ -f $WORK/$against/validation.json ]] || continue
     "$BIN" validate $DOC/records-$against.yaml --out "$WORK/$against" --replicas "$N" \
-      --report-only -q || true
+      --report-only --partial -q || true
     local dst=$DOC/$against
     rm -rf "$dst" && mkdir -p "$dst/records"
     for f in report.md results.csv summary.csv validation.json plots; do

@@ -70,7 +70,7 @@ def test_an_unknown_profile_key_is_reported_against_the_record(tmp_path):
     f = write(tmp_path, extra="    profile: p.yaml\n")
     r = validate(f, "--out", tmp_path / "out")
     assert r.returncode == 2
-    assert r.stderr.startswith(f"zumotwin: {f}: records[t03].world: ")
+    assert r.stderr.startswith(f"zumotwin: {f}: records[t03].profile: ")
     assert len(r.stderr.splitlines()) == 1
 
 

@@ -30,7 +30,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from zumotwin import common, ensemble, records as rec_mod
 
@@ -54,17 +53,9 @@ def yaml_value(v):
 
 
 def profile_args(profile):
-    """The overlay of a record's profile. A profile is a YAML map of dotted world keys; it is given
-    to the twin as --set overrides, before the record's own `set:`."""
-    if profile is None:
-        return []
-    try:
-        values = yaml.safe_load(Path(profile).read_text()) or {}
-    except (OSError, yaml.YAMLError) as e:
-        raise common.InputError(profile, "file", f"a YAML map of world keys ({e})")
-    if not isinstance(values, dict):
-        raise common.InputError(profile, "file", "a YAML map of dotted world keys to values")
-    return [a for k, v in values.items() for a in ("--set", f"{k}={yaml_value(v)}")]
+    """The overlay of a record's profile (a YAML map of dotted world keys), applied by the twin
+    before the record's own `set:`."""
+    return [] if profile is None else ["--profile", str(profile)]
 
 
 REGISTER = Path(__file__).resolve().parents[2] / "worlds" / "calibration" / "unknowns.yaml"
@@ -132,7 +123,10 @@ def dry_run(rec, records_file):
             common.run_zumotwin(args, stdout=subprocess.DEVNULL)
         except common.InputError as e:
             fld = _record_field(e.field)
-            where = "" if fld != "world" else f" ({e.file}: {e.field})"
+            if fld == "world" and rec.profile and \
+                    os.path.abspath(e.file) == os.path.abspath(rec.profile):
+                fld = "profile"
+            where = "" if fld not in ("world", "profile") else f" ({e.file}: {e.field})"
             raise common.InputError(records_file, f"records[{rec.id}].{fld}", e.what + where)
         return json.loads((Path(tmp) / "summary.json").read_text())
 
@@ -754,7 +748,7 @@ def write_report(out, records_file, records, replicas, args, meta):
         per_record[rec.id] = (values, rrows, paths)
         judged.append(rec)
     if not judged:
-        print(f"zumotwin validate: no record has all its replicas yet; no report", file=sys.stderr)
+        print("zumotwin validate: no record has all its replicas yet; no report", file=sys.stderr)
         return
     summary = summarize(rows, args.seed)
     common.write_atomic(out / "results.csv", csv_text(rows, ROW_COLUMNS))
