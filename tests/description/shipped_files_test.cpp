@@ -84,7 +84,7 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
         loadWorld(root / "worlds" / "line.yaml", loadProfile(world));
         continue;
       }
-      // Sensitivity files (worlds/calibration/sensitivity-*) are python/zumotwin/sensitivity.py's;
+      // Sensitivity files (worlds/calibration/sensitivity-table1.yaml and its kin) are sensitivity.py's;
       // python/tests/test_sensitivity.py loads them.
       if (world.filename().string().starts_with("sensitivity-")) continue;
       loadWorld(world);
