@@ -2,7 +2,8 @@
 # built twice: with ZUMOTWIN_FUZZ (clang, -fsanitize=fuzzer,address,undefined) as a libFuzzer
 # binary that scripts/fuzz.sh runs, and always as <target>_replay, which the normal suite runs over
 # the target's regression corpus (tests/data/fuzz-regressions/<target>/) and its seed files.
-file(GLOB zt_cli_commands ${ZUMOTWIN_SOURCE_ROOT}/src/cli/*_command.cpp)
+file(GLOB zt_cli_commands ${ZUMOTWIN_SOURCE_ROOT}/src/cli/*_command.cpp
+     ${ZUMOTWIN_SOURCE_ROOT}/src/cli/world_options.cpp)
 
 set(zt_fuzz_targets world experiment shape skirt signature urdf png cli)
 set(world_libs zt_description)
@@ -16,8 +17,8 @@ set(png_libs zt_description)
 # compiles them into its executable).
 add_library(zt_fuzz_cli_commands STATIC ${zt_cli_commands})
 target_include_directories(zt_fuzz_cli_commands PUBLIC ${ZUMOTWIN_SOURCE_ROOT}/src)
-target_link_libraries(zt_fuzz_cli_commands PUBLIC zt_experiment zt_sim zt_render zt_vision zt_field
-                                                  zt_description zt_skirt CLI11::CLI11)
+target_link_libraries(zt_fuzz_cli_commands PUBLIC zt_tools zt_experiment zt_sim zt_sensors zt_render
+                                                  zt_vision zt_description zt_skirt zt_core CLI11::CLI11)
 set(cli_libs zt_fuzz_cli_commands)
 
 # Seed files by target, relative to the source root; scripts/fuzz.sh copies them into the corpus
