@@ -34,6 +34,9 @@ const std::vector<PythonTool>& pythonTools() {
       {"equivalence", "equivalence", "Two physics fidelities on the same conditions and seeds: "
                                      "TOST, KS and health per condition"},
       {"sensitivity", "sensitivity", "Morris elementary effects of the register's unknowns on Table I (CAL.yaml --out DIR [-j N])"},
+      {"validate", "validate", "Hardware trial records against the twin's ensemble from the same start (docs/validation-records.md)"},
+      {"pseudo-records", "pseudo_records", "Hardware trial records made by the twin itself, to test validate"},
+      {"photo-to-arena", "photo", "Puck pixels of an overhead photo in arena metres, from the four screen corners"},
       // clang-format on
   };
   return tools;
