@@ -87,6 +87,13 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
       // Sensitivity files (worlds/calibration/sensitivity-table1.yaml and its kin) are sensitivity.py's;
       // python/tests/test_sensitivity.py loads them.
       if (world.filename().string().starts_with("sensitivity-")) continue;
+      // Calibration files (zumotwin calibrate: worlds/calibration/example.yaml, table1.yaml) and
+      // trial records (zumotwin validate: worlds/validation/) are the Python tools' inputs, not
+      // worlds; python/tests/test_objective.py and test_validation_records.py read them.
+      if (world.parent_path().filename() == "validation" ||
+          (world.parent_path().filename() == "calibration" &&
+           (world.filename() == "example.yaml" || world.filename() == "table1.yaml")))
+        continue;
       loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
