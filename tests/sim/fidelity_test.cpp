@@ -76,8 +76,14 @@ TEST(Fidelity, FastLoadsAndStepsEveryShippedWorld) {
   for (const auto& e : fs::recursive_directory_iterator(root / "worlds")) {
     const fs::path& p = e.path();
     if (!e.is_regular_file() || p.extension() != ".yaml") continue;
+    // Not worlds: experiments, skirts, profiles (overlays), trial records, a field's shape, and
+    // the Python tools' inputs in worlds/calibration/ (tests/description/shipped_files_test.cpp).
     const std::string parent = p.parent_path().filename().string();
-    if (parent == "experiments" || parent == "skirts" || p.filename() == "shape.yaml") continue;
+    const std::string name = p.filename().string();
+    if (parent == "experiments" || parent == "skirts" || parent == "profiles" ||
+        parent == "validation" || name == "shape.yaml" || name == "unknowns.yaml" ||
+        name == "table1.yaml" || name == "example.yaml" || name.starts_with("sensitivity-"))
+      continue;
     SCOPED_TRACE(p.string());
     const auto d = desc::loadWorld(p, {{"physics.fidelity", "fast"}, {"camera.mode", "geometric"}});
     EXPECT_EQ(d.physics.fidelity, desc::Fidelity::Fast);
