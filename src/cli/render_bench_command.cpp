@@ -83,8 +83,11 @@ int runRenderBench(const RenderBenchArgs& a) {
     render::RenderOptions o;
     o.supersample = ss;
     render::Renderer r(w, o);
-    for (const auto& [name, lens] : {std::pair{"fisheye 110 deg", LensDef{}},
-                                     std::pair{"stock 75 x 47 deg", LensDef::stock()}}) {
+    for (const auto& entry : {std::pair{"fisheye 110 deg", LensDef{}},
+                              std::pair{"stock 75 x 47 deg", LensDef::stock()}}) {
+      // Named, not a structured binding: clang 14 (the fuzz build) cannot capture one.
+      const char* name = entry.first;
+      const LensDef& lens = entry.second;
       const Cost c = costPer(a.frames, [&](int i) {
         const auto [s, cam] = camera(i);
         last = r.renderCamera(*s, cam, lens);
