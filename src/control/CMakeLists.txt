@@ -6,11 +6,11 @@ set(ZT_CONTROL_FIRMWARE_OPTIONS -fno-exceptions -fno-rtti)
 
 add_library(zt_control ${ZT_CONTROL_SOURCES})
 target_include_directories(zt_control PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# Under ZUMOTWIN_SANITIZE, UBSan's vptr check in every consumer references the typeinfo of these
+# Under ZUMOTWIN_SANITIZE or ZUMOTWIN_FUZZ (both UBSan), UBSan's vptr check in every consumer references the typeinfo of these
 # classes, which a -fno-rtti build never emits (link error: "undefined reference to typeinfo for
 # zt::ctl::WanderController"). So the sanitizer build keeps RTTI in zt_control; the firmware check
 # below still builds the same sources with -fno-rtti in every configuration.
-if(ZUMOTWIN_SANITIZE)
+if(ZUMOTWIN_SANITIZE OR ZUMOTWIN_FUZZ)
   target_compile_options(zt_control PRIVATE -fno-exceptions)
 else()
   target_compile_options(zt_control PRIVATE ${ZT_CONTROL_FIRMWARE_OPTIONS})
