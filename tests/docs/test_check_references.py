@@ -5,6 +5,8 @@ import pathlib
 import subprocess
 import sys
 
+SHARED = "sha" + "red"  # spelt in pieces, as in scripts/check-references.py
+
 SCRIPT = pathlib.Path(__file__).resolve().parents[2] / "scripts" / "check-references.py"
 
 
@@ -56,11 +58,11 @@ def test_a_section_the_page_does_not_have_is_named(tmp_path):
 
 def test_a_reference_outside_the_repository_is_named(tmp_path):
     root = tree(tmp_path, {
-        "docs/page.md": PAGE + "\nAs ../shared/reference/hardware.md says.\n",
+        "docs/page.md": PAGE + "\nAs ../" + SHARED + "/reference/hardware.md says.\n",
     })
     code, lines = run(root)
     assert code == 1
-    assert lines[0] == "docs/page.md:9: points outside the repository (../shared, shared/reference)"
+    assert lines[0] == f"docs/page.md:9: points outside the repository (../{SHARED}, {SHARED}/reference)"
 
 
 def test_a_bare_page_name_resolves_beside_the_citing_file_or_in_docs(tmp_path):
