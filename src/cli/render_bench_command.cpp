@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/scene_from_world.hpp"
 #include "cli/world_options.hpp"
 #include "core/paths.hpp"
 #include "description/signature_file.hpp"
 #include "render/renderer.hpp"
+#include "sensors/render_scene.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
 
@@ -64,7 +64,7 @@ int runRenderBench(const RenderBenchArgs& a) {
   const int per_frame = static_cast<int>(w.physics.rate / 50.0);
   for (int k = 0; k < 100; ++k) {
     for (int s = 0; s < per_frame; ++s) world.step();
-    if (k >= 50) scenes.push_back(sceneOf(world));
+    if (k >= 50) scenes.push_back(sensors::sceneOf(world.physics()));
   }
   const int robots = world.robotCount();
   auto camera = [&](int i) {

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/scene_from_world.hpp"
 #include "cli/world_options.hpp"
 #include "core/error.hpp"
 #include "core/lens.hpp"
@@ -21,6 +20,7 @@
 #include "description/signature_file.hpp"
 #include "render/annotate.hpp"
 #include "render/renderer.hpp"
+#include "sensors/render_scene.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
 
@@ -104,7 +104,7 @@ void checkArgs(const RenderArgs& a, const desc::WorldDescription& w) {
 void writeFrames(const RenderArgs& a, const desc::WorldDescription& w, sim::World& world,
                  render::Renderer& renderer, const std::vector<vision::Signature>& sigs,
                  const fs::path& out, double t) {
-  const render::SceneState scene = sceneOf(world);
+  const render::SceneState scene = sensors::sceneOf(world.physics());
   const std::string tag = timeTag(t);
   desc::writePngFile(out / ("overhead_" + tag + ".png"), renderer.renderOverhead(scene, a.width));
   for (int i = 0; i < world.robotCount(); ++i) {
@@ -147,7 +147,7 @@ int runRenderCommand(RenderArgs a) {
     while (next_time < a.times.size() && stepOf(a.times[next_time]) == step)
       writeFrames(a, w, world, renderer, sigs, out, a.times[next_time++]);
     if (a.video && step == next_video) {
-      const ImageRgba8 frame = renderer.renderOverhead(sceneOf(world), a.width);
+      const ImageRgba8 frame = renderer.renderOverhead(sensors::sceneOf(world.physics()), a.width);
       if (!video)
         video = std::make_unique<VideoWriter>(out / "trial.mp4", frame.width, frame.height);
       video->add(frame);

@@ -21,6 +21,7 @@
 #include "description/world_loader.hpp"
 #include "experiment/files.hpp"
 #include "render/renderer.hpp"
+#include "sensors/render_scene.hpp"
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
 
@@ -493,10 +494,10 @@ class TrialRenderer {
 
   ImageRgba8 startAndEnd(const desc::WorldDescription& trial_world) {
     sim::World sw(trial_world);
-    const render::SceneState start = sceneOf(sw);
+    const render::SceneState start = sensors::sceneOf(sw.physics());
     Eigen::AlignedBox2d region = regionOf(sw);
     while (sw.stepCount() < sw.totalSteps() && !sw.failed()) sw.step();
-    const render::SceneState end = sceneOf(sw);
+    const render::SceneState end = sensors::sceneOf(sw.physics());
     region.extend(regionOf(sw));
     const ImageRgba8 a = crop(renderer_.renderOverhead(start, width_), region);
     const ImageRgba8 b = crop(renderer_.renderOverhead(end, width_), region);
@@ -510,13 +511,6 @@ class TrialRenderer {
   }
 
  private:
-  static render::SceneState sceneOf(const sim::World& sw) {
-    render::SceneState s;
-    for (int i = 0; i < sw.robotCount(); ++i) s.robots.push_back(sw.physics().robotPose(i));
-    for (int i = 0; i < sw.puckCount(); ++i) s.pucks.push_back(sw.physics().puckPose(i));
-    return s;
-  }
-
   static Eigen::AlignedBox2d regionOf(const sim::World& sw) {
     constexpr double kRobotMargin = 0.17;  // m, beyond a robot's centre (the longest wedge)
     constexpr double kPuckMargin = 0.05;   // m
