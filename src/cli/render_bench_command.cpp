@@ -12,6 +12,7 @@
 #include "cli/command.hpp"
 #include "cli/world_options.hpp"
 #include "core/paths.hpp"
+#include "core/steps.hpp"
 #include "description/signature_file.hpp"
 #include "render/renderer.hpp"
 #include "sensors/render_scene.hpp"
@@ -61,9 +62,9 @@ int runRenderBench(const RenderBenchArgs& a) {
   // 50 scenes, one per 50 Hz frame, after 1 s of driving.
   sim::World world(w);
   std::vector<render::SceneState> scenes;
-  const int per_frame = static_cast<int>(w.physics.rate / 50.0);
+  const auto per_frame = stepsPerEvent(w.physics.rate, 50.0);
   for (int k = 0; k < 100; ++k) {
-    for (int s = 0; s < per_frame; ++s) world.step();
+    for (std::int64_t s = 0; s < per_frame; ++s) world.step();
     if (k >= 50) scenes.push_back(sensors::sceneOf(world.physics()));
   }
   const int robots = world.robotCount();

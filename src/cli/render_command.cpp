@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/lens.hpp"
 #include "core/paths.hpp"
+#include "core/steps.hpp"
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
 #include "render/annotate.hpp"
@@ -137,10 +138,10 @@ int runRenderCommand(RenderArgs a) {
   sim::World world(w);
   render::Renderer renderer(w, render::cameraRenderOptions(w));
   const double rate = w.physics.rate;
-  auto stepOf = [&](double t) { return static_cast<std::int64_t>(std::llround(t * rate)); };
+  auto stepOf = [&](double t) { return stepsIn(t, rate); };
   std::unique_ptr<VideoWriter> video;
   std::int64_t next_video = 0, video_frames = 0;
-  const std::int64_t video_steps = std::max<std::int64_t>(1, std::llround(rate / kVideoFps));
+  const std::int64_t video_steps = stepsPerEvent(rate, kVideoFps);
   const std::int64_t last = a.video ? world.totalSteps() : stepOf(a.times.back());
   std::size_t next_time = 0;
   for (std::int64_t step = 0;; ++step) {

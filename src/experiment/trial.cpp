@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/steps.hpp"
 #include "experiment/files.hpp"
 #include "sim/world.hpp"
 
@@ -176,8 +177,7 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   if (tracing) {
     trace.emplace(out_dir / "trace.csv");
     trace->stream() << "t,kind,index,x,y,z,yaw,encoder_left,encoder_right\n";
-    steps_per_record =
-        std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.record_rate));
+    steps_per_record = stepsPerEvent(world.physics.rate, world.trial.record_rate);
   }
   std::optional<PartFile> control;
   if (world.trial.control_log) {
@@ -191,8 +191,7 @@ TrialResult runTrial(const desc::WorldDescription& world, const fs::path& out_di
   if (scoring) {
     metrics.emplace(out_dir / "metrics.csv");
     metrics->stream() << "time,pucks_in_goal,pucks_wholly_in_goal,proportion_in_goal\n";
-    steps_per_metric =
-        std::max<std::int64_t>(1, std::llround(world.physics.rate / world.trial.metric_rate));
+    steps_per_metric = stepsPerEvent(world.physics.rate, world.trial.metric_rate);
   }
   const std::int64_t total = w.totalSteps();
   TrialResult result;

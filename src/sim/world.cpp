@@ -11,6 +11,7 @@
 #include "control/scripted.hpp"
 #include "control/wander.hpp"
 #include "core/rng.hpp"
+#include "core/steps.hpp"
 #include "sensors/encoders.hpp"
 #include "sensors/proximity.hpp"
 #include "sensors/rendered_pixy.hpp"
@@ -86,7 +87,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensi
       pixy_range_(std::make_unique<sensors::PixyRange>(desc_)),
       every_sensor_(sensing == Sensing::kEverySensor) {
   steps_per_control_ =
-      std::max(1, static_cast<int>(std::lround(world.physics.rate / world.robots.control_rate)));
+      static_cast<int>(stepsPerEvent(world.physics.rate, world.robots.control_rate));
   const Placement placement = placeBodies(world);
   const desc::Frame* prox = world.robots.body.findFrame("proximity_front");
   for (std::size_t i = 0; i < placement.robots.size(); ++i) {
@@ -122,7 +123,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensi
   puck_footprint_ = footprint(world.pucks.body);
   for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
   if (world.trial.reposition_pucks_at > 0) {
-    reposition_step_ = std::llround(world.trial.reposition_pucks_at * world.physics.rate);
+    reposition_step_ = stepsIn(world.trial.reposition_pucks_at, world.physics.rate);
   }
   health_.step_depths.reserve(static_cast<std::size_t>(totalSteps()));
 }
@@ -312,7 +313,7 @@ std::int64_t World::stepCount() const {
   return physics_->stepCount();
 }
 std::int64_t World::totalSteps() const {
-  return static_cast<std::int64_t>(std::llround(desc_.trial.duration * desc_.physics.rate));
+  return stepsIn(desc_.trial.duration, desc_.physics.rate);
 }
 int World::robotCount() const {
   return static_cast<int>(robots_.size());

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/steps.hpp"
 #include "description/world_loader.hpp"
 #include "sensors/pixy.hpp"
 #include "sensors/rendered_pixy.hpp"
@@ -86,7 +87,7 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
     // percent within minutes, and alternating lets both see the same drift, so their ratio (the
     // overhead) holds still while the absolute figures move.
     const std::int64_t steps = full.totalSteps();
-    const std::int64_t chunk = std::max<std::int64_t>(1, std::llround(world.physics.rate));
+    const std::int64_t chunk = stepsPerEvent(world.physics.rate, 1.0);
     std::vector<float> belts;  // per step of the chunk, per robot: left, right (m/s) as the full
     belts.reserve(static_cast<std::size_t>(chunk * scene.robots * 2));  // run set them
     double full_s = 0.0, bare_s = 0.0;
@@ -132,8 +133,8 @@ namespace {
 // Steps both worlds to their end, a simulated second each in turn; returns the wall seconds
 // each took.
 std::pair<double, double> alternate(sim::World& a, sim::World& b, double rate_a, double rate_b) {
-  const std::int64_t chunk_a = std::max<std::int64_t>(1, std::llround(rate_a));
-  const std::int64_t chunk_b = std::max<std::int64_t>(1, std::llround(rate_b));
+  const std::int64_t chunk_a = stepsPerEvent(rate_a, 1.0);
+  const std::int64_t chunk_b = stepsPerEvent(rate_b, 1.0);
   double a_s = 0.0, b_s = 0.0;
   std::int64_t done_a = 0, done_b = 0;
   while (done_a < a.totalSteps() || done_b < b.totalSteps()) {

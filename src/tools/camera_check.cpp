@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/steps.hpp"
 #include "sensors/pixy.hpp"
 #include "sensors/rendered_pixy.hpp"
 #include "sim/world.hpp"
@@ -77,11 +78,10 @@ CameraCheckResult runCameraCheck(const desc::WorldDescription& world, double dur
   sensors::RenderedPixy ren(driving);
   const sensors::PixyRange range(driving);
   const desc::CameraDef& def = driving.camera;
-  const auto steps_per_frame =
-      static_cast<std::int64_t>(std::llround(driving.physics.rate / def.frame_rate));
+  const std::int64_t steps_per_frame = stepsPerEvent(driving.physics.rate, def.frame_rate);
   CameraCheckResult r;
   for (std::int64_t s = 0; s < w.totalSteps(); ++s) {
-    if (s % std::max<std::int64_t>(1, steps_per_frame) == 0) {
+    if (s % steps_per_frame == 0) {
       for (int i = 0; i < w.robotCount(); ++i) {
         const sensors::WorldView view{w.physics(), driving};
         const auto g = geo.frame(view, i);

@@ -12,6 +12,7 @@
 #include "core/arena_image.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/steps.hpp"
 #include "sensors/phototransistor.hpp"
 #include "sim/world.hpp"
 
@@ -145,7 +146,7 @@ KinematicResult runKinematic(const desc::WorldDescription& w, const Pose2& start
   const auto offsets = robotSensorOffsets(w);
   const double dt = 1.0 / w.robots.control_rate;
   const auto queue = static_cast<std::size_t>(std::max(0, w.robots.phototransistors.queue_length));
-  const auto ticks = static_cast<long long>(std::llround(o.duration / dt));
+  const std::int64_t ticks = stepsIn(o.duration, w.robots.control_rate);
   const double lag = o.lag < 0.0 ? w.robots.motor.time_constant : o.lag;
   const double keep = lag > 0.0 ? 1.0 - std::exp(-dt / lag) : 1.0;  // per-tick lag step
 

@@ -17,6 +17,7 @@
 #include "control/params.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/steps.hpp"
 #include "description/image_file.hpp"
 #include "description/world_loader.hpp"
 #include "experiment/files.hpp"
@@ -361,8 +362,7 @@ SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtS
   r.approach_speed = setup.approach_speed;
 
   sim::World sw(w);
-  const std::int64_t per_tick =
-      std::max<std::int64_t>(1, std::llround(w.physics.rate / w.robots.control_rate));
+  const std::int64_t per_tick = stepsPerEvent(w.physics.rate, w.robots.control_rate);
   std::vector<StuckWatch> watch(static_cast<std::size_t>(sw.robotCount()));
   for (int i = 0; i < sw.robotCount(); ++i)
     watch[static_cast<std::size_t>(i)].ref = sw.robot(i).pose;
