@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
+#include "description/detail/yaml_file.hpp"
 #include "description/experiment_description.hpp"
 #include "description/profile.hpp"
 #include "description/unknowns.hpp"
@@ -21,17 +22,6 @@ const std::set<std::string> kReports{"robots", "lshape", "perturbation", "hardwa
 const std::set<std::string> kFields{"profile", "name",   "world",      "set",      "grid",
                                     "cross",   "trials", "seed",       "duration", "plots",
                                     "heatmap", "report", "description", "randomize"};
-
-YAML::Node readExperimentFile(const fs::path& file) {
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), "file", "a readable YAML experiment file (cannot open it)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file",
-                     "a readable YAML experiment file (" + detail::oneLine(e.what()) + ")");
-  }
-}
 
 // A value as YAML text that parses back to the same node: scalars as written, lists and maps in
 // flow style.
@@ -203,7 +193,7 @@ void readRandomize(const YAML::Node& n, ExperimentDescription& e) {
 ExperimentDescription loadExperiment(const fs::path& file) {
   ExperimentDescription e;
   e.file = file.string();
-  const YAML::Node root = readExperimentFile(file);
+  const YAML::Node root = detail::readYamlFile(file, "experiment file");
   if (!root.IsMap())
     throw InputError(e.file, "file", "a YAML map (world, grid, trials, seed, ...)");
   for (const auto& kv : root) {

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/detail/screen.hpp"
+#include "description/detail/yaml_file.hpp"
 #include "description/urdf_loader.hpp"
 
 namespace zt::desc {
@@ -145,17 +146,6 @@ ShapePrimitive readPrimitive(const YAML::Node& n, const std::string& key, const 
   return p;
 }
 
-YAML::Node readShapeFile(const std::filesystem::path& file) {
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), "file", "a readable YAML shape file (cannot open the file)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file",
-                     std::string("a readable YAML shape file (") + e.what() + ")");
-  }
-}
-
 void readArenaSize(const YAML::Node& root, const std::filesystem::path& file, const ShapeReader& r,
                    ShapeDescription& s) {
   if (root["size"]) {
@@ -185,7 +175,7 @@ ShapeDescription loadShape(const std::filesystem::path& file, int width_px_overr
   ShapeDescription s;
   s.file = file.string();
   const ShapeReader r(s.file);
-  const YAML::Node root = readShapeFile(file);
+  const YAML::Node root = detail::readYamlFile(file, "shape file");
   if (!root.IsMap()) r.fail("file", "a YAML map with a `shapes` list");
   static const std::set<std::string> kTop{"tv", "size", "resolution", "exponent", "shapes"};
   for (auto it = root.begin(); it != root.end(); ++it) {

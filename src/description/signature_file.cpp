@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "description/detail/yaml_file.hpp"
 
 namespace zt::desc {
 namespace {
@@ -61,15 +62,6 @@ struct Reader {
   }
 };
 
-YAML::Node parseFile(const Reader& r, const std::filesystem::path& path) {
-  if (!std::ifstream(path)) r.fail("file", "a readable file");
-  try {
-    return YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    r.fail("json", "valid JSON (" + e.msg + " at line " + std::to_string(e.mark.line + 1) + ")");
-  }
-}
-
 // %.9g round-trips every float exactly.
 std::string signatureText(const vision::Signature& s) {
   char line[256];
@@ -97,7 +89,7 @@ void saveSignatures(const std::filesystem::path& path, const std::vector<vision:
 
 std::vector<vision::Signature> loadSignatures(const std::filesystem::path& path) {
   const Reader r{path.string()};
-  const YAML::Node doc = parseFile(r, path);
+  const YAML::Node doc = detail::readYamlFile(path, "JSON signature file");
   if (!doc.IsMap()) r.fail("json", "an object with a \"signatures\" array");
   const YAML::Node list = r.member(doc, "signatures", "");
   if (!list.IsSequence()) r.fail("signatures", "an array");

@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/detail/key_table.hpp"
+#include "description/detail/yaml_file.hpp"
 
 namespace zt::desc {
 namespace {
@@ -130,17 +131,6 @@ const std::vector<SkirtKey>& keyTable() {
   return table;
 }
 
-YAML::Node readSkirtYaml(const fs::path& file) {
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), "file", "a readable SKIRT.yaml file (cannot open it)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "file",
-                     "a readable SKIRT.yaml file (" + detail::oneLine(e.what()) + ")");
-  }
-}
-
 Mesh toMesh(const skirt::TriMesh& t) {
   Mesh m;
   for (const auto& tri : t.triangles) {
@@ -234,7 +224,7 @@ const std::vector<SkirtKeyInfo>& skirtKeys() {
 
 skirt::SkirtDef loadSkirtFile(const fs::path& file) {
   const std::string name = file.string();
-  const YAML::Node root = readSkirtYaml(file);
+  const YAML::Node root = detail::readYamlFile(file, "SKIRT.yaml file");
   if (!root.IsNull() && !root.IsMap())
     throw InputError(name, "file", "a YAML map of skirt keys (see skirt_loader.hpp)");
   SkirtDef d;

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "core/rng.hpp"
+#include "description/detail/yaml_file.hpp"
 
 namespace zt::desc {
 namespace {
@@ -56,14 +57,7 @@ std::filesystem::path defaultUnknownsFile() {
 
 std::vector<Unknown> loadUnknowns(const std::filesystem::path& file) {
   const std::string name = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(name);
-  } catch (const YAML::BadFile&) {
-    throw InputError(name, "unknowns", "cannot read the register");
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, "unknowns", std::string("not YAML: ") + e.msg);
-  }
+  const YAML::Node root = detail::readYamlFile(file, "register of unknowns");
   if (!root.IsMap() || !root["unknowns"] || !root["unknowns"].IsSequence())
     throw InputError(name, "unknowns", "a top-level list `unknowns:`");
   std::vector<Unknown> out;

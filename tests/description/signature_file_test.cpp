@@ -57,7 +57,7 @@ TEST(SignatureFile, BrokenFileThrowsInputErrorNamingTheFile) {
   const auto path = writeText("broken.json", "{ \"signatures\": [ { \"id\": 1, ");
   const InputError e = inputError([&] { loadSignatures(path); });
   EXPECT_EQ(e.file(), path.string());
-  EXPECT_EQ(e.field(), "json");
+  EXPECT_EQ(e.field(), "file");
   EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
 }
 
