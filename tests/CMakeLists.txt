@@ -27,7 +27,7 @@ function(zt_add_test name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
-foreach(dir core skirt control vision description field physics render sensors sim experiment scenarios python docs slurm)
+foreach(dir core skirt control vision description physics render sensors sim experiment tools scenarios python docs slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -18,19 +18,19 @@ struct BenchArgs {
   bool fidelity_only = false;      // only the full-against-fast table
 };
 
-void printFidelity(const BenchArgs& a, const std::vector<exp::BenchCase>& cases,
+void printFidelity(const BenchArgs& a, const std::vector<tools::BenchCase>& cases,
                    const std::vector<desc::Override>& extra) {
   std::cout << "physics.fidelity full against fast, one thread, " << a.duration
             << " s simulated per scene, same seed, a simulated second each in turn ("
             << a.world.world << ")\n\n";
-  exp::printFidelityBenchTable(std::cout,
-                               exp::runFidelityBenchmark(a.world.world, cases, a.duration, extra));
+  tools::printFidelityBenchTable(
+      std::cout, tools::runFidelityBenchmark(a.world.world, cases, a.duration, extra));
 }
 
 int runBench(const BenchArgs& a) {
   const std::vector<desc::Override> extra = worldOverrides(a.world);
   const std::string& world = a.world.world;
-  const std::vector<exp::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
+  const std::vector<tools::BenchCase> cases{{4, 40}, {16, 40}, {4, 200}};
   if (a.fidelity_only) {
     printFidelity(a, cases, extra);
     return 0;
@@ -41,14 +41,15 @@ int runBench(const BenchArgs& a) {
   for (const std::string& s : a.world.sets) std::cout << "  --set " << s << "\n";
   if (a.world.seed) std::cout << "  --seed " << *a.world.seed << "\n";
   std::cout << "\n";
-  const auto rows = exp::runBenchmark(world, cases, a.duration, extra);
-  exp::printBenchTable(std::cout, rows);
+  const auto rows = tools::runBenchmark(world, cases, a.duration, extra);
+  tools::printBenchTable(std::cout, rows);
   std::cout << "\nPixy camera, 4 robots / 40 pucks at 50 Hz, the world's own controller (" << world
             << ")\n\n";
-  std::vector<exp::CameraBenchRow> cams{exp::runCameraBenchmark(world, false, a.duration, extra)};
+  std::vector<tools::CameraBenchRow> cams{
+      tools::runCameraBenchmark(world, false, a.duration, extra)};
   if (a.rendered_duration > 0)
-    cams.push_back(exp::runCameraBenchmark(world, true, a.rendered_duration, extra));
-  exp::printCameraBenchTable(std::cout, cams);
+    cams.push_back(tools::runCameraBenchmark(world, true, a.rendered_duration, extra));
+  tools::printCameraBenchTable(std::cout, cams);
   std::cout << "\n";
   printFidelity(a, cases, extra);
   return 0;

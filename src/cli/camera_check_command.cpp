@@ -23,8 +23,8 @@ int runCameraCheck(const CameraCheckArgs& a) {
   const desc::WorldDescription world = loadWorld(a.world, {{"camera.mode", "rendered"}});
   std::cout << "Pixy agreement, geometric vs rendered: " << a.world.world << ", " << a.duration
             << " s driven by the geometric camera, flags after range and transfer limits\n\n";
-  const exp::CameraCheckResult r = exp::runCameraCheck(world, a.duration);
-  exp::printCameraCheck(std::cout, r, static_cast<std::size_t>(a.list));
+  const tools::CameraCheckResult r = tools::runCameraCheck(world, a.duration);
+  tools::printCameraCheck(std::cout, r, static_cast<std::size_t>(a.list));
   return 0;
 }
 

@@ -34,14 +34,14 @@ struct FieldArgs {
 // gamma, E = pi L sin^2(half angle), t = C dV / (responsivity E) capped at the timeout, and the
 // white/black calibration. Continuous in t (not rounded to us) so the table is strictly monotone
 // where the sensor can tell greys apart.
-field::GreyResponse sensorResponse(const desc::WorldDescription& world) {
+tools::GreyResponse sensorResponse(const desc::WorldDescription& world) {
   const desc::PhototransistorDef& def = world.robots.phototransistors;
   desc::ArenaDef arena = world.arena;
   const double s = std::sin(def.half_angle);
   const double cone = 3.14159265358979323846 * s * s;
   const double t_white = sensors::dischargeTime(cone * arena.peak_luminance, def);
   const double t_black = sensors::dischargeTime(cone * arena.black_luminance, def);
-  field::GreyResponse response{};
+  tools::GreyResponse response{};
   for (int g = 0; g < 256; ++g) {
     arena.field = "uniform";
     arena.field_image =
@@ -63,12 +63,12 @@ int runFieldCommand(const FieldArgs& a) {
   if (a.grey != "reading" && a.grey != "linear") {
     throw InputError("--grey", "--grey", "reading or linear, got " + a.grey);
   }
-  std::optional<field::GreyResponse> response;
+  std::optional<tools::GreyResponse> response;
   if (a.grey == "reading") {
     response =
         sensorResponse(a.world.world.empty() ? desc::WorldDescription{} : loadWorld(a.world));
   }
-  const field::FieldImages images = field::generateField(shape, response ? &*response : nullptr);
+  const tools::FieldImages images = tools::generateField(shape, response ? &*response : nullptr);
   fs::create_directories(a.out);
   desc::writeGreyPngFile(fs::path(a.out) / "field.png", images.field);
   desc::writeGreyPngFile(fs::path(a.out) / "eval.png", images.eval);

@@ -44,18 +44,19 @@ int runKinematicCommand(const KinematicArgs& a) {
   if (a.geometry != "robot" && a.geometry != "simulator")
     throw InputError("--geometry", "--geometry", "robot or simulator, got " + a.geometry);
   if (!(a.settle < a.duration)) throw InputError("--settle", "--settle", "less than --duration");
-  exp::KinematicOptions o;
-  o.geometry = a.geometry == "robot" ? exp::SensorGeometry::Robot : exp::SensorGeometry::Simulator;
+  tools::KinematicOptions o;
+  o.geometry =
+      a.geometry == "robot" ? tools::SensorGeometry::Robot : tools::SensorGeometry::Simulator;
   o.footprint_radius = a.footprint;
   o.lag = a.lag;
   o.duration = a.duration;
   o.settle = a.settle;
   std::vector<Pose2> starts;
   for (const std::string& s : a.starts) starts.push_back(parseStart(s));
-  if (starts.empty()) starts = exp::defaultKinematicStarts(world);
-  std::vector<exp::KinematicResult> results;  // every start first: bad input prints nothing
+  if (starts.empty()) starts = tools::defaultKinematicStarts(world);
+  std::vector<tools::KinematicResult> results;  // every start first: bad input prints nothing
   for (std::size_t k = 0; k < starts.size(); ++k)
-    results.push_back(exp::runKinematic(world, starts[k], static_cast<int>(k), o));
+    results.push_back(tools::runKinematic(world, starts[k], static_cast<int>(k), o));
 
   std::printf(
       "kinematic %s: geometry %s, footprint %.4f m, lag %s, %.0f s per start (first %.0f s "
@@ -65,7 +66,7 @@ int runKinematicCommand(const KinematicArgs& a) {
       a.settle);
   std::printf("%-26s %-26s %12s %9s %9s\n", "start [x, y, yaw]", "end [x, y, yaw]", "cw m/s",
               "on black", "near goal");
-  for (const exp::KinematicResult& r : results) {
+  for (const tools::KinematicResult& r : results) {
     char s0[64], s1[64];
     std::snprintf(s0, sizeof s0, "[%.3f, %.3f, %.2f]", r.start.x, r.start.y, r.start.yaw);
     std::snprintf(s1, sizeof s1, "[%.3f, %.3f, %.2f]", r.end.x, r.end.y,

@@ -27,17 +27,17 @@ struct SkirtBenchArgs {
 };
 
 int runSkirtBenchCommand(const SkirtBenchArgs& a) {
-  exp::SkirtBenchOptions o;
+  tools::SkirtBenchOptions o;
   o.trials = a.trials;
   o.jobs = a.jobs;
   o.seed = a.seed;
   o.scenario_dir = a.scenario_dir;
   o.scenarios = a.scenarios;
   std::vector<fs::path> files(a.skirts.begin(), a.skirts.end());
-  const exp::SkirtBenchRun run = exp::runSkirtBench(files, o);
-  exp::writeSkirtBench(run, a.out, a.render_width);
+  const tools::SkirtBenchRun run = tools::runSkirtBench(files, o);
+  tools::writeSkirtBench(run, a.out, a.render_width);
   int failed = 0;
-  for (const exp::SkirtTrialResult& r : run.rows) failed += r.ok ? 0 : 1;
+  for (const tools::SkirtTrialResult& r : run.rows) failed += r.ok ? 0 : 1;
   std::fprintf(stderr,
                "zumotwin: skirt-bench: %zu trials (%zu skirts) in %.1f s on %d thread(s) -> %s\n",
                run.rows.size(), run.skirts.size(), run.wall_time, run.jobs,

@@ -25,7 +25,7 @@ struct TeachArgs {
 };
 
 // The teaching frame with the "drawn" rectangle, for people to check what was taught from.
-ImageRgba8 withRegion(const render::TeachSample& s, const vision::Signature& sig) {
+ImageRgba8 withRegion(const tools::TeachSample& s, const vision::Signature& sig) {
   ImageRgba8 img = s.frame;
   const vision::Block box{s.signature, s.region.x + (s.region.width - 1) / 2,
                           s.region.y + (s.region.height - 1) / 2, s.region.width - 1,
@@ -37,10 +37,10 @@ ImageRgba8 withRegion(const render::TeachSample& s, const vision::Signature& sig
 int runTeachCommand(const TeachArgs& a) {
   const desc::WorldDescription w = loadWorld(a.world);
   // Taught through the world's own lens and image formation, as its rendered camera will see.
-  render::TeachOptions o;
+  tools::TeachOptions o;
   o.lens = w.camera.lens;
   o.render = render::cameraRenderOptions(w);
-  const render::TeachResult r = render::teachSignatures(w, o);
+  const tools::TeachResult r = tools::teachSignatures(w, o);
   if (!fs::path(a.out).parent_path().empty()) fs::create_directories(fs::path(a.out).parent_path());
   desc::saveSignatures(a.out, r.signatures);
   if (!a.frames.empty()) {

@@ -14,7 +14,7 @@
 #include "sim/placement.hpp"
 #include "sim/world.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -258,4 +258,4 @@ void printBenchTable(std::ostream& out, const std::vector<BenchRow>& rows) {
   }
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -10,7 +10,7 @@
 
 #include "description/world_loader.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 
 struct BenchCase {
   int robots = 4;
@@ -68,4 +68,4 @@ std::vector<BenchRow> runBenchmark(const std::filesystem::path& world_file,
                                    const std::vector<desc::Override>& extra = {});
 void printBenchTable(std::ostream& out, const std::vector<BenchRow>& rows);
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -9,7 +9,7 @@
 #include "sim/world.hpp"
 #include "vision/view_flags.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 constexpr const char* kFlagNames[3] = {"puck_left", "robot_left", "robot_right"};
@@ -140,4 +140,4 @@ void printCameraCheck(std::ostream& out, const CameraCheckResult& r, std::size_t
   }
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -12,7 +12,7 @@
 
 #include "description/world_description.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 
 struct FlagDisagreement {
   double time = 0.0;  // s, capture time
@@ -40,4 +40,4 @@ struct CameraCheckResult {
 CameraCheckResult runCameraCheck(const desc::WorldDescription& world, double duration);
 void printCameraCheck(std::ostream& out, const CameraCheckResult& r, std::size_t max_listed = 20);
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -6,7 +6,7 @@
 
 #include "core/arena_image.hpp"
 
-namespace zt::field {
+namespace zt::tools {
 namespace {
 
 using desc::ShapePoint;
@@ -122,4 +122,4 @@ FieldImages generateField(const desc::ShapeDescription& shape, const GreyRespons
   return out;
 }
 
-}  // namespace zt::field
+}  // namespace zt::tools

@@ -18,7 +18,7 @@
 #include "core/image.hpp"
 #include "description/shape_loader.hpp"
 
-namespace zt::field {
+namespace zt::tools {
 
 // m; 0 inside the goal region.
 double distanceToGoal(const desc::ShapeDescription& shape, double x, double y);
@@ -50,4 +50,4 @@ struct FieldImages {
 FieldImages generateField(const desc::ShapeDescription& shape,
                           const GreyResponse* response = nullptr);
 
-}  // namespace zt::field
+}  // namespace zt::tools

@@ -16,7 +16,7 @@
 #include "sensors/phototransistor.hpp"
 #include "sim/world.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 constexpr double kNearGoal = 0.15;    // m, "near the goal" distance, as the orbit tests use
@@ -224,4 +224,4 @@ std::vector<Pose2> defaultKinematicStarts(const desc::WorldDescription& w) {
           {0.5 * W, 0.81 * H, 3.1}};
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -24,7 +24,7 @@
 #include "core/pose.hpp"
 #include "description/world_description.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 
 enum class SensorGeometry { Robot, Simulator };
 
@@ -57,4 +57,4 @@ KinematicResult runKinematic(const desc::WorldDescription& world, const Pose2& s
 // region of the shipped line, facing different ways (m, m, rad).
 std::vector<Pose2> defaultKinematicStarts(const desc::WorldDescription& world);
 
-}  // namespace zt::exp
+}  // namespace zt::tools

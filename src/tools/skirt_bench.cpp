@@ -26,7 +26,7 @@
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -600,7 +600,7 @@ void writeRenders(const SkirtBenchRun& run, const Cells& cells, const fs::path& 
 void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int render_width) {
   fs::create_directories(out_dir);
   fs::remove(out_dir / "bench.md");
-  PartFile csv(out_dir / "bench.csv");
+  exp::PartFile csv(out_dir / "bench.csv");
   csv.stream() << "skirt,scenario,trial,ok,success,pucks,pucks_extracted,wall_distance_m,time_to_"
                   "extract_s,lost,passed_under,escaped,stuck,"
                   "approach_angle_rad,approach_offset_m,approach_speed,sim_time_s\n";
@@ -637,7 +637,7 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   }
   csv.commit();
 
-  PartFile md(out_dir / "bench.md");
+  exp::PartFile md(out_dir / "bench.md");
   std::ostream& m = md.stream();
   m << "# Skirt bench\n\n"
     << run.trials << " trials per skirt and scenario, seed " << run.seed << ", " << run.jobs
@@ -684,4 +684,4 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   md.commit();
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -20,7 +20,7 @@
 
 #include "description/world_description.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 
 enum class SkirtCriterion {
   Extract,  // every puck ends >= kExtractWallDistance from every wall, none under a skirt or
@@ -134,4 +134,4 @@ SkirtBenchRun runSkirtBench(const std::vector<std::filesystem::path>& skirt_file
 void writeSkirtBench(const SkirtBenchRun& run, const std::filesystem::path& out_dir,
                      int render_width = 0);
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -8,7 +8,7 @@
 #include "core/rng.hpp"
 #include "vision/signature.hpp"
 
-namespace zt::render {
+namespace zt::tools {
 namespace {
 
 Iso3 planarPose(double x, double y, double yaw) {
@@ -18,12 +18,12 @@ Iso3 planarPose(double x, double y, double yaw) {
   return p;
 }
 
-TeachSample teachOne(Renderer& renderer, const desc::WorldDescription& world,
-                     const SceneState& scene, std::uint32_t label, int signature,
+TeachSample teachOne(render::Renderer& renderer, const desc::WorldDescription& world,
+                     const render::SceneState& scene, std::uint32_t label, int signature,
                      const TeachOptions& o) {
   TeachSample t;
   t.signature = signature;
-  const Iso3 camera = pixyCameraPose(world.robots.body, scene.robots.front());
+  const Iso3 camera = render::pixyCameraPose(world.robots.body, scene.robots.front());
   t.frame = renderer.renderCamera(scene, camera, o.lens, &t.labels);
   const vision::Rect box = boundingRect(t.labels, label);
   if (box.width < 2 || box.height < 2)
@@ -52,7 +52,7 @@ void addPixelNoise(ImageRgba8& img, double sigma, Rng& rng) {
 
 }  // namespace
 
-vision::Rect boundingRect(const LabelImage& labels, std::uint32_t id) {
+vision::Rect boundingRect(const render::LabelImage& labels, std::uint32_t id) {
   int x0 = labels.width, y0 = labels.height, x1 = -1, y1 = -1;
   for (int y = 0; y < labels.height; ++y)
     for (int x = 0; x < labels.width; ++x)
@@ -67,18 +67,19 @@ vision::Rect boundingRect(const LabelImage& labels, std::uint32_t id) {
 }
 
 TeachResult teachSignatures(const desc::WorldDescription& world, const TeachOptions& o) {
-  Renderer renderer(world, o.render);
+  render::Renderer renderer(world, o.render);
   const double cx = world.arena.width / 2, cy = world.arena.height / 2;
   TeachResult r;
 
-  SceneState puck_scene;
+  render::SceneState puck_scene;
   puck_scene.robots = {planarPose(cx, cy, 0.0)};
   puck_scene.pucks = {planarPose(cx + o.puck_distance, cy, 0.0)};
-  r.samples.push_back(teachOne(renderer, world, puck_scene, kLabelPuck, kPuckSignature, o));
+  r.samples.push_back(teachOne(renderer, world, puck_scene, render::kLabelPuck, kPuckSignature, o));
 
-  SceneState robot_scene;
+  render::SceneState robot_scene;
   robot_scene.robots = {planarPose(cx, cy, 0.0), planarPose(cx + o.robot_distance, cy, M_PI)};
-  r.samples.push_back(teachOne(renderer, world, robot_scene, kLabelMarker + 1, kRobotSignature, o));
+  r.samples.push_back(
+      teachOne(renderer, world, robot_scene, render::kLabelMarker + 1, kRobotSignature, o));
 
   Rng rng(deriveSeed(world.trial.seed, world.trial.index, 0, "pixy_teach"));
   for (TeachSample& s : r.samples) addPixelNoise(s.frame, o.noise, rng);
@@ -87,4 +88,4 @@ TeachResult teachSignatures(const desc::WorldDescription& world, const TeachOpti
   return r;
 }
 
-}  // namespace zt::render
+}  // namespace zt::tools

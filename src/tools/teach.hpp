@@ -12,7 +12,7 @@
 #include "render/renderer.hpp"
 #include "vision/signature.hpp"
 
-namespace zt::render {
+namespace zt::tools {
 
 inline constexpr int kPuckSignature = 1;   // signature id taught from a puck
 inline constexpr int kRobotSignature = 2;  // signature id taught from another robot's marker
@@ -32,14 +32,14 @@ struct TeachOptions {
   // sensor in a lit room. Seeded by deriveSeed(trial.seed, trial.index, 0, "pixy_teach").
   double noise = 2.0;
   vision::TeachParams params;  // the firmware's teaching defaults
-  RenderOptions render;
+  render::RenderOptions render;
 };
 
 struct TeachSample {
   int signature = 0;
   vision::Rect region;  // the rectangle "drawn" on the object (block-space px)
   ImageRgba8 frame;     // what the camera saw, with its pixel noise
-  LabelImage labels;
+  render::LabelImage labels;
 };
 
 struct TeachResult {
@@ -55,6 +55,6 @@ struct TeachResult {
 TeachResult teachSignatures(const desc::WorldDescription& world, const TeachOptions& options = {});
 
 // The bounding rect of every pixel labelled `id` (width 0 when none is).
-vision::Rect boundingRect(const LabelImage& labels, std::uint32_t id);
+vision::Rect boundingRect(const render::LabelImage& labels, std::uint32_t id);
 
-}  // namespace zt::render
+}  // namespace zt::tools

@@ -1,4 +1,4 @@
-zt_add_test(render_gl_test SOURCES renderer_test.cpp teach_test.cpp fisheye_direct_test.cpp LIBS zt_tools zt_render zt_description zt_vision
+zt_add_test(render_gl_test SOURCES renderer_test.cpp fisheye_direct_test.cpp LIBS zt_render zt_description zt_vision
             LABELS gl)
 zt_add_test(render_test SOURCES lens_warp_test.cpp annotate_test.cpp lod_test.cpp LIBS zt_render)
 zt_add_test(render_cli_test SOURCES render_cli_test.cpp LIBS zt_description LABELS gl)

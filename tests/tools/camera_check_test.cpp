@@ -7,7 +7,7 @@
 
 #include "description/world_loader.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 TEST(CameraCheck, GeometricAndRenderedFlagsAgreeOnAtLeast95PercentOfFrames) {
@@ -26,4 +26,4 @@ TEST(CameraCheck, GeometricAndRenderedFlagsAgreeOnAtLeast95PercentOfFrames) {
 }
 
 }  // namespace
-}  // namespace zt::exp
+}  // namespace zt::tools

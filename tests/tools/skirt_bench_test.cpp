@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -176,4 +176,4 @@ TEST(SkirtCli, SkirtCommandWritesMeshesAndALoadableUrdf) {
 }
 
 }  // namespace
-}  // namespace zt::exp
+}  // namespace zt::tools

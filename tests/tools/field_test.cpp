@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace zt::field {
+namespace zt::tools {
 namespace {
 
 using desc::ShapeDescription;
@@ -144,4 +144,4 @@ TEST(Field, TheGoalIsTheUnionOfItsPrimitives) {
 }
 
 }  // namespace
-}  // namespace zt::field
+}  // namespace zt::tools

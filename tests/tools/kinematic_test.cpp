@@ -10,7 +10,7 @@
 
 #include "description/world_loader.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 std::vector<KinematicResult> fromEveryDefaultStart(const desc::WorldDescription& w,
@@ -112,4 +112,4 @@ TEST(Kinematic, SameWorldAndStartGiveTheSamePath) {
 }
 
 }  // namespace
-}  // namespace zt::exp
+}  // namespace zt::tools

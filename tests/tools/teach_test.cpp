@@ -3,26 +3,26 @@
 
 #include <gtest/gtest.h>
 
-#include "scene.hpp"
+#include "render/scene.hpp"
 #include "vision/ccc.hpp"
 #include "vision/view_flags.hpp"
 
-namespace zt::render {
+namespace zt::tools {
 namespace {
 
-using test::centreRobot;
-using test::lineWorld;
-using test::planar;
+using render::test::centreRobot;
+using render::test::lineWorld;
+using render::test::planar;
 
 const TeachResult& taught() {
   static const TeachResult r = teachSignatures(lineWorld());
   return r;
 }
 
-std::vector<vision::Block> blocksSeen(const SceneState& s) {
-  static Renderer r(lineWorld());
+std::vector<vision::Block> blocksSeen(const render::SceneState& s) {
+  static render::Renderer r(lineWorld());
   const ImageRgba8 img =
-      r.renderCamera(s, pixyCameraPose(lineWorld().robots.body, s.robots[0]), LensDef{});
+      r.renderCamera(s, render::pixyCameraPose(lineWorld().robots.body, s.robots[0]), LensDef{});
   return vision::detectBlocks(img, taught().signatures);
 }
 
@@ -40,7 +40,7 @@ TEST(Teach, TeachesAPuckSignatureAndARobotMarkerSignature) {
 }
 
 TEST(Teach, PuckAheadLeftGivesALeftPuckBlockOnly) {
-  SceneState s;
+  render::SceneState s;
   s.robots = {centreRobot()};
   s.pucks = {centreRobot() * planar(0.20, 0.06)};
   const std::vector<vision::Block> blocks = blocksSeen(s);
@@ -50,7 +50,7 @@ TEST(Teach, PuckAheadLeftGivesALeftPuckBlockOnly) {
 }
 
 TEST(Teach, PuckAheadRightGivesARightPuckBlockOnly) {
-  SceneState s;
+  render::SceneState s;
   s.robots = {centreRobot()};
   s.pucks = {centreRobot() * planar(0.20, -0.06)};
   const std::vector<vision::Block> blocks = blocksSeen(s);
@@ -60,7 +60,7 @@ TEST(Teach, PuckAheadRightGivesARightPuckBlockOnly) {
 }
 
 TEST(Teach, AnotherRobotAheadGivesARobotBlockAndNoPuckBlock) {
-  SceneState s;
+  render::SceneState s;
   s.robots = {centreRobot(), centreRobot() * planar(0.35, 0.05, 2.0)};
   const std::vector<vision::Block> blocks = blocksSeen(s);
   ASSERT_FALSE(blocks.empty());
@@ -68,10 +68,10 @@ TEST(Teach, AnotherRobotAheadGivesARobotBlockAndNoPuckBlock) {
 }
 
 TEST(Teach, EmptyArenaGivesNoBlocks) {
-  SceneState s;
+  render::SceneState s;
   s.robots = {centreRobot()};
   EXPECT_TRUE(blocksSeen(s).empty());
 }
 
 }  // namespace
-}  // namespace zt::render
+}  // namespace zt::tools
