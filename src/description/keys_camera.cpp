@@ -31,8 +31,9 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       ZT_FIELD(camera.lens.v_fov), Range{0, 3.141592653589793, true, true, {}}));
   t.push_back(filePathKey(
       "camera.signatures",
-      "Taught Pixy colour signatures (JSON, written by `zumotwin teach`), read in rendered "
-      "mode; relative to the world file or the project root",
+      "Taught Pixy colour signatures (JSON, written by `zumotwin teach`), used by the rendered "
+      "camera and checked at load whatever the mode; relative to the world file or the project "
+      "root",
       "a JSON signature file", ZT_FIELD(camera.signatures)));
   t.push_back(numberKey("camera.puck_signature", "-", "Signature id (1..7) of the pucks",
                         ZT_FIELD(camera.puck_signature), closed(1, 7)));

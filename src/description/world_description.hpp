@@ -181,7 +181,7 @@ struct PhysicsDef {
   double collision_margin = 0.0005;           // m, convex hull / box margin
   bool sleeping = true;                       // resting pucks sleep
   // time steps (a count, no unit) of approach that the speculative contacts of polyhedra cover,
-  // 0 = off (README *Health*)
+  // 0 = off (docs/health.md)
   double speculative_steps = 0.0;
   // m, a contact point deeper than this is dropped before the solver sees it. Bullet's SAT on the
   // skirt prism against a 1.7 m wall box now and then returns one point on the wall's far end,
@@ -220,9 +220,10 @@ struct CameraDef {
   // rendered path needs the taught signature file; camera-check holds the two against each other.
   CameraMode mode = CameraMode::Geometric;
   LensDef lens;  // default: equidistant 110 deg fisheye (core/lens.hpp)
-  // Taught signatures (JSON, description/signature_file.hpp), read in rendered mode only.
+  // Taught signatures (JSON, description/signature_file.hpp): read and checked whenever a world
+  // names a file, whatever camera.mode; only the rendered Pixy detects blocks with them.
   std::string signatures = "worlds/pixy/signatures.json";
-  std::vector<vision::Signature> signature_set;  // loaded from `signatures` (rendered mode)
+  std::vector<vision::Signature> signature_set;  // loaded from `signatures` (empty if none named)
   int puck_signature = 1;                        // signature id of the pucks (paper: "puck", red)
   int robot_signature = 2;                       // signature id of the robot marker
   // m on the ground from the robot's centre to where the block's ray meets the ground (pucks:

@@ -369,7 +369,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     const std::string lens = Lens::renderable(w.camera.lens);
     if (!lens.empty()) throw InputError(file.string(), "camera.lens.h_fov", lens);
   }
-  // Read in rendered mode only, but checked whatever the mode: a bad file a world names is an
+  // Used by the rendered camera only, but read whatever the mode: a bad file a world names is an
   // error when the world loads, not when a later run of it switches the camera to rendered.
   if (!w.camera.signatures.empty())
     w.camera.signature_set = loadSignatures(resolvePath(w.camera.signatures, file));
