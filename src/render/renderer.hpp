@@ -83,9 +83,9 @@ struct RenderOptions {
   // Camera images are rendered at supersample x the lens resolution and averaged in
   // supersample x supersample squares. 1 (default) = 320 x 200 directly. 2 = the Pixy's
   // 640 x 400 sensor mode, whose 2 x 2 Bayer quads make one block-space pixel (docs/hardware.md
-  // §8): the closer model of a pixel's footprint, at ~1.8x the cost per fisheye frame
-  // (zumotwin render-bench: 3.0-4.5 against 1.8-2.0 ms; the warped pinhole took 3.2-4.0 ms at
-  // 1). A world chooses it with camera.render.supersample (cameraRenderOptions).
+  // §8): the closer model of a pixel's footprint, at about twice the cost per frame
+  // (docs/benchmark.md, *Rendered camera*). A world chooses it with camera.render.supersample
+  // (cameraRenderOptions).
   int supersample = 1;
   Lighting lighting;
   double near_clip = 0.003;  // m, closest visible distance (own plate edge is ~3 cm away)
@@ -93,9 +93,8 @@ struct RenderOptions {
   FisheyeMethod fisheye = FisheyeMethod::Direct;
   // rad, Direct only: longest angle a drawn edge may subtend from the camera (render/lod.hpp).
   // By the curvature bound a chord of 0.3 rad strays up to ~1 px from the lens's curve in the
-  // image corners (less toward the centre); measured against Warp, the label images agree in
-  // 99.5 % of pixels at 0.3 rad as at 0.1 rad (Warp's own resampling is the larger difference),
-  // while 0.1 rad draws 2-3x the triangles.
+  // image corners (less toward the centre); 0.3 rad is as close to Warp as 0.1 rad at a fraction
+  // of the triangles (docs/benchmark.md, *Rendered camera*).
   double lod_angle = 0.3;
 };
 
