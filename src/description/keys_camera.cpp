@@ -3,7 +3,10 @@
 
 namespace zt::desc::detail {
 
-void addCameraKeys(std::vector<KeySpec>& t) {
+namespace {
+
+// camera.mode and camera.lens.*: how a frame is made and through which lens.
+void addCameraLensKeys(std::vector<KeySpec>& t) {
   t.push_back(choiceKey(
       "camera.mode",
       "How each robot's Pixy frame is made: geometric (puck and marker geometry projected "
@@ -29,6 +32,10 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       "Full vertical field of view across the 200 px image, pinhole lens only (equidistant "
       "pixels are square); stock lens 47 deg",
       ZT_FIELD(camera.lens.v_fov), Range{0, 3.141592653589793, true, true, {}}));
+}
+
+// Signatures, ranges and the frame clock: which blocks a frame reports, and when.
+void addCameraBlockKeys(std::vector<KeySpec>& t) {
   t.push_back(filePathKey(
       "camera.signatures",
       "Taught Pixy colour signatures (JSON, written by `zumotwin teach`), used by the rendered "
@@ -61,6 +68,10 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       "Capture-to-controller delay (frame time + transfer): the controller uses the newest "
       "frame captured at least this long ago",
       ZT_FIELD(camera.latency), atLeast(0)));
+}
+
+// camera.ccc.*: the firmware's colour connected components.
+void addCameraCccKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
       "camera.ccc.min_brightness", "-",
       "Pixy 'Min brightness' (fraction of full-scale R + G + B): darker pixels never match a "
@@ -84,6 +95,10 @@ void addCameraKeys(std::vector<KeySpec>& t) {
   t.push_back(boolKey("camera.ccc.drop_one_line_blobs",
                       "Drop blobs one or two rows tall, as the firmware's blobify() does",
                       ZT_FIELD(camera.ccc.drop_one_line_blobs)));
+}
+
+// What of a frame reaches the robot: the transfer limit and dropout.
+void addCameraLinkKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
       "camera.max_blocks_sent", "-",
       "Blocks the robot reads per frame (I2C at 100 kHz: about 8-10 per 20 ms frame); the rest "
@@ -94,6 +109,10 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       "Probability that the Pixy misses a block it would report (each block of each frame, "
       "independently, seeded per robot); 0 = none",
       ZT_FIELD(camera.dropout), closed(0, 1)));
+}
+
+// camera.render.*: how the rendered camera draws.
+void addCameraRenderKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
       "camera.render.supersample", "-",
       "Rendered camera: render at N x 320 x 200 and average N x N squares (2 = the Pixy's "
@@ -113,6 +132,16 @@ void addCameraKeys(std::vector<KeySpec>& t) {
       "Rendered camera, direct fisheye: longest angle a drawn edge may subtend from the camera "
       "(0.3 rad: edges within ~1 px of the lens's curves in the image corners)",
       ZT_FIELD(camera.render.lod_angle), closed(0.01, 1.0)));
+}
+
+}  // namespace
+
+void addCameraKeys(std::vector<KeySpec>& t) {
+  addCameraLensKeys(t);
+  addCameraBlockKeys(t);
+  addCameraCccKeys(t);
+  addCameraLinkKeys(t);
+  addCameraRenderKeys(t);
 }
 
 }  // namespace zt::desc::detail

@@ -175,9 +175,11 @@ KeySpec controllerMapKey() {
 
 }  // namespace
 
-void addControllerKeys(std::vector<KeySpec>& t) {
+namespace {
+
+// robots.controller: its type and the constant, scripted and wander parameters.
+void addCalibrationControllerKeys(std::vector<KeySpec>& t) {
   using ctl::ConstantParams;
-  using ctl::Oc2Params;
   using ctl::WanderParams;
   const Range speed = closed(-kMaxSpeed, kMaxSpeed);
   t.push_back(controllerMapKey());
@@ -213,6 +215,11 @@ void addControllerKeys(std::vector<KeySpec>& t) {
       "random_turn_rate", "1/s",
       "rate of spontaneous turns in open space (Poisson process); 0 = turn only at obstacles",
       &WanderParams::random_turn_rate, atLeast(0)));
+}
+
+// OC2's masks and veer actions (Algorithm 1).
+void addOc2ActionKeys(std::vector<KeySpec>& t) {
+  using ctl::Oc2Params;
   t.push_back(controllerKey(
       "puck_mask", "bits",
       "PUCK_MASK: orderings (bits 0..5 of Algorithm 1) in which a puck seen on the left "
@@ -246,6 +253,11 @@ void addControllerKeys(std::vector<KeySpec>& t) {
   t.push_back(controllerKeyAt<Oc2Params>(
       "recovery", "-", "run Algorithm 1's recovery (lines 1-4)",
       [](Oc2Params& p) -> bool& { return p.recovery; }, Range{}));
+}
+
+// OC2's stuck recovery and its odometry.
+void addOc2RecoveryKeys(std::vector<KeySpec>& t) {
+  using ctl::Oc2Params;
   t.push_back(controllerKey(
       "recovery_window", "s",
       "recovery starts when no field reading moved more than recovery_change over this window",
@@ -291,6 +303,14 @@ void addControllerKeys(std::vector<KeySpec>& t) {
   t.push_back(controllerKeyAt<Oc2Params>(
       "full_speed", "m/s", "firmware's belt speed at setSpeeds +-400",
       [](Oc2Params& p) -> double& { return p.drive.full_speed; }, above(0)));
+}
+
+}  // namespace
+
+void addControllerKeys(std::vector<KeySpec>& t) {
+  addCalibrationControllerKeys(t);
+  addOc2ActionKeys(t);
+  addOc2RecoveryKeys(t);
 }
 
 }  // namespace zt::desc::detail

@@ -3,7 +3,10 @@
 
 namespace zt::desc::detail {
 
-void addPhysicsKeys(std::vector<KeySpec>& t) {
+namespace {
+
+// The step rate, solver and contact materials.
+void addSolverKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey("physics.rate", "Hz",
                         "Fixed physics step rate; a trial takes a whole number of steps",
                         ZT_FIELD(physics.rate), above(0)));
@@ -36,6 +39,10 @@ void addPhysicsKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey("physics.restitution", "-",
                         "Coefficient of restitution of every contact: 0 = no bounce, 1 = elastic",
                         ZT_FIELD(physics.restitution), closed(0, 1)));
+}
+
+// Collision detection: thresholds, margins, speculative contacts, sleeping.
+void addContactKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
       "physics.contact_breaking_threshold", "m",
       "Distance at which Bullet drops a persistent contact point (gContactBreakingThreshold)",
@@ -62,6 +69,10 @@ void addPhysicsKeys(std::vector<KeySpec>& t) {
       "Let resting bodies sleep (not simulated until touched): faster, and pucks at rest stay "
       "exactly still",
       ZT_FIELD(physics.sleeping)));
+}
+
+// physics.fidelity and what physics.fast.* changes.
+void addFidelityKeys(std::vector<KeySpec>& t) {
   t.push_back(choiceKey(
       "physics.fidelity",
       "How Bullet is used: full (the validation model) or fast (the physics.fast.* settings "
@@ -85,6 +96,14 @@ void addPhysicsKeys(std::vector<KeySpec>& t) {
                       "only (no pitch or roll); off by default: it breaks the track drive, "
                       "docs/fidelity.md",
                       ZT_FIELD(physics.fast.planar)));
+}
+
+}  // namespace
+
+void addPhysicsKeys(std::vector<KeySpec>& t) {
+  addSolverKeys(t);
+  addContactKeys(t);
+  addFidelityKeys(t);
 }
 
 }  // namespace zt::desc::detail

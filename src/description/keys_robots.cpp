@@ -4,7 +4,10 @@
 
 namespace zt::desc::detail {
 
-void addRobotKeys(std::vector<KeySpec>& t) {
+namespace {
+
+// robots.count, body and placement, the control clock and the marker.
+void addRobotPlacementKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey("robots.count", "-", "Number of Zumo 32U4 robots in the arena",
                         ZT_FIELD(robots.count), atLeast(0)));
   t.push_back(
@@ -43,6 +46,10 @@ void addRobotKeys(std::vector<KeySpec>& t) {
                         "Height of the marker's centre above the screen",
                         ZT_FIELD(robots.marker.height), openClosed(0, 0.2)));
   addControllerKeys(t);
+}
+
+// robots.motor.* and robots.drive.*: gearmotors and tracks.
+void addRobotDriveKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
       "robots.motor.gear_ratio", "-",
       "Nominal gearbox ratio (:1) of the Pololu HP micro metal gearmotors: 50, 75 or 100; sets "
@@ -71,7 +78,10 @@ void addRobotKeys(std::vector<KeySpec>& t) {
       numberKey("robots.drive.sprocket_radius", "m",
                 "Effective drive sprocket radius that converts belt speed into encoder counts",
                 ZT_FIELD(robots.drive.sprocket_radius), above(0)));
+}
 
+// robots.phototransistors.*: the four light sensors under the robot.
+void addPhototransistorKeys(std::vector<KeySpec>& t) {
   t.push_back(namesKey(
       "robots.phototransistors.sensors",
       "Robot URDF frames (z toward the screen) of the four phototransistors, left to right: L "
@@ -108,6 +118,14 @@ void addRobotKeys(std::vector<KeySpec>& t) {
       "Control ticks by which L and R lag (a fixed-length queue standing in for sensors further "
       "back); 0 = no delay",
       ZT_FIELD(robots.phototransistors.queue_length), closed(0, 10000)));
+}
+
+}  // namespace
+
+void addRobotKeys(std::vector<KeySpec>& t) {
+  addRobotPlacementKeys(t);
+  addRobotDriveKeys(t);
+  addPhototransistorKeys(t);
 }
 
 }  // namespace zt::desc::detail
