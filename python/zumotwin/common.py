@@ -1,4 +1,5 @@
-"""What every Python subcommand shares: the one-line error contract, the binary, atomic writes."""
+"""What every Python subcommand shares: the one-line error contract, the YAML file reader, the
+binary, atomic writes."""
 
 import os
 import shutil
@@ -7,6 +8,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import yaml
+
 
 class InputError(Exception):
     """Bad input: reported as `zumotwin: <file>: <field>: <what>` with exit code 2."""
@@ -14,6 +17,17 @@ class InputError(Exception):
     def __init__(self, file, field, what):
         super().__init__(f"zumotwin: {file}: {field}: {what}")
         self.file, self.field, self.what = str(file), field, what
+
+
+def read_yaml(path, field="file"):
+    """The YAML document in a file; an unreadable or malformed file is an InputError on `field`."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return yaml.safe_load(f)
+    except OSError as err:
+        raise InputError(path, field, f"cannot read ({err.strerror})") from None
+    except yaml.YAMLError as err:
+        raise InputError(path, field, "not YAML: " + " ".join(str(err).split())) from None
 
 
 def main_guard(main):

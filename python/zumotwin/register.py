@@ -9,9 +9,7 @@ optional mirror). `load` checks every field and that today's value lies in the r
 import math
 import subprocess
 
-import yaml
-
-from zumotwin.common import InputError
+from zumotwin.common import InputError, read_yaml
 
 KINDS = ("real", "int", "choice")
 GROUPS = ("controller", "camera", "field", "physics", "noise", "geometry")
@@ -79,13 +77,7 @@ def _check_entry(path, i, e):
 
 def load(path, world_keys=None):
     """The entries of a register file, checked; InputError names the file and the field."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            doc = yaml.safe_load(f)
-    except OSError as err:
-        raise InputError(path, "unknowns", f"cannot read ({err.strerror})") from None
-    except yaml.YAMLError as err:
-        raise InputError(path, "unknowns", "not YAML: " + " ".join(str(err).split())) from None
+    doc = read_yaml(path, "unknowns")
     if not isinstance(doc, dict) or not isinstance(doc.get("unknowns"), list):
         raise InputError(path, "unknowns", "a top-level list `unknowns:`")
     for f in doc:

@@ -30,10 +30,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from zumotwin import register
-from zumotwin.common import InputError, main_guard, write_atomic, zumotwin_binary
+from zumotwin.common import InputError, main_guard, read_yaml, write_atomic, zumotwin_binary
 from zumotwin import evaluate as ev
 
 ROOT = ev.ROOT
@@ -51,13 +50,7 @@ def _positive_int(path, field, v):
 
 def load_config(path, world_keys=None):
     """The sensitivity file, checked; returns a dict with the entries resolved."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            doc = yaml.safe_load(f)
-    except OSError as err:
-        raise InputError(path, "file", f"cannot read ({err.strerror})") from None
-    except yaml.YAMLError as err:
-        raise InputError(path, "file", "not YAML: " + " ".join(str(err).split())) from None
+    doc = read_yaml(path)
     if not isinstance(doc, dict):
         raise InputError(path, "file", "a map of " + ", ".join(FIELDS))
     for k in doc:

@@ -15,6 +15,7 @@
 #include "description/unknowns.hpp"
 #include "description/urdf_loader.hpp"
 #include "description/world_loader.hpp"
+#include "support/shipped_yaml.hpp"
 
 namespace zt::desc {
 namespace {
@@ -62,39 +63,32 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
     }
   }
   for (const fs::path& world : filesWithExtension(root / "worlds", ".yaml", true)) {
-    if (world.parent_path().filename() == "experiments") continue;  // experiment files, below
     try {
-      if (world.filename() == "shape.yaml") {
-        loadShape(world);  // worlds/fields/<name>/shape.yaml: a field's shape, not a world
-        continue;
+      switch (test::classifyShippedYaml(world)) {
+        case test::ShippedYaml::World:
+          loadWorld(world);
+          break;
+        case test::ShippedYaml::Experiment:  // EveryShippedExperimentLoads, below
+          break;
+        case test::ShippedYaml::Shape:
+          loadShape(world);
+          break;
+        case test::ShippedYaml::Skirt:
+          loadSkirtFile(world);
+          break;
+        case test::ShippedYaml::Unknowns:  // world keys only
+          for (const Unknown& u : loadUnknowns(world)) {
+            EXPECT_TRUE(std::any_of(worldKeys().begin(), worldKeys().end(),
+                                    [&](const KeyInfo& k) { return k.key == u.key; }))
+                << world << ": " << u.key;
+          }
+          break;
+        case test::ShippedYaml::Profile:
+          loadWorld(root / "worlds" / "line.yaml", loadProfile(world));
+          break;
+        case test::ShippedYaml::PythonInput:  // python/tests/ (test_sensitivity.py,
+          break;                              // test_objective.py, test_validation_records.py)
       }
-      if (world.parent_path().filename() == "skirts") {
-        loadSkirtFile(world);  // SKIRT.yaml files (worlds/skirt/skirts/), not worlds
-        continue;
-      }
-      if (world.filename() == "unknowns.yaml") {  // the register of unknowns: world keys only
-        for (const Unknown& u : loadUnknowns(world)) {
-          EXPECT_TRUE(std::any_of(worldKeys().begin(), worldKeys().end(),
-                                  [&](const KeyInfo& k) { return k.key == u.key; }))
-              << world << ": " << u.key;
-        }
-        continue;
-      }
-      if (world.parent_path().filename() == "profiles") {  // overlays of the default trial
-        loadWorld(root / "worlds" / "line.yaml", loadProfile(world));
-        continue;
-      }
-      // Sensitivity files (worlds/calibration/sensitivity-table1.yaml and its kin) are sensitivity.py's;
-      // python/tests/test_sensitivity.py loads them.
-      if (world.filename().string().starts_with("sensitivity-")) continue;
-      // Calibration files (zumotwin calibrate: worlds/calibration/example.yaml, table1.yaml) and
-      // trial records (zumotwin validate: worlds/validation/) are the Python tools' inputs, not
-      // worlds; python/tests/test_objective.py and test_validation_records.py read them.
-      if (world.parent_path().filename() == "validation" ||
-          (world.parent_path().filename() == "calibration" &&
-           (world.filename() == "example.yaml" || world.filename() == "table1.yaml")))
-        continue;
-      loadWorld(world);
     } catch (const InputError& e) {
       ADD_FAILURE() << world << ": " << e.what();
     }

@@ -6,38 +6,28 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "description/world_loader.hpp"
-#include "physics/motor.hpp"
 #include "sim/world.hpp"
+#include "support/shipped_yaml.hpp"
+#include "support/tracked_drive.hpp"
 
 namespace zt::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kGauge = 0.085;  // m, urdf/zumo32u4.urdf track centres
+using test::beltSpeedFor;
+using test::measureInterval;
+using test::predictedYawRate;
+using test::runFor;
+using test::wrap;
 
 std::string hex(std::uint64_t v) {
   char s[17];
   std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
   return s;
-}
-
-void runFor(World& w, double seconds) {
-  const auto steps = std::llround(seconds * w.description().physics.rate);
-  for (long long i = 0; i < steps; ++i) w.step();
-}
-
-double wrap(double a) {
-  return std::remainder(a, 2 * std::numbers::pi);
-}
-
-double beltSpeedFor(int command) {
-  return command / 400.0 * phys::gearboxFor(75).free_speed;
 }
 
 // The state hashes of `zumotwin run` before physics.fidelity existed: full must keep them.
@@ -76,14 +66,7 @@ TEST(Fidelity, FastLoadsAndStepsEveryShippedWorld) {
   for (const auto& e : fs::recursive_directory_iterator(root / "worlds")) {
     const fs::path& p = e.path();
     if (!e.is_regular_file() || p.extension() != ".yaml") continue;
-    // Not worlds: experiments, skirts, profiles (overlays), trial records, a field's shape, and
-    // the Python tools' inputs in worlds/calibration/ (tests/description/shipped_files_test.cpp).
-    const std::string parent = p.parent_path().filename().string();
-    const std::string name = p.filename().string();
-    if (parent == "experiments" || parent == "skirts" || parent == "profiles" ||
-        parent == "validation" || name == "shape.yaml" || name == "unknowns.yaml" ||
-        name == "table1.yaml" || name == "example.yaml" || name.starts_with("sensitivity-"))
-      continue;
+    if (test::classifyShippedYaml(p) != test::ShippedYaml::World) continue;
     SCOPED_TRACE(p.string());
     const auto d = desc::loadWorld(p, {{"physics.fidelity", "fast"}, {"camera.mode", "geometric"}});
     EXPECT_EQ(d.physics.fidelity, desc::Fidelity::Fast);
@@ -107,10 +90,8 @@ class BothFidelities : public ::testing::TestWithParam<const char*> {
 // worlds/calibration/straight.yaml: 200 of 400 on both tracks.
 TEST_P(BothFidelities, CalibrationStraightRunsAtTheBeltSpeed) {
   World w(world("worlds/calibration/straight.yaml"));
-  runFor(w, 1.0);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 1.0);
-  const Pose2 b = w.robot(0).pose;
+  const test::Interval i = measureInterval(w, 1.0, 1.0);
+  const Pose2 a = i.start, b = i.end;
   EXPECT_NEAR(b.x - a.x, beltSpeedFor(200), 0.02 * beltSpeedFor(200));
   EXPECT_NEAR(b.y, 0.464, 0.003);
   EXPECT_NEAR(b.yaw, 0.0, 0.01);
@@ -119,14 +100,10 @@ TEST_P(BothFidelities, CalibrationStraightRunsAtTheBeltSpeed) {
 // worlds/calibration/spin.yaml: -200 / 200, the yaw rate the calibrated track width predicts.
 TEST_P(BothFidelities, CalibrationSpinTurnsAtThePredictedRate) {
   World w(world("worlds/calibration/spin.yaml"));
-  runFor(w, 1.0);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 0.5);
-  const Pose2 b = w.robot(0).pose;
-  const auto [left, right] = w.beltSpeedsUsed(0);
-  const double eta = w.description().robots.drive.steering_efficiency;
-  const double predicted = eta * (right - left) / kGauge;  // rad/s
-  EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.5, predicted, 0.04 * predicted);
+  const test::Interval spin = measureInterval(w, 1.0, 0.5);
+  const Pose2 b = spin.end;
+  const double predicted = predictedYawRate(w, spin);  // rad/s
+  EXPECT_NEAR(wrap(b.yaw - spin.start.yaw) / 0.5, predicted, 0.04 * predicted);
   EXPECT_NEAR(b.x, 0.8245, 0.03);
   EXPECT_NEAR(b.y, 0.464, 0.03);
 }
@@ -152,13 +129,8 @@ TEST_P(BothFidelities, CalibrationScriptedSquareEndsWhereFullEnds) {
 // A puck pinned between a full-speed robot and the wall neither sinks through the screen nor
 // tunnels out, at either fidelity.
 TEST_P(BothFidelities, SqueezedPuckDoesNotSinkOrTunnel) {
-  World w(
-      world("worlds/line.yaml", {{"robots.count", "1"},
-                                 {"robots.poses", "[[1.35, 0.464, 0.0]]"},
-                                 {"robots.controller", "{type: constant, left: 400, right: 400}"},
-                                 {"pucks.count", "1"},
-                                 {"pucks.poses", "[[1.62, 0.464]]"},
-                                 {"trial.duration", "5"}}));
+  World w(world("worlds/line.yaml", test::oneRobotOverrides("[1.35, 0.464, 0.0]", 400, 400,
+                                                            "[[1.62, 0.464]]", 1, 5.0)));
   runFor(w, 5.0);
   const Vec3 p = w.puckPosition(0);
   EXPECT_LT(p.x(), w.description().arena.width);

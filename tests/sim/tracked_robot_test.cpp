@@ -8,47 +8,30 @@
 #include <vector>
 
 #include "description/world_loader.hpp"
-#include "physics/motor.hpp"
 #include "sim/world.hpp"
+#include "support/tracked_drive.hpp"
 
 namespace zt::sim {
 namespace {
 
-constexpr double kGauge = 0.085;  // m, urdf/zumo32u4.urdf track centres
+using test::beltSpeedFor;
+using test::measureInterval;
+using test::predictedYawRate;
+using test::runFor;
+using test::wrap;
 
 // One robot at `pose` with a constant command, no pucks unless given.
 desc::WorldDescription oneRobot(const std::string& pose, int left, int right,
                                 const std::string& pucks = "[]", int puck_count = 0,
                                 double duration = 4.0) {
   return desc::loadWorld("worlds/line.yaml",
-                         {{"robots.count", "1"},
-                          {"robots.poses", "[" + pose + "]"},
-                          {"robots.controller", "{type: constant, left: " + std::to_string(left) +
-                                                    ", right: " + std::to_string(right) + "}"},
-                          {"pucks.count", std::to_string(puck_count)},
-                          {"pucks.poses", pucks},
-                          {"trial.duration", std::to_string(duration)}});
-}
-
-void runFor(World& w, double seconds) {
-  const auto steps = std::llround(seconds * w.description().physics.rate);
-  for (long long i = 0; i < steps; ++i) w.step();
-}
-
-double beltSpeedFor(int command) {
-  return command / 400.0 * phys::gearboxFor(75).free_speed;
-}
-
-double wrap(double a) {
-  return std::remainder(a, 2 * std::numbers::pi);
+                         test::oneRobotOverrides(pose, left, right, pucks, puck_count, duration));
 }
 
 TEST(TrackedRobot, DrivesStraightAtCommandedSpeed) {
   World w(oneRobot("[0.3, 0.464, 0.0]", 200, 200));
-  runFor(w, 1.0);  // 20 motor time constants: at speed
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 1.0);
-  const Pose2 b = w.robot(0).pose;
+  const test::Interval i = measureInterval(w, 1.0, 1.0);  // after 20 motor time constants
+  const Pose2 a = i.start, b = i.end;
   EXPECT_NEAR(b.x - a.x, beltSpeedFor(200), 0.02 * beltSpeedFor(200));
   EXPECT_NEAR(b.y, 0.464, 0.003);
   EXPECT_NEAR(b.yaw, 0.0, 0.01);
@@ -56,17 +39,13 @@ TEST(TrackedRobot, DrivesStraightAtCommandedSpeed) {
 
 TEST(TrackedRobot, SpinsInPlaceAtTheRateTheCalibratedTrackWidthPredicts) {
   World w(oneRobot("[0.8, 0.46, 0.0]", -200, 200));
-  runFor(w, 1.0);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 0.5);
-  const Pose2 b = w.robot(0).pose;
+  const test::Interval spin = measureInterval(w, 1.0, 0.5);
+  const Pose2 b = spin.end;
   // A spin loads the motors (lateral friction resists the yaw), so the belts run below the
   // unloaded speed; the calibrated track width relates yaw rate to the belt speeds that ran.
-  const auto [left, right] = w.beltSpeedsUsed(0);
-  ASSERT_LT(right, beltSpeedFor(200));
-  const double eta = w.description().robots.drive.steering_efficiency;
-  const double predicted = eta * (right - left) / kGauge;  // rad/s
-  EXPECT_NEAR(wrap(b.yaw - a.yaw) / 0.5, predicted, 0.04 * predicted);
+  ASSERT_LT(spin.right, beltSpeedFor(200));
+  const double predicted = predictedYawRate(w, spin);  // rad/s
+  EXPECT_NEAR(wrap(b.yaw - spin.start.yaw) / 0.5, predicted, 0.04 * predicted);
   // Spins about a point near, not at, the origin (the COM sits 6.3 mm ahead, models/README.md),
   // and that point wanders as the six track contacts slip: 4-7 cm in 6 s of spinning, measured
   // with both Bullet's default solver settings and ours. After 1.5 s it is within three
@@ -84,11 +63,7 @@ TEST(TrackedRobot, ASpinLoadsTheMotorsSoTheBeltsRunBelowTheirUnloadedSpeed) {
   constexpr double kBelt = 0.822;  // of the unloaded belt speed, measured 0.8224
   constexpr double kRate = 4.93;   // rad/s, measured 4.935
   World w(oneRobot("[0.8, 0.46, 0.0]", -200, 200));
-  runFor(w, 1.0);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 0.5);
-  const Pose2 b = w.robot(0).pose;
-  const auto [left, right] = w.beltSpeedsUsed(0);
+  const auto [a, b, left, right] = measureInterval(w, 1.0, 0.5);
   const double belt_ratio = 0.5 * (right - left) / beltSpeedFor(200);
   const double rate = wrap(b.yaw - a.yaw) / 0.5;  // rad/s
   EXPECT_NEAR(belt_ratio, kBelt, 0.03);
@@ -97,14 +72,10 @@ TEST(TrackedRobot, ASpinLoadsTheMotorsSoTheBeltsRunBelowTheirUnloadedSpeed) {
 
 TEST(TrackedRobot, ArcsForUnequalCommands) {
   World w(oneRobot("[0.8, 0.6, 0.0]", 300, 100));
-  runFor(w, 0.5);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 0.25);
-  const Pose2 b = w.robot(0).pose;
-  const auto [left, right] = w.beltSpeedsUsed(0);
-  const double eta = w.description().robots.drive.steering_efficiency;
-  const double v = 0.5 * (left + right);
-  const double omega = eta * (right - left) / kGauge;  // negative: turns right
+  const test::Interval arc = measureInterval(w, 0.5, 0.25);
+  const Pose2 a = arc.start, b = arc.end;
+  const double v = 0.5 * (arc.left + arc.right);
+  const double omega = predictedYawRate(w, arc);  // negative: turns right
   EXPECT_LT(omega, 0.0);
   // Within 6 %: the calibration (0.77) was made on a spin, and an arc loads the tracks less
   // evenly (5.2 % measured with the camera mount of docs/oc2-diagnosis.md §3).
@@ -116,10 +87,8 @@ TEST(TrackedRobot, ArcsForUnequalCommands) {
 
 TEST(TrackedRobot, ReversesForNegativeCommands) {
   World w(oneRobot("[1.3, 0.464, 0.3]", -200, -200));
-  runFor(w, 0.5);
-  const Pose2 a = w.robot(0).pose;
-  runFor(w, 1.0);
-  const Pose2 b = w.robot(0).pose;
+  const test::Interval i = measureInterval(w, 0.5, 1.0);
+  const Pose2 a = i.start, b = i.end;
   const double along = (b.x - a.x) * std::cos(0.3) + (b.y - a.y) * std::sin(0.3);
   EXPECT_NEAR(along, -beltSpeedFor(200), 0.02 * beltSpeedFor(200));
 }
