@@ -1,5 +1,5 @@
 # Every third-party library is found here once; each is then linked by exactly one src/ folder
-# (Bullet: physics; urdfdom, assimp, yaml-cpp: description, which reads every input file; OSMesa:
+# (Bullet: physics; urdfdom, assimp, yaml-cpp, libpng: description, which reads every input file; OSMesa:
 # render; CLI11: cli; nlohmann-json: experiment, which writes the outputs). Tests may use any.
 # Traps are in docs/engineering-notes.md §2.
 find_package(PkgConfig REQUIRED)
@@ -12,6 +12,7 @@ target_include_directories(zumotwin_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIR
 target_link_libraries(zumotwin_bullet INTERFACE ${BULLET_LIBRARIES})
 
 find_package(urdfdom REQUIRED)          # no version: Debian ships no config-version file
+find_package(console_bridge REQUIRED)   # urdfdom's logger; description/ collects its messages
 find_package(assimp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

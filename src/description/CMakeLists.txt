@@ -24,4 +24,4 @@ add_library(zt_description
 # world_description.hpp holds control/params.hpp and vision/signature.hpp structs.
 target_link_libraries(zt_description
   PUBLIC zt_core zt_skirt zt_control zt_vision
-  PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp PNG::PNG)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge assimp::assimp yaml-cpp PNG::PNG)

@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""Fail where a src/ library's links and its includes disagree.
+
+    /usr/bin/python3 scripts/check-layering.py [ROOT]
+
+Every folder src/X/ is one CMake target: the library zt_X (src/cli/ is the `zumotwin`
+executable). For each, the project headers its files include (`#include "Y/..."`, Y another
+folder of src/) must be exactly the zt_Y its target_link_libraries names: an include without the
+link compiles only through another library's PUBLIC links, and a link without an include is a
+dependency nothing uses. And only render/ may link OSMesa: a library that does not render does not
+link it. Prints `src/X/CMakeLists.txt: what` for each disagreement and exits 1 if there is any.
+
+Written by hand: CMake checks neither (include-what-you-use checks headers, not targets).
+"""
+import pathlib
+import re
+import sys
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([\w-]+)/', re.M)
+LINKS = re.compile(r"target_link_libraries\(\s*([\w:-]+)(.*?)\)", re.S)
+TARGET = re.compile(r"add_(?:library|executable)\(\s*([\w-]+)")
+SOURCES = (".cpp", ".hpp", ".h")
+RENDERER = "render"  # the one folder that may link OSMesa
+
+
+def folder_report(folder, folders):
+    cmake = (folder / "CMakeLists.txt").read_text()
+    targets = TARGET.findall(cmake)
+    if not targets:
+        return []
+    target = targets[0]
+    linked = set()
+    for name, body in LINKS.findall(cmake):
+        if name == target:
+            linked.update(re.findall(r"[\w:-]+", re.sub(r"#[^\n]*", "", body)))
+    included = set()
+    for f in sorted(folder.rglob("*")):
+        if f.suffix in SOURCES:
+            included.update(y for y in INCLUDE.findall(f.read_text(errors="replace"))
+                            if y in folders and y != folder.name)
+    wanted = {"zt_" + y for y in included}
+    have = {lib for lib in linked if lib.startswith("zt_")}
+    where = f"src/{folder.name}/CMakeLists.txt"
+    out = [f"{where}: {target} includes {lib[3:]}/ but does not link {lib}"
+           for lib in sorted(wanted - have)]
+    out += [f"{where}: {target} links {lib} but includes nothing of {lib[3:]}/"
+            for lib in sorted(have - wanted)]
+    if folder.name != RENDERER and any("OSMESA" in lib.upper() for lib in linked):
+        out.append(f"{where}: {target} links OSMesa, which only {RENDERER}/ may")
+    return out
+
+
+def main(argv):
+    root = pathlib.Path(argv[1] if len(argv) > 1 else ".")
+    src = root / "src"
+    folders = {d.name for d in src.iterdir() if (d / "CMakeLists.txt").is_file()}
+    problems = [p for name in sorted(folders) for p in folder_report(src / name, folders)]
+    for p in problems:
+        print(p)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
