@@ -2,8 +2,9 @@
 import importlib.util
 import os
 import pathlib
-import subprocess
-import sys
+
+import script_tree
+from script_tree import tree
 
 SHARED = "sha" + "red"  # spelt in pieces, as in scripts/check-references.py
 
@@ -11,16 +12,7 @@ SCRIPT = pathlib.Path(__file__).resolve().parents[2] / "scripts" / "check-refere
 
 
 def run(root):
-    out = subprocess.run([sys.executable, str(SCRIPT), str(root)], capture_output=True, text=True)
-    return out.returncode, out.stdout.splitlines()
-
-
-def tree(tmp_path, files):
-    for rel, text in files.items():
-        p = tmp_path / rel
-        p.parent.mkdir(parents=True, exist_ok=True)
-        p.write_text(text)
-    return tmp_path
+    return script_tree.run(SCRIPT, root)
 
 
 PAGE = "# Page\n\n## 1. One\n\n## 2. Two\n\n### 2.1 Two and a bit\n"
