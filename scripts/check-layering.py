@@ -3,12 +3,13 @@
 
     /usr/bin/python3 scripts/check-layering.py [ROOT]
 
-Every folder src/X/ is one CMake target: the library zt_X (src/cli/ is the `zumotwin`
-executable). For each, the project headers its files include (`#include "Y/..."`, Y another
-folder of src/) must be exactly the zt_Y its target_link_libraries names: an include without the
+Every folder of src/ is one CMake target: the library zt_<folder> (src/cli/ is the `zumotwin`
+executable). For each, the project headers its files include (`#include "<other folder>/..."`)
+must be exactly the zt_<other folder> its target_link_libraries names: an include without the
 link compiles only through another library's PUBLIC links, and a link without an include is a
 dependency nothing uses. And only render/ may link OSMesa: a library that does not render does not
-link it. Prints `src/X/CMakeLists.txt: what` for each disagreement and exits 1 if there is any.
+link it. Prints `<folder's CMakeLists.txt>: what` for each disagreement and exits 1 if there is
+any.
 
 Written by hand: CMake checks neither (include-what-you-use checks headers, not targets).
 """
