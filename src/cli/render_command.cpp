@@ -12,15 +12,16 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/scene_from_world.hpp"
 #include "cli/world_options.hpp"
 #include "core/error.hpp"
 #include "core/lens.hpp"
 #include "core/paths.hpp"
+#include "core/steps.hpp"
 #include "description/image_file.hpp"
 #include "description/signature_file.hpp"
 #include "render/annotate.hpp"
 #include "render/renderer.hpp"
+#include "sensors/render_scene.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
 
@@ -104,7 +105,7 @@ void checkArgs(const RenderArgs& a, const desc::WorldDescription& w) {
 void writeFrames(const RenderArgs& a, const desc::WorldDescription& w, sim::World& world,
                  render::Renderer& renderer, const std::vector<vision::Signature>& sigs,
                  const fs::path& out, double t) {
-  const render::SceneState scene = sceneOf(world);
+  const render::SceneState scene = sensors::sceneOf(world.physics());
   const std::string tag = timeTag(t);
   desc::writePngFile(out / ("overhead_" + tag + ".png"), renderer.renderOverhead(scene, a.width));
   for (int i = 0; i < world.robotCount(); ++i) {
@@ -137,17 +138,17 @@ int runRenderCommand(RenderArgs a) {
   sim::World world(w);
   render::Renderer renderer(w, render::cameraRenderOptions(w));
   const double rate = w.physics.rate;
-  auto stepOf = [&](double t) { return static_cast<std::int64_t>(std::llround(t * rate)); };
+  auto stepOf = [&](double t) { return stepsIn(t, rate); };
   std::unique_ptr<VideoWriter> video;
   std::int64_t next_video = 0, video_frames = 0;
-  const std::int64_t video_steps = std::max<std::int64_t>(1, std::llround(rate / kVideoFps));
+  const std::int64_t video_steps = stepsPerEvent(rate, kVideoFps);
   const std::int64_t last = a.video ? world.totalSteps() : stepOf(a.times.back());
   std::size_t next_time = 0;
   for (std::int64_t step = 0;; ++step) {
     while (next_time < a.times.size() && stepOf(a.times[next_time]) == step)
       writeFrames(a, w, world, renderer, sigs, out, a.times[next_time++]);
     if (a.video && step == next_video) {
-      const ImageRgba8 frame = renderer.renderOverhead(sceneOf(world), a.width);
+      const ImageRgba8 frame = renderer.renderOverhead(sensors::sceneOf(world.physics()), a.width);
       if (!video)
         video = std::make_unique<VideoWriter>(out / "trial.mp4", frame.width, frame.height);
       video->add(frame);

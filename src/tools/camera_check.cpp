@@ -3,12 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/steps.hpp"
 #include "sensors/pixy.hpp"
 #include "sensors/rendered_pixy.hpp"
 #include "sim/world.hpp"
 #include "vision/view_flags.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 constexpr const char* kFlagNames[3] = {"puck_left", "robot_left", "robot_right"};
@@ -77,11 +78,10 @@ CameraCheckResult runCameraCheck(const desc::WorldDescription& world, double dur
   sensors::RenderedPixy ren(driving);
   const sensors::PixyRange range(driving);
   const desc::CameraDef& def = driving.camera;
-  const auto steps_per_frame =
-      static_cast<std::int64_t>(std::llround(driving.physics.rate / def.frame_rate));
+  const std::int64_t steps_per_frame = stepsPerEvent(driving.physics.rate, def.frame_rate);
   CameraCheckResult r;
   for (std::int64_t s = 0; s < w.totalSteps(); ++s) {
-    if (s % std::max<std::int64_t>(1, steps_per_frame) == 0) {
+    if (s % steps_per_frame == 0) {
       for (int i = 0; i < w.robotCount(); ++i) {
         const sensors::WorldView view{w.physics(), driving};
         const auto g = geo.frame(view, i);
@@ -140,4 +140,4 @@ void printCameraCheck(std::ostream& out, const CameraCheckResult& r, std::size_t
   }
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

@@ -12,10 +12,11 @@
 #include "core/arena_image.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/steps.hpp"
 #include "sensors/phototransistor.hpp"
 #include "sim/world.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 constexpr double kNearGoal = 0.15;    // m, "near the goal" distance, as the orbit tests use
@@ -145,7 +146,7 @@ KinematicResult runKinematic(const desc::WorldDescription& w, const Pose2& start
   const auto offsets = robotSensorOffsets(w);
   const double dt = 1.0 / w.robots.control_rate;
   const auto queue = static_cast<std::size_t>(std::max(0, w.robots.phototransistors.queue_length));
-  const auto ticks = static_cast<long long>(std::llround(o.duration / dt));
+  const std::int64_t ticks = stepsIn(o.duration, w.robots.control_rate);
   const double lag = o.lag < 0.0 ? w.robots.motor.time_constant : o.lag;
   const double keep = lag > 0.0 ? 1.0 - std::exp(-dt / lag) : 1.0;  // per-tick lag step
 
@@ -223,4 +224,4 @@ std::vector<Pose2> defaultKinematicStarts(const desc::WorldDescription& w) {
           {0.5 * W, 0.81 * H, 3.1}};
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools

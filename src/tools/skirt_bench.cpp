@@ -17,14 +17,16 @@
 #include "control/params.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/steps.hpp"
 #include "description/image_file.hpp"
 #include "description/world_loader.hpp"
 #include "experiment/files.hpp"
 #include "render/renderer.hpp"
+#include "sensors/render_scene.hpp"
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
 
-namespace zt::exp {
+namespace zt::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -360,8 +362,7 @@ SkirtTrialResult runSkirtTrial(const desc::WorldDescription& world, const SkirtS
   r.approach_speed = setup.approach_speed;
 
   sim::World sw(w);
-  const std::int64_t per_tick =
-      std::max<std::int64_t>(1, std::llround(w.physics.rate / w.robots.control_rate));
+  const std::int64_t per_tick = stepsPerEvent(w.physics.rate, w.robots.control_rate);
   std::vector<StuckWatch> watch(static_cast<std::size_t>(sw.robotCount()));
   for (int i = 0; i < sw.robotCount(); ++i)
     watch[static_cast<std::size_t>(i)].ref = sw.robot(i).pose;
@@ -493,10 +494,10 @@ class TrialRenderer {
 
   ImageRgba8 startAndEnd(const desc::WorldDescription& trial_world) {
     sim::World sw(trial_world);
-    const render::SceneState start = sceneOf(sw);
+    const render::SceneState start = sensors::sceneOf(sw.physics());
     Eigen::AlignedBox2d region = regionOf(sw);
     while (sw.stepCount() < sw.totalSteps() && !sw.failed()) sw.step();
-    const render::SceneState end = sceneOf(sw);
+    const render::SceneState end = sensors::sceneOf(sw.physics());
     region.extend(regionOf(sw));
     const ImageRgba8 a = crop(renderer_.renderOverhead(start, width_), region);
     const ImageRgba8 b = crop(renderer_.renderOverhead(end, width_), region);
@@ -510,13 +511,6 @@ class TrialRenderer {
   }
 
  private:
-  static render::SceneState sceneOf(const sim::World& sw) {
-    render::SceneState s;
-    for (int i = 0; i < sw.robotCount(); ++i) s.robots.push_back(sw.physics().robotPose(i));
-    for (int i = 0; i < sw.puckCount(); ++i) s.pucks.push_back(sw.physics().puckPose(i));
-    return s;
-  }
-
   static Eigen::AlignedBox2d regionOf(const sim::World& sw) {
     constexpr double kRobotMargin = 0.17;  // m, beyond a robot's centre (the longest wedge)
     constexpr double kPuckMargin = 0.05;   // m
@@ -606,7 +600,7 @@ void writeRenders(const SkirtBenchRun& run, const Cells& cells, const fs::path& 
 void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int render_width) {
   fs::create_directories(out_dir);
   fs::remove(out_dir / "bench.md");
-  PartFile csv(out_dir / "bench.csv");
+  exp::PartFile csv(out_dir / "bench.csv");
   csv.stream() << "skirt,scenario,trial,ok,success,pucks,pucks_extracted,wall_distance_m,time_to_"
                   "extract_s,lost,passed_under,escaped,stuck,"
                   "approach_angle_rad,approach_offset_m,approach_speed,sim_time_s\n";
@@ -643,7 +637,7 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   }
   csv.commit();
 
-  PartFile md(out_dir / "bench.md");
+  exp::PartFile md(out_dir / "bench.md");
   std::ostream& m = md.stream();
   m << "# Skirt bench\n\n"
     << run.trials << " trials per skirt and scenario, seed " << run.seed << ", " << run.jobs
@@ -690,4 +684,4 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   md.commit();
 }
 
-}  // namespace zt::exp
+}  // namespace zt::tools
