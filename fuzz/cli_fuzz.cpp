@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/command_line_error.hpp"
 #include "core/paths.hpp"
 #include "fuzz_support.hpp"
 
@@ -135,8 +136,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes argv reversed
   try {
     app.parse(reversed);
-  } catch (const CLI::ParseError&) {
-    return 0;  // main.cpp: "zumotwin: command line: ...", exit 2 (help: exit 0)
+  } catch (const CLI::ParseError& e) {
+    // main.cpp: "zumotwin: command line: ...", exit 2 (help: exit 0); one line like any InputError.
+    zt::fuzz::checkInputError(zt::cli::commandLineError(e));
+    return 0;
   }
   const zt::cli::Command* given = nullptr;
   for (const zt::cli::Command& c : commands)
@@ -150,7 +153,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const fs::path back = fs::current_path();
   fs::current_path(cwd);
   int rc = 0;
-  zt::fuzz::expectContract([&] { rc = given->run(); });
+  zt::fuzz::expectContract([&] { rc = zt::cli::runCommand(*given); });
   fs::current_path(back);
   if (rc != 0 && rc != 2)
     zt::fuzz::contractBroken("exit code", given->app->get_name() + " returned " + std::to_string(rc));

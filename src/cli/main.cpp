@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/command_line_error.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -40,13 +41,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zumotwin: command line: %s: see `zumotwin --help`\n", e.what());
+    std::fprintf(stderr, "%s\n", zt::cli::commandLineError(e).what());
     return 2;
   }
 
   try {
     for (const zt::cli::Command& c : commands)
-      if (*c.app) return c.run();
+      if (*c.app) return zt::cli::runCommand(c);
   } catch (const zt::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -1,2 +1,2 @@
-zt_add_test(core_test SOURCES rng_test.cpp arena_image_test.cpp lens_test.cpp geometry_test.cpp
-            LIBS zt_core)
+zt_add_test(core_test SOURCES error_test.cpp rng_test.cpp arena_image_test.cpp lens_test.cpp
+            geometry_test.cpp LIBS zt_core)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -121,6 +122,27 @@ TEST(Cli, UnknownFlagIsBadInput) {
   const Result r = zumotwin("run worlds/line.yaml --sed 3");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("zumotwin: command line: ", 0), 0u) << r.err;
+}
+
+// CLI11 and the loaders quote what they reject; a line break or another control byte in it is shown
+// as an escape, so the error stays one line (fuzz/README.md, "Findings, fixed").
+TEST(Cli, ControlBytesInARejectedArgumentStayOnTheErrorLine) {
+  zt::test::expectOneLineInputError(
+      "run worlds/line.yaml --seed \"$(printf '1\\nx')\"",
+      "zumotwin: command line: Could not convert: --seed = 1\\nx: ", true);
+  zt::test::expectOneLineInputError("run \"$(printf 'no\\nsuch.yaml')\"",
+                                    "zumotwin: no\\nsuch.yaml: file: ", true);
+  zt::test::expectOneLineInputError("run worlds/line.yaml --set \"$(printf 'robots.count=\\r')\"",
+                                    "zumotwin: --set: robots.count: ", true);
+}
+
+TEST(Cli, AnOutputFolderTheSystemRefusesIsBadInput) {
+  const std::string too_long(300, 'a');  // a name over the 255 bytes a file name may have
+  const Result r = zumotwin("run worlds/line.yaml --set trial.duration=0.1 --out " + too_long);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(too_long + ": path: a path the system accepts ("), std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, UrdfWithoutTheExpectedFrameIsBadInput) {
