@@ -44,7 +44,8 @@ std::string yamlText(const YAML::Node& n) {
 
 std::string scalarText(const YAML::Node& n, const std::string& file, const std::string& field,
                        const std::string& expected) {
-  if (!n.IsScalar() || n.Scalar().empty()) throw InputError(file, field, expected);
+  // !n first: IsScalar() of a key the map lacks throws yaml-cpp's InvalidNode.
+  if (!n || !n.IsScalar() || n.Scalar().empty()) throw InputError(file, field, expected);
   return n.Scalar();
 }
 
@@ -73,7 +74,7 @@ std::vector<Override> readFixed(const YAML::Node& n, const std::string& file) {
   if (!n) return out;
   if (!n.IsMap()) throw InputError(file, "set", "a map of world keys to values");
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = detail::mapKey(kv.first, file, "set");
     checkWorldKey(key, file, "set." + key);
     out.push_back({key, yamlText(kv.second)});
   }
@@ -85,7 +86,7 @@ std::vector<GridAxis> readGrid(const YAML::Node& n, const std::string& file) {
   if (!n) return out;
   if (!n.IsMap()) throw InputError(file, "grid", "a map of world keys to lists of values");
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = detail::mapKey(kv.first, file, "grid");
     const std::string field = "grid." + key;
     checkWorldKey(key, file, field);
     const YAML::Node values = kv.second;
@@ -121,7 +122,7 @@ std::vector<Override> readCross(const YAML::Node& n, const ExperimentDescription
     out.push_back({axis.key, text});
   }
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = detail::mapKey(kv.first, e.file, "cross");
     if (!isGridKey(e, key)) throw InputError(e.file, "cross." + key, "a grid key");
   }
   return out;
@@ -207,7 +208,7 @@ ExperimentDescription loadExperiment(const fs::path& file) {
   if (!root.IsMap())
     throw InputError(e.file, "file", "a YAML map (world, grid, trials, seed, ...)");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = detail::mapKey(kv.first, e.file, "file");
     if (!kFields.count(key)) {
       throw InputError(e.file, key,
                        "one of name, world, profile, set, grid, cross, trials, seed, duration, "
@@ -218,7 +219,8 @@ ExperimentDescription loadExperiment(const fs::path& file) {
   const std::string world =
       scalarText(root["world"], e.file, "world", "the path of the base world file");
   e.world = resolvePath(world, file);
-  if (!fs::exists(e.world))
+  std::error_code ec;  // a name the system cannot look up (over 255 bytes) is no world file
+  if (!fs::exists(e.world, ec))
     throw InputError(e.file, "world", "an existing world file, got " + world);
   if (root["profile"]) {
     const std::string profile =

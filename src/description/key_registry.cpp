@@ -44,6 +44,11 @@ std::string oneLine(std::string text) {
   return text.substr(first, last - first + 1);
 }
 
+std::string mapKey(const YAML::Node& key, const std::string& file, const std::string& field) {
+  if (!key.IsScalar()) throw InputError(file, field, "keys that are names, got " + shown(key));
+  return key.Scalar();
+}
+
 bool plainScalar(const YAML::Node& n) {
   return n.IsScalar() && n.Tag() != "!";
 }

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "description/detail/key_table.hpp"
 #include "description/detail/screen.hpp"
 #include "description/urdf_loader.hpp"
 
@@ -21,6 +22,7 @@ const char* const kDefaultTv = "urdf/lg_75uk6190.urdf";
 class ShapeReader {
  public:
   explicit ShapeReader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
 
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const {
     throw InputError(file_, key, expected);
@@ -49,9 +51,11 @@ class ShapeReader {
                                  std::size_t minimum) const {
     const std::string want =
         "a list of at least " + std::to_string(minimum) + " points [x, y] in m";
-    if (!n.IsSequence() || n.size() < minimum) {
+    // IsDefined() first: IsSequence() of a key the map lacks throws yaml-cpp's InvalidNode.
+    if (!n.IsDefined() || !n.IsSequence() || n.size() < minimum) {
       fail(key,
-           want + ", got " + (n.IsSequence() ? std::to_string(n.size()) + " points" : shown(n)));
+           want + ", got " +
+               (n.IsDefined() && n.IsSequence() ? std::to_string(n.size()) + " points" : shown(n)));
     }
     std::vector<ShapePoint> out;
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -115,7 +119,7 @@ ShapePrimitive readPrimitive(const YAML::Node& n, const std::string& key, const 
            "one of segment, polyline, polygon, circle, got " + ShapeReader::shown(type_node));
   }
   for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
+    const std::string k = detail::mapKey(it->first, r.file(), key);
     if (k != "type" && keysOf(*type).count(k) == 0) {
       std::string known;
       for (const std::string& s : keysOf(*type)) known += (known.empty() ? "" : ", ") + s;
@@ -189,7 +193,7 @@ ShapeDescription loadShape(const std::filesystem::path& file, int width_px_overr
   if (!root.IsMap()) r.fail("file", "a YAML map with a `shapes` list");
   static const std::set<std::string> kTop{"tv", "size", "resolution", "exponent", "shapes"};
   for (auto it = root.begin(); it != root.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
+    const std::string k = detail::mapKey(it->first, s.file, "file");
     if (kTop.count(k) == 0) r.fail(k, "a shape file key (tv, size, resolution, exponent, shapes)");
   }
   readArenaSize(root, file, r, s);

@@ -307,7 +307,7 @@ void placeMarker(BodyDescription& robot, const MarkerDef& m) {
 Override parseOverride(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || trim(text.substr(0, eq)).empty())
-    throw InputError(kSet, text, "KEY=VALUE");
+    throw InputError(kSet, text.empty() ? "an empty argument" : text, "KEY=VALUE");
   return Override{trim(text.substr(0, eq)), text.substr(eq + 1)};
 }
 

@@ -297,6 +297,20 @@ std::vector<Problem> problems(const SkirtDef& d) {
     case WedgeStyle::None:
       break;
   }
+  if (!out.empty()) return out;
+  // What the bounds of each key cannot see (fuzz finding, fuzz/README.md): a wedge so long and
+  // thin, or a nose so narrow, that its outline or the band's inner side (offset by the
+  // thickness) is no longer convex, which buildSkirt cannot build.
+  const Outline outline = outlineOf(d, cornersOf(d));
+  if (!convexCcw(outline.points)) {
+    need(false, "style",
+         std::string("a ") + styleName(d.style) +
+             " wedge whose outline is convex with these parameters");
+  } else if (!convexCcw(offsetInward(outline, d.thickness).points)) {
+    need(false, "thickness",
+         "a number small enough that the band's inner side stays convex (" + metres(d.thickness) +
+             " is too thick for this nose)");
+  }
   return out;
 }
 

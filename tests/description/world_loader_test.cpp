@@ -1,7 +1,10 @@
 #include "description/world_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "description/key_registry.hpp"
@@ -195,6 +198,8 @@ TEST(WorldLoader, MalformedSetIsRejected) {
   EXPECT_EQ(e.field(), "robots.count");
   EXPECT_EQ(e.expected(), "KEY=VALUE");
   EXPECT_EQ(inputError([] { parseOverride("=4"); }).expected(), "KEY=VALUE");
+  // An empty --set (fuzz/README.md) still names a field, so the error reads as the others do.
+  EXPECT_EQ(inputError([] { parseOverride(""); }).field(), "an empty argument");
 
   const Override o = parseOverride("robots.poses=[[0.5, 0.4, 1.57]]");
   EXPECT_EQ(o.key, "robots.poses");
@@ -390,6 +395,41 @@ TEST(WorldLoader, MissingOrMalformedWorldFileIsRejected) {
   EXPECT_TRUE(startsWith(malformed.expected(), "a readable YAML world file (yaml-cpp: "))
       << malformed.expected();
   EXPECT_NE(malformed.expected().find("line"), std::string::npos) << malformed.expected();
+}
+
+// Every file a world names is read when the world loads, whether or not this run reads it: the
+// default world (geometric camera, no rendering) still rejects a missing or corrupt field image,
+// goal mask, skirt or signature file, and a URDF whose visual mesh (drawn only when rendering) is
+// broken.
+TEST(WorldLoader, EveryFileTheWorldNamesIsCheckedWhenItLoadsWhateverTheRunReads) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("zt_named_files_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string not_png = write("not_a.png", "not a PNG image\n");
+  const std::string bad_skirt = write("bad_skirt.yaml", "name: [unclosed\n");
+  const std::string bad_signatures =
+      write("bad_signatures.json", "{\"signatures\": [{\"id\": 1}]}\n");
+  const std::string missing = (dir / "absent.png").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"arena.field", not_png},
+      {"arena.field", missing},
+      {"arena.eval", not_png},
+      {"arena.eval", missing},
+      {"robots.skirt", bad_skirt},
+      {"robots.skirt", (dir / "absent.yaml").string()},
+      {"camera.signatures", bad_signatures},
+      {"pucks.urdf", data("urdf/broken_mesh.urdf").string()},
+  };
+  for (const auto& [key, path] : cases) {
+    const InputError e = setError(key, path);
+    const std::string named = key == "pucks.urdf" ? "broken.stl" : path;
+    EXPECT_TRUE(endsWith(e.file(), named)) << key << " = " << path << ": " << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(WorldLoader, UrdfErrorsNameTheUrdfFile) {

@@ -79,4 +79,8 @@ std::string formatNumber(double v);
 // Replaces line breaks in a third-party message so every error stays on one line.
 std::string oneLine(std::string text);
 
+// A YAML map key as text. A key that is a list, a map or null (`? [a]: 1`) names nothing: an
+// InputError(file, field, ...) instead of yaml-cpp's conversion error.
+std::string mapKey(const YAML::Node& key, const std::string& file, const std::string& field);
+
 }  // namespace zt::desc::detail
