@@ -9,3 +9,7 @@ add_test(NAME Docs.ReferenceCheckerFlagsDanglingReferences
          WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT})
 set_tests_properties(Docs.EveryCitedFileAndSectionExists Docs.ReferenceCheckerFlagsDanglingReferences
                      PROPERTIES LABELS docs)
+add_test(NAME Docs.StatedFiguresAreThePinnedResults
+         COMMAND ${ZT_PYTHON} -m pytest -q -p no:cacheprovider tests/docs/test_doc_figures.py
+         WORKING_DIRECTORY ${ZUMOTWIN_SOURCE_ROOT})
+set_tests_properties(Docs.StatedFiguresAreThePinnedResults PROPERTIES LABELS docs)

@@ -27,9 +27,12 @@ const fs::path kGolden = fs::path(ZT_TEST_DATA) / "golden" / "results.json";
 const char* const kCounts[] = {"pucks_in_goal", "pucks_wholly_in_goal", "escaped_pucks",
                                "stuck_events",  "recovery_episodes",    "steps"};
 // Example-report runs: short ones of three studies (1 robot, 4 robots with the paper's masks and
-// with a cross centre), 3-5 s each.
-const std::pair<const char*, const char*> kReportRuns[] = {
-    {"robots", "c000-t01"}, {"masks", "c0000-t00"}, {"masks-cross", "c000-t01"}};
+// with a cross centre), 3-5 s each, and one 240 s run of study 4 (1 robot, about 10 s), whose
+// report README.md quotes (tests/docs/test_doc_figures.py).
+const std::pair<const char*, const char*> kReportRuns[] = {{"robots", "c000-t01"},
+                                                           {"masks", "c0000-t00"},
+                                                           {"masks-cross", "c000-t01"},
+                                                           {"hardware", "c000-t00"}};
 
 // ZT_GOLDEN_WRITE=1 (scripts/regenerate-golden.sh): write what was measured instead of comparing.
 bool regenerating() {
