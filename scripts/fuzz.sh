@@ -7,6 +7,7 @@
 # uncaught exception, hang over 10 s) is left in build-fuzz/findings/<target>/ and the script exits
 # 1; add the input to tests/data/fuzz-regressions/<target>/ once it is fixed. Warnings are not
 # errors here: gcc (scripts/test.sh) is the -Werror compiler, and clang warns on other things.
+# The summary gives, per target: executions, exec/s, CPU seconds spent, corpus files at the end.
 # Environment: FUZZ_JOBS=N builds with N jobs (default 2); FUZZ_NICE=N runs the fuzzers at nice N
 # (default 19); FUZZ_TIMEOUT=S reports an input that runs longer than S s of wall time as a hang
 # (default 10; raise it on a machine shared so heavily that a valid world takes longer to load).
@@ -59,7 +60,10 @@ for t in "${targets[@]}"; do
   log=$dir/logs/$t.log
   echo "fuzz: $t for ${seconds} s" >&2
   # -close_fd_mask=1: the commands' stdout is noise; reports go to stderr.
-  if ! nice -n "${FUZZ_NICE:-19}" "$dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" \
+  # /usr/bin/time: the CPU seconds the fuzzer got (user + system), which on a shared machine are
+  # fewer than the wall seconds asked for.
+  if ! nice -n "${FUZZ_NICE:-19}" /usr/bin/time -f '%U %S' -o "$dir/logs/$t.cpu" \
+    "$dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" \
     -rss_limit_mb=4096 -max_len=65536 -close_fd_mask=1 -print_final_stats=1 \
     -artifact_prefix="$dir/findings/$t/" "$c" >"$log" 2>&1; then
     status=1
@@ -68,7 +72,10 @@ for t in "${targets[@]}"; do
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n1)
-  summary+=("$(printf '%-10s %8s runs %6s exec/s' "$t" "${execs:-?}" "${rate:-?}")")
+  cpu=$(tail -n1 "$dir/logs/$t.cpu" 2>/dev/null | awk '{ printf "%.0f", $1 + $2 }')
+  size=$(find "$c" -type f | wc -l)
+  summary+=("$(printf '%-10s %8s runs %6s exec/s %6s s CPU %6s corpus files' "$t" "${execs:-?}" \
+    "${rate:-?}" "${cpu:-?}" "$size")")
 done
 printf 'fuzz: %s\n' "${summary[@]}" >&2
 exit $status

@@ -23,6 +23,7 @@ PACKAGES=(
   python3-pytest                       # tests of python/ and scripts/ (/usr/bin/python3)
   slurm-wlm munge                      # the Slurm test: a one-node cluster (scripts/slurm/local-cluster.sh)
   clang libclang-rt-14-dev             # libFuzzer + ASan/UBSan runtimes (scripts/fuzz.sh, fuzz/)
+  llvm time                            # llvm-symbolizer (sanitizer reports with file:line), /usr/bin/time (fuzz.sh's CPU seconds)
 )
 
 missing=()
