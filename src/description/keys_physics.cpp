@@ -85,6 +85,14 @@ void addPhysicsKeys(std::vector<KeySpec>& t) {
                       "only (no pitch or roll); off by default: it breaks the track drive, "
                       "docs/fidelity.md",
                       ZT_FIELD(physics.fast.planar)));
+  t.push_back(numberKey("physics.fast.wall_height", "m",
+                        "With physics.fidelity fast, each arena wall collides as a box reaching at "
+                        "least this high above the screen (grown upwards; 0 = the URDF's)",
+                        ZT_FIELD(physics.fast.wall_height), atLeast(0)));
+  t.push_back(numberKey("physics.fast.wall_thickness", "m",
+                        "With physics.fidelity fast, each arena wall collides as a box at least "
+                        "this thick (grown outwards, its inner face kept; 0 = the URDF's)",
+                        ZT_FIELD(physics.fast.wall_thickness), atLeast(0)));
 }
 
 }  // namespace zt::desc::detail

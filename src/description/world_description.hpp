@@ -153,6 +153,12 @@ struct FastPhysicsDef {
   // Robots and pucks turn about the vertical only (Bullet angular factor 0 0 1). Off: measured,
   // it breaks the track drive (docs/fidelity.md).
   bool planar = false;
+  // m, every arena wall's collision box reaches at least this high above the screen and is at
+  // least this thick, grown upwards and outwards (its inner face stays): at 100 Hz and 10 sweeps
+  // pucks pressed into a wall were thrown over the 3 cm wall or pushed through the 2 cm one
+  // (docs/fidelity.md). 0 keeps the URDF's walls.
+  double wall_height = 0.10;
+  double wall_thickness = 0.10;
 };
 
 struct PhysicsDef {

@@ -411,8 +411,18 @@ struct PhysicsWorld::Impl {
   }
 
   void addArena(const desc::BodyDescription& arena) {
-    // One static body per shape: pucks and robots then meet plain boxes, not a compound.
+    Vec3 screen_centre = Vec3::Zero();
+    double screen_top = 0.0;  // m
     for (const desc::CollisionShape& s : arena.shapes) {
+      if (s.link != "screen") continue;
+      screen_centre = s.pose.translation();
+      screen_top = screen_centre.z() + 0.5 * s.box_size.z();
+    }
+    // One static body per shape: pucks and robots then meet plain boxes, not a compound.
+    for (const desc::CollisionShape& urdf_shape : arena.shapes) {
+      const desc::CollisionShape s = urdf_shape.link == "screen"
+                                         ? urdf_shape
+                                         : fastWall(urdf_shape, screen_centre, screen_top);
       BodyInfo info{{BodyKind::Arena, -1},
                     {s.link == "screen" ? Material::Screen : Material::Wall},
                     {0.0f},
@@ -422,6 +432,28 @@ struct PhysicsWorld::Impl {
                   Vec3::Zero(), toBt(s.pose));
       world->addRigidBody(b);
     }
+  }
+
+  // physics.fast.wall_height / wall_thickness: an axis-aligned box standing out of the screen (a
+  // wall) grown upwards and away from the screen's centre along its thin axis, so its inner face
+  // stays where it is.
+  desc::CollisionShape fastWall(desc::CollisionShape s, const Vec3& screen_centre,
+                                double screen_top) const {
+    Vec3 centre = s.pose.translation();
+    if (def.fidelity != desc::Fidelity::Fast || s.kind != desc::ShapeKind::Box ||
+        !s.pose.linear().isIdentity(1e-9) || centre.z() + 0.5 * s.box_size.z() <= screen_top)
+      return s;
+    Vec3& size = s.box_size;
+    const int thin = size.x() < size.y() ? 0 : 1;
+    const double grow = std::max(0.0, def.fast.wall_thickness - size[thin]);
+    centre[thin] += (centre[thin] < screen_centre[thin] ? -0.5 : 0.5) * grow;
+    size[thin] += grow;
+    const double bottom = centre.z() - 0.5 * size.z();
+    const double top = std::max(centre.z() + 0.5 * size.z(), screen_top + def.fast.wall_height);
+    size.z() = top - bottom;
+    centre.z() = 0.5 * (top + bottom);
+    s.pose.translation() = centre;
+    return s;
   }
 
   void prepareContacts() {

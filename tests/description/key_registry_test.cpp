@@ -136,6 +136,8 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.fast.solver_iterations",
                         "physics.fast.cylinder_sides",
                         "physics.fast.planar",
+                        "physics.fast.wall_height",
+                        "physics.fast.wall_thickness",
                         "camera.mode",
                         "camera.lens.model",
                         "camera.lens.h_fov",
