@@ -40,7 +40,7 @@ include(cmake/Dependencies.cmake)
 set(ZUMOTWIN_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # One library per src/ folder; dependencies only point down the list.
-foreach(dir core skirt control vision description physics render sensors sim experiment tools cli)
+foreach(dir core skirt control vision description physics render sensors sensors_rendered sim experiment tools cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/CMakeLists.txt)
     add_subdirectory(src/${dir})
   endif()

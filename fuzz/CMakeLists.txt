@@ -17,7 +17,8 @@ set(png_libs zt_description)
 # compiles them into its executable).
 add_library(zt_fuzz_cli_commands STATIC ${zt_cli_commands})
 target_include_directories(zt_fuzz_cli_commands PUBLIC ${ZUMOTWIN_SOURCE_ROOT}/src)
-target_link_libraries(zt_fuzz_cli_commands PUBLIC zt_tools zt_experiment zt_sim zt_sensors zt_render
+target_link_libraries(zt_fuzz_cli_commands PUBLIC zt_tools zt_experiment zt_sim zt_sensors
+                                                  zt_sensors_rendered zt_render
                                                   zt_vision zt_description zt_skirt zt_core CLI11::CLI11)
 set(cli_libs zt_fuzz_cli_commands)
 

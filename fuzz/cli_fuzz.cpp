@@ -26,6 +26,7 @@
 #include "cli/command.hpp"
 #include "core/paths.hpp"
 #include "fuzz_support.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 
 namespace {
 
@@ -121,6 +122,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!current.empty()) args.push_back(expand(current));
   if (args.empty() || args.size() > 40) return -1;
 
+  zt::sensors::installRenderedCamera();  // as main.cpp does
   CLI::App app{"zumotwin"};
   app.require_subcommand(1);
   const std::vector<zt::cli::Command> commands{

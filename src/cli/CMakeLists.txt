@@ -20,6 +20,7 @@ target_link_libraries(zumotwin PRIVATE
   zt_experiment
   zt_sim
   zt_sensors
+  zt_sensors_rendered
   zt_render
   zt_vision
   zt_description

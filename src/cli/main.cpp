@@ -9,8 +9,10 @@
 
 #include "cli/command.hpp"
 #include "core/error.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 
 int main(int argc, char** argv) {
+  zt::sensors::installRenderedCamera();  // camera.mode rendered renders (sensors_rendered/)
   CLI::App app{"zumotwin: a 3-D rigid-body digital twin of a Zumo 32U4 swarm on a TV"};
   app.require_subcommand(1);
   std::vector<zt::cli::Command> commands{

@@ -15,7 +15,7 @@
 #include "core/steps.hpp"
 #include "description/signature_file.hpp"
 #include "render/renderer.hpp"
-#include "sensors/render_scene.hpp"
+#include "sensors_rendered/render_scene.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
 

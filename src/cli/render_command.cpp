@@ -21,7 +21,7 @@
 #include "description/signature_file.hpp"
 #include "render/annotate.hpp"
 #include "render/renderer.hpp"
-#include "sensors/render_scene.hpp"
+#include "sensors_rendered/render_scene.hpp"
 #include "sim/world.hpp"
 #include "vision/ccc.hpp"
 

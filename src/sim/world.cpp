@@ -12,9 +12,9 @@
 #include "control/wander.hpp"
 #include "core/rng.hpp"
 #include "core/steps.hpp"
+#include "sensors/camera_factory.hpp"
 #include "sensors/encoders.hpp"
 #include "sensors/proximity.hpp"
-#include "sensors/rendered_pixy.hpp"
 #include "sim/placement.hpp"
 
 namespace zt::sim {

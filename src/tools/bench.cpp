@@ -10,7 +10,7 @@
 #include "core/steps.hpp"
 #include "description/world_loader.hpp"
 #include "sensors/pixy.hpp"
-#include "sensors/rendered_pixy.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 #include "sim/placement.hpp"
 #include "sim/world.hpp"
 

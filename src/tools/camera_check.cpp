@@ -5,7 +5,7 @@
 
 #include "core/steps.hpp"
 #include "sensors/pixy.hpp"
-#include "sensors/rendered_pixy.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 #include "sim/world.hpp"
 #include "vision/view_flags.hpp"
 

@@ -22,7 +22,7 @@
 #include "description/world_loader.hpp"
 #include "experiment/files.hpp"
 #include "render/renderer.hpp"
-#include "sensors/render_scene.hpp"
+#include "sensors_rendered/render_scene.hpp"
 #include "sim/world.hpp"
 #include "skirt/skirt.hpp"
 

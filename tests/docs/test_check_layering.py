@@ -1,5 +1,6 @@
 """scripts/check-layering.py on a tiny src/ tree: links that match the includes pass; an include
-without its link, a link without an include, and OSMesa outside render/ fail."""
+without its link, a link without an include, and OSMesa outside render/ fail, linked directly or
+reached through another library by one that renders nothing."""
 import pathlib
 
 import pytest
@@ -45,3 +46,24 @@ def test_links_that_match_the_includes_pass(tmp_path):
 def test_a_mismatch_fails_naming_the_library(tmp_path, links, includes, problem):
     root = sim_tree(tmp_path, links, includes)
     assert run(SCRIPT, root) == (1, ["src/sim/CMakeLists.txt: " + problem])
+
+
+SENSORS = {
+    "sensors/CMakeLists.txt": ("add_library(zt_sensors p.cpp)\n"
+                               "target_link_libraries(zt_sensors PUBLIC zt_render)\n"),
+    "sensors/p.cpp": '#include "render/r.hpp"\n',
+}
+
+
+def test_osmesa_reached_through_a_link_fails_where_nothing_is_rendered(tmp_path):
+    tree(tmp_path / "src", SENSORS)
+    root = sim_tree(tmp_path, "PUBLIC zt_sensors", ["sensors/p.hpp"])
+    assert run(SCRIPT, root) == (1, [
+        "src/sim/CMakeLists.txt: zt_sim reaches OSMesa through zt_sensors -> zt_render but "
+        "renders nothing (includes nothing of render/)"])
+
+
+def test_osmesa_reached_through_a_link_passes_where_the_library_renders(tmp_path):
+    tree(tmp_path / "src", SENSORS)
+    root = sim_tree(tmp_path, "PUBLIC zt_sensors zt_render", ["sensors/p.hpp", "render/r.hpp"])
+    assert run(SCRIPT, root) == (0, [])

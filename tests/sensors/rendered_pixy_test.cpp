@@ -1,5 +1,5 @@
 // The rendered Pixy on the shipped robot, pucks and taught signatures (OSMesa: label gl).
-#include "sensors/rendered_pixy.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 
 #include <gtest/gtest.h>
 

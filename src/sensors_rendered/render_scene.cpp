@@ -1,4 +1,4 @@
-#include "sensors/render_scene.hpp"
+#include "sensors_rendered/render_scene.hpp"
 
 namespace zt::sensors {
 

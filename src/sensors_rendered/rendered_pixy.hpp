@@ -35,7 +35,8 @@ class RenderedPixy final : public PixyCamera {
   std::unique_ptr<Impl> impl_;
 };
 
-// The camera the world's camera.mode names.
-std::unique_ptr<PixyCamera> makePixyCamera(const desc::WorldDescription& world);
+// Makes sensors::makePixyCamera (sensors/camera_factory.hpp) build a RenderedPixy for
+// camera.mode rendered. A program that runs rendered worlds calls it once at start.
+void installRenderedCamera();
 
 }  // namespace zt::sensors

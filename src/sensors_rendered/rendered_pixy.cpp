@@ -1,10 +1,11 @@
-#include "sensors/rendered_pixy.hpp"
+#include "sensors_rendered/rendered_pixy.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "sensors/render_scene.hpp"
+#include "sensors/camera_factory.hpp"
+#include "sensors_rendered/render_scene.hpp"
 
 namespace zt::sensors {
 namespace {
@@ -105,9 +106,10 @@ int RenderedPixy::frames() const {
   return impl_->frames;
 }
 
-std::unique_ptr<PixyCamera> makePixyCamera(const desc::WorldDescription& world) {
-  if (world.camera.mode == desc::CameraMode::Rendered) return std::make_unique<RenderedPixy>(world);
-  return std::make_unique<GeometricPixy>(world);
+void installRenderedCamera() {
+  setRenderedCameraFactory([](const desc::WorldDescription& world) -> std::unique_ptr<PixyCamera> {
+    return std::make_unique<RenderedPixy>(world);
+  });
 }
 
 }  // namespace zt::sensors
