@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "description/world_loader.hpp"
+#include "sensors/camera_factory.hpp"
 
 namespace zt::sensors {
 namespace {
@@ -255,6 +257,19 @@ TEST(PixyFeed, NoFrameBeforeTheFirstArrives) {
   EXPECT_FALSE(feed.current(0.0).flags.puck_left);
   EXPECT_FALSE(feed.current(0.02).flags.robot_left);
   EXPECT_TRUE(feed.current(0.04).flags.robot_right);
+}
+
+// This executable links no renderer and installs none, as a library below the CLI sees it.
+TEST(MakePixyCamera, GeometricModeGivesTheGeometricCamera) {
+  const auto world = desc::loadWorld("worlds/line.yaml", {{"robots.count", "0"}});
+  const auto camera = makePixyCamera(world);
+  EXPECT_NE(dynamic_cast<GeometricPixy*>(camera.get()), nullptr);
+}
+
+TEST(MakePixyCamera, RenderedModeWithoutAnInstalledRenderedCameraThrows) {
+  const auto world = desc::loadWorld("worlds/line.yaml",
+                                     {{"robots.count", "0"}, {"camera.mode", "rendered"}});
+  EXPECT_THROW(makePixyCamera(world), std::logic_error);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "description/world_loader.hpp"
+#include "sensors/camera_factory.hpp"
 
 namespace zt::sensors {
 namespace {
@@ -90,6 +91,13 @@ TEST(RenderedPixy, NothingIsRenderedAgainWhenNothingInViewMoved) {
   EXPECT_EQ(rendered.frame(view, 0), first);
   EXPECT_EQ(rendered.renders(), 1);
   EXPECT_EQ(rendered.frames(), 2);
+}
+
+TEST(RenderedPixy, RenderedModeMakesTheRenderedCameraOnceInstalled) {
+  installRenderedCamera();
+  const desc::WorldDescription world = renderedWorld();
+  const auto camera = makePixyCamera(world);
+  EXPECT_NE(dynamic_cast<RenderedPixy*>(camera.get()), nullptr);
 }
 
 }  // namespace
