@@ -4,11 +4,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <numbers>
 
 #include "core/error.hpp"
+#include "description/detail/file_cache.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/detail/primitives.hpp"
 #include "description/urdf_loader.hpp"
@@ -103,9 +105,7 @@ void addVertex(Mesh& m, const Vec3& p, const Vec3& n, float u, float v) {
   m.texcoords.push_back(v);
 }
 
-}  // namespace
-
-Mesh loadMesh(const std::filesystem::path& mesh_path, const Vec3& scale) {
+Mesh importMesh(const std::filesystem::path& mesh_path, const Vec3& scale) {
   Assimp::Importer importer;
   // URDF meshes are z-up in their own coordinates: keep a Collada file's axes as written instead of
   // letting assimp rotate a Z_UP file into y-up (the root node conversion ROS tools also skip).
@@ -128,6 +128,14 @@ Mesh loadMesh(const std::filesystem::path& mesh_path, const Vec3& scale) {
   }
   if (!g.any_uv) g.out.texcoords.clear();
   return std::move(g.out);
+}
+
+}  // namespace
+
+Mesh loadMesh(const std::filesystem::path& mesh_path, const Vec3& scale) {
+  static detail::FileCache<Mesh, std::array<double, 3>> cache(64);  // the worlds name < 10 meshes
+  return cache.get(mesh_path, {scale.x(), scale.y(), scale.z()},
+                   [&](const std::filesystem::path& p) { return importMesh(p, scale); });
 }
 
 namespace detail {

@@ -7,15 +7,19 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <variant>
 #include <vector>
 
 #include "core/error.hpp"
+#include "description/detail/file_cache.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/image_file.hpp"
 
 namespace zt::desc::detail {
 
-ImageRgba8 readPng(const std::filesystem::path& file, const std::string& key) {
+namespace {
+
+ImageRgba8 decodePng(const std::filesystem::path& file, const std::string& key) {
   const auto fail = [&](const std::string& why) -> InputError {
     return InputError(file.string(), key, "a readable PNG image (" + oneLine(why) + ")");
   };
@@ -42,6 +46,14 @@ ImageRgba8 readPng(const std::filesystem::path& file, const std::string& key) {
   }
   if (img.width <= 0 || img.height <= 0 || !img.valid()) throw fail("an empty image");
   return img;
+}
+
+}  // namespace
+
+ImageRgba8 readPng(const std::filesystem::path& file, const std::string& key) {
+  // A decoded field is 8 MB at 1920 x 1080: keep a few (a world names at most two).
+  static FileCache<ImageRgba8, std::monostate> cache(4);
+  return cache.get(file, {}, [&](const std::filesystem::path& p) { return decodePng(p, key); });
 }
 
 namespace {

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
+#include <unistd.h>
+
 #include "core/paths.hpp"
+#include "description/image_file.hpp"
 #include "test_support.hpp"
 
 namespace zt::desc {
@@ -267,6 +272,37 @@ TEST(MeshLoader, UnreadableFileIsAnInputErrorNamingTheFile) {
   const InputError e = inputError([] { loadMesh(data("meshes/broken.stl"), Vec3::Ones()); });
   EXPECT_TRUE(endsWith(e.file(), "broken.stl"));
   EXPECT_TRUE(startsWith(e.expected(), "a mesh assimp can read ("));
+}
+
+// Meshes and PNGs are decoded once per content of a file (description/detail/file_cache.hpp): a
+// file rewritten between two loads in one process must be read again, not served from before.
+std::filesystem::path freshFolder(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("zt_file_cache_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(MeshLoader, AFileRewrittenBetweenLoadsIsReadAgain) {
+  const std::filesystem::path file = freshFolder("mesh") / "shape.obj";
+  std::filesystem::copy_file(data("meshes/cube.obj"), file);
+  EXPECT_EQ(loadMesh(file, Vec3::Ones()).indices.size() / 3, 12u);
+  std::ofstream(file) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(loadMesh(file, Vec3::Ones()).indices.size() / 3, 1u);
+  std::filesystem::copy_file(data("meshes/cube.obj"), file,
+                             std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(loadMesh(file, Vec3::Ones()).indices.size() / 3, 12u);
+}
+
+TEST(PngReader, AFileRewrittenBetweenLoadsIsReadAgain) {
+  const std::filesystem::path file = freshFolder("png") / "field.png";
+  writePngFile(file, ImageRgba8::filled(2, 1, Rgba8{10, 20, 30, 255}));
+  EXPECT_EQ(readPngFile(file, "arena.field").width, 2);
+  writePngFile(file, ImageRgba8::filled(3, 1, Rgba8{10, 20, 30, 255}));
+  const ImageRgba8 again = readPngFile(file, "arena.field");
+  EXPECT_EQ(again.width, 3);
+  EXPECT_EQ(again.rgba[0], 10);
 }
 
 }  // namespace
