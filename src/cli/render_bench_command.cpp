@@ -55,20 +55,60 @@ void printRow(const std::string& name, const Cost& c) {
   std::printf("%-50s %9.3f %9.3f %9.0f\n", name.c_str(), c.wall * 1e3, c.cpu * 1e3, 1.0 / c.wall);
 }
 
-int runRenderBench(const RenderBenchArgs& a) {
-  const desc::WorldDescription w = loadWorld(a.world);
-  const std::vector<vision::Signature> sigs =
-      desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
-  // 50 scenes, one per 50 Hz frame, after 1 s of driving.
-  sim::World world(w);
+// 50 scenes, one per 50 Hz frame, after 1 s of driving.
+std::vector<render::SceneState> drivenScenes(sim::World& world, double physics_rate) {
   std::vector<render::SceneState> scenes;
-  const auto per_frame = stepsPerEvent(w.physics.rate, 50.0);
+  const auto per_frame = stepsPerEvent(physics_rate, 50.0);
   for (int k = 0; k < 100; ++k) {
     for (std::int64_t s = 0; s < per_frame; ++s) world.step();
     if (k >= 50) scenes.push_back(sensors::sceneOf(world.physics()));
   }
+  return scenes;
+}
+
+// Camera i of the timed rows: a scene and a robot's camera pose in it, cycling over both.
+using CameraOf = std::function<std::pair<const render::SceneState*, Iso3>(int)>;
+
+// The default renderer's other rows: CCC vision on its frames, the overhead view, a field upload.
+void benchVisionAndViews(const desc::WorldDescription& w, int timed_frames,
+                         const std::vector<vision::Signature>& sigs,
+                         const std::vector<render::SceneState>& scenes, const CameraOf& camera) {
+  render::Renderer r(w);
+  std::vector<ImageRgba8> frames;
+  for (int i = 0; i < 50; ++i) {
+    const auto [s, cam] = camera(i);
+    frames.push_back(r.renderCamera(*s, cam, LensDef{}));
+  }
+  std::size_t blocks = 0;
+  const Cost cv = costPer(timed_frames, [&](int i) {
+    blocks +=
+        vision::detectBlocks(frames[static_cast<std::size_t>(i) % frames.size()], sigs).size();
+  });
+  printRow("vision (CCC, taught signatures)", cv);
+  const Cost co = costPer(20, [&](int i) {
+    r.renderOverhead(scenes[static_cast<std::size_t>(i) % scenes.size()], 800);
+  });
+  printRow("overhead view 800 px wide (default options)", co);
+  ImageRgba8 field = ImageRgba8::filled(1920, 1080, Rgba8{128, 128, 128, 255});
+  const Cost cf = costPer(20, [&](int i) {
+    render::SceneState s = scenes.front();
+    s.field = &field;
+    s.field_version = static_cast<std::uint64_t>(i) + 1;
+    const auto [unused, cam] = camera(0);
+    (void)unused;
+    r.renderCamera(s, cam, LensDef{});
+  });
+  printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
+}
+
+int runRenderBench(const RenderBenchArgs& a) {
+  const desc::WorldDescription w = loadWorld(a.world);
+  const std::vector<vision::Signature> sigs =
+      desc::loadSignatures(resolvePath(a.signatures, fs::current_path() / "."));
+  sim::World world(w);
+  const std::vector<render::SceneState> scenes = drivenScenes(world, w.physics.rate);
   const int robots = world.robotCount();
-  auto camera = [&](int i) {
+  const CameraOf camera = [&](int i) {
     const render::SceneState& s = scenes[static_cast<std::size_t>(i) % scenes.size()];
     const int r = i % robots;
     return std::pair{&s,
@@ -116,32 +156,7 @@ int runRenderBench(const RenderBenchArgs& a) {
     printRow("fisheye 110 deg, warped pinhole (reference)", c);
   }
 
-  render::Renderer r(w);
-  std::vector<ImageRgba8> frames;
-  for (int i = 0; i < 50; ++i) {
-    const auto [s, cam] = camera(i);
-    frames.push_back(r.renderCamera(*s, cam, LensDef{}));
-  }
-  std::size_t blocks = 0;
-  const Cost cv = costPer(a.frames, [&](int i) {
-    blocks +=
-        vision::detectBlocks(frames[static_cast<std::size_t>(i) % frames.size()], sigs).size();
-  });
-  printRow("vision (CCC, taught signatures)", cv);
-  const Cost co = costPer(20, [&](int i) {
-    r.renderOverhead(scenes[static_cast<std::size_t>(i) % scenes.size()], 800);
-  });
-  printRow("overhead view 800 px wide (default options)", co);
-  ImageRgba8 field = ImageRgba8::filled(1920, 1080, Rgba8{128, 128, 128, 255});
-  const Cost cf = costPer(20, [&](int i) {
-    render::SceneState s = scenes.front();
-    s.field = &field;
-    s.field_version = static_cast<std::uint64_t>(i) + 1;
-    const auto [unused, cam] = camera(0);
-    (void)unused;
-    r.renderCamera(s, cam, LensDef{});
-  });
-  printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
+  benchVisionAndViews(w, a.frames, sigs, scenes, camera);
   std::printf(
       "\n4 robots at 50 Hz need 200 camera frames per simulated second: the default camera "
       "(fisheye at 320 x 200) alone caps a rendered trial at %.2fx real time, "
