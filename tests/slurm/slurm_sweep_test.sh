@@ -147,9 +147,10 @@ case $CASE in
         scancel "${jobid}_1"
         cancelled=1
       fi
-      if ((killed == 0)) && [[ -d $work/slurm/runs/c001-t02.part ]]; then
-        runner=$(shard_runner 2/4)
-        [[ -n $runner ]] || fail "no runner process found for task 2"
+      # The runner is looked up before its second run starts: looking it up after the .part
+      # appears took long enough on a loaded machine for that run to finish first.
+      if ((killed == 0)) && [[ -z ${runner:-} ]]; then runner=$(shard_runner 2/4); fi
+      if ((killed == 0)) && [[ -n ${runner:-} && -d $work/slurm/runs/c001-t02.part ]]; then
         kill -KILL "$runner"
         killed=1
       fi
@@ -166,6 +167,8 @@ case $CASE in
     done
     first=$(grep -c ',ok,' "$work/slurm/runs.csv" || true)
     ((first < 12)) || fail "the first merge already lists 12 ok runs"
+    [[ -d $work/slurm/runs/c001-t02.part ]] ||
+      fail "c001-t02 finished before its runner's kill landed (runs: $(ls "$work/slurm/runs"))"
     # Files of the killed runs must not change once their runner is gone (no orphan writes).
     sleep 1
     before=$(find "$work/slurm/runs/c001-t02.part" -type f -printf '%p %s %T@\n' | sort)
