@@ -35,6 +35,8 @@ void emit(YAML::Emitter& out, const YAML::Node& n) {
 }  // namespace
 
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
+  // An empty path has no name to report the error under (`zumotwin run ""`).
+  if (file.empty()) throw InputError("command line", what, "a file path, got an empty one");
   try {
     return YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
