@@ -46,6 +46,8 @@ std::string oneLine(std::string text) {
 
 std::string mapKey(const YAML::Node& key, const std::string& file, const std::string& field) {
   if (!key.IsScalar()) throw InputError(file, field, "keys that are names, got " + shown(key));
+  // An empty key would be reported under an empty field name.
+  if (key.Scalar().empty()) throw InputError(file, field, "keys that are names, got an empty one");
   return key.Scalar();
 }
 
