@@ -146,7 +146,10 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
     }
     const std::string& part = it->first.Scalar();
     const std::string name = prefix.empty() ? part : prefix + "." + part;
-    if (part.empty() || part.find('.') != std::string::npos) {
+    // An empty key is reported under its map, as it has no name of its own.
+    if (part.empty())
+      ctx.fail(prefix.empty() ? "file" : prefix, "keys that are names, got an empty one");
+    if (part.find('.') != std::string::npos) {
       ctx.fail(
           name,
           "a plain key name; dotted keys are nested maps in a world file, e.g. robots: {count: 4}");
