@@ -65,7 +65,7 @@ for t in "${targets[@]}"; do
   if ! nice -n "${FUZZ_NICE:-19}" /usr/bin/time -f '%U %S' -o "$dir/logs/$t.cpu" \
     "$dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" \
     -rss_limit_mb=4096 -max_len=65536 -close_fd_mask=1 -print_final_stats=1 \
-    -artifact_prefix="$dir/findings/$t/" "$c" >"$log" 2>&1; then
+    ${FUZZ_SEED:+-seed="$FUZZ_SEED"} -artifact_prefix="$dir/findings/$t/" "$c" >"$log" 2>&1; then
     status=1
     echo "fuzz: $t: FINDING (see $log and $dir/findings/$t/)" >&2
     tail -n 30 "$log" >&2

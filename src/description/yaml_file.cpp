@@ -37,6 +37,11 @@ void emit(YAML::Emitter& out, const YAML::Node& n) {
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
   // An empty path has no name to report the error under (`zumotwin run ""`).
   if (file.empty()) throw InputError("command line", what, "a file path, got an empty one");
+  // A folder opens as a stream on Linux and fails only when read, with an iostream error.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(file.string(), "file", "a readable YAML " + what + ", got a folder");
+  }
   try {
     return YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {

@@ -397,6 +397,15 @@ TEST(WorldLoader, MissingOrMalformedWorldFileIsRejected) {
   EXPECT_NE(malformed.expected().find("line"), std::string::npos) << malformed.expected();
 }
 
+// A folder opens as a stream on Linux and fails only when read (the experiment fuzz target's
+// finding: `world: worlds`); it is bad input like any other unreadable file.
+TEST(WorldLoader, AFolderGivenAsTheWorldFileIsRejected) {
+  const InputError e = inputError([&] { loadWorld(data("worlds")); });
+  EXPECT_TRUE(endsWith(e.file(), "worlds"));
+  EXPECT_EQ(e.field(), "file");
+  EXPECT_EQ(e.expected(), "a readable YAML world file, got a folder");
+}
+
 // Every file a world names is read when the world loads, whether or not this run reads it: the
 // default world (geometric camera, no rendering) still rejects a missing or corrupt field image,
 // goal mask, skirt or signature file, and a URDF whose visual mesh (drawn only when rendering) is
