@@ -1,15 +1,19 @@
 """`zumotwin validate` on pseudo-hardware records of a tiny world (1 robot, 3 pucks, 4 s): records
 the twin made with its own profile are judged typical, records made with a planted profile (the
-robot's cruise speed 0.26 m/s instead of 0.173) atypical, and nothing depends on -j or resuming."""
+robot's cruise speed 0.26 m/s instead of 0.173) atypical, nothing depends on -j or resuming, and
+--randomize draws every unknown of the register per replica."""
 import csv
 import json
 import os
+import shlex
 import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 from scipy import stats
+
+from zumotwin import register
 
 ROOT = Path(__file__).resolve().parents[2]
 WORLD = ROOT / "worlds" / "line.yaml"
@@ -38,7 +42,8 @@ def summary(folder):
 
 
 @pytest.fixture(scope="module")
-def work(tmp_path_factory):
+def records(tmp_path_factory):
+    """The pseudo-hardware records, made with the twin's profile and with the planted one."""
     d = tmp_path_factory.mktemp("validate")
     planted = d / "planted.yaml"
     planted.write_text("robots.controller.v_max: 0.26\n")
@@ -46,6 +51,13 @@ def work(tmp_path_factory):
             "-j", 2, *TINY))
     ok(tool("pseudo-records", WORLD, "--out", d / "planted.yaml.records", "--count", RECORDS,
             "--seed", 7, "--truth-profile", planted, "-j", 2, *TINY))
+    return d
+
+
+@pytest.fixture(scope="module")
+def work(records):
+    """Both sets of records validated."""
+    d = records
     ok(tool("validate", d / "same.yaml", "--out", d / "same", "--replicas", REPLICAS, "-j", 2,
             "-q"))
     ok(tool("validate", d / "planted.yaml.records", "--out", d / "planted", "--replicas",
@@ -108,3 +120,38 @@ def test_replicas_do_not_depend_on_jobs_how_many_run_or_where_validate_is_starte
     assert r.returncode == 2
     assert r.stderr == f"zumotwin: {out}: --resume: given to keep the results this folder " \
                        "holds and run the rest (or choose another --out)\n"
+
+
+def set_values(command_file):
+    """The --set KEY=VALUE pairs of a replica's command, as {key: value text}."""
+    words = shlex.split(command_file.read_text())
+    return dict(words[i + 1].split("=", 1) for i, w in enumerate(words) if w == "--set")
+
+
+def test_randomize_draws_every_unknown_per_replica_within_its_range_whatever_jobs(records):
+    work = records
+    entries = register.load(ROOT / "worlds" / "calibration" / "unknowns.yaml")
+    one = yaml.safe_load((work / "same.yaml").read_text())
+    one["records"] = [r for r in one["records"] if r["id"] == "trial-03"]
+    (work / "one.yaml").write_text(yaml.safe_dump(one))
+    drawn = {}
+    for jobs in (1, 2):
+        out = work / f"randomized-j{jobs}"
+        ok(tool("validate", work / "one.yaml", "--out", out, "--replicas", 3, "-j", jobs,
+                "--randomize", "-q"))
+        assert json.loads((out / "validation.json").read_text())["randomize"] is True
+        drawn[jobs] = [set_values(out / "records" / "trial-03" / "replicas" / f"r{i:03d}" /
+                                  "command") for i in range(3)]
+    assert drawn[1] == drawn[2]  # the draws come from the replica's key, not from -j
+    for e in entries:
+        values = [yaml.safe_load(d[e["key"]]) for d in drawn[1]]
+        if e["kind"] == "choice":
+            assert all(v in e["choices"] for v in values), (e["key"], values)
+        else:
+            assert all(e["range"][0] <= v <= e["range"][1] for v in values), (e["key"], values)
+    reals = [e["key"] for e in entries if e["kind"] == "real"]
+    assert all(len({d[k] for d in drawn[1]}) == 3 for k in reals)  # each replica its own draw
+    # a folder of plain replicas is another validation than a randomized one
+    r = tool("validate", work / "one.yaml", "--out", work / "randomized-j1", "--replicas", 3,
+             "--resume", "-q")
+    assert r.returncode == 2 and "--out" in r.stderr, r.stderr
