@@ -40,7 +40,9 @@ fail() {
 }
 
 # 3 conditions x 4 trials of a 1-robot world: task I of 4 runs trial I of every condition (run
-# index = 4 * condition + trial, shard = index mod 4).
+# index = 4 * condition + trial, shard = index mod 4). The rendered camera makes each run last about
+# a second (the geometric one ran 3 s in 0.02 s, and on a loaded machine the resume case's poll
+# loop could miss a run's whole life).
 cat >"$work/world.yaml" <<'EOF'
 arena: {tv: urdf/lg_75uk6190.urdf, field: worlds/fields/line/field.png, eval: worlds/fields/line/eval.png}
 robots: {count: 1, urdf: urdf/zumo32u4.urdf, controller: {type: oc2}}
@@ -50,11 +52,13 @@ EOF
 cat >"$work/exp.yaml" <<'EOF'
 name: slurm-test
 world: world.yaml
+set:
+  camera.mode: rendered
 grid:
   pucks.count: [4, 5, 6]
 trials: 4
 seed: 11
-duration: 3
+duration: 8
 plots: []
 EOF
 
