@@ -104,6 +104,10 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
                         "With physics.fidelity fast, each arena wall collides as a box at least "
                         "this thick (grown outwards, its inner face kept; 0 = the URDF's)",
                         ZT_FIELD(physics.fast.wall_thickness), atLeast(0)));
+  t.push_back(numberKey("physics.fast.restitution_threshold", "m/s",
+                        "With physics.fidelity fast, approach speed below which a contact does not "
+                        "bounce (physics.restitution applies above it); full uses Bullet's 0.2",
+                        ZT_FIELD(physics.fast.restitution_threshold), atLeast(0)));
 }
 
 }  // namespace

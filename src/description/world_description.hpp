@@ -159,6 +159,11 @@ struct FastPhysicsDef {
   // (docs/fidelity.md). 0 keeps the URDF's walls.
   double wall_height = 0.10;
   double wall_thickness = 0.10;
+  // m/s, approach speed below which a contact does not bounce (Bullet's restitution velocity
+  // threshold; full keeps Bullet's 0.2). The robots' own impacts are slower than 0.2 m/s; what
+  // bounces above it are the speeds the coarser step's overlaps are pushed out with, which made
+  // pucks hop onto each other at the walls (docs/fidelity.md).
+  double restitution_threshold = 0.5;
 };
 
 struct PhysicsDef {

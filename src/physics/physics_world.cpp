@@ -78,6 +78,14 @@ Iso3 planarPose(const Pose2& p, double z) {
   return t;
 }
 
+// m/s: Bullet's own restitution velocity threshold at full (btContactSolverInfo's default).
+constexpr double kBulletRestitutionThreshold = 0.2;
+
+double restitutionThreshold(const desc::PhysicsDef& def) {
+  return def.fidelity == desc::Fidelity::Fast ? def.fast.restitution_threshold
+                                              : kBulletRestitutionThreshold;
+}
+
 // Sides of the prism a cylinder collides as at full fidelity: its faces lie on the cylinder, its
 // edges at most r (1/cos(pi/N) - 1) = 0.33 mm outside it at r = 69 mm. The SAT's edge-edge axes
 // grow with the sides, so they cost; fast uses physics.fast.cylinder_sides (16: 1.35 mm).
@@ -290,6 +298,7 @@ struct PhysicsWorld::Impl {
     info.m_solverMode |=
         SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_2_FRICTION_DIRECTIONS;
     info.m_splitImpulsePenetrationThreshold = btScalar(kSplitImpulseDepth);
+    info.m_restitutionVelocityThreshold = btScalar(restitutionThreshold(def));
     fillFrictionTable();
   }
 

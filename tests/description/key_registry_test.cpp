@@ -138,6 +138,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.fast.planar",
                         "physics.fast.wall_height",
                         "physics.fast.wall_thickness",
+                        "physics.fast.restitution_threshold",
                         "camera.mode",
                         "camera.lens.model",
                         "camera.lens.h_fov",

@@ -108,6 +108,24 @@ TEST(Fidelity, FastWallsGrowUpAndOutKeepingTheirInnerFace) {
   EXPECT_FALSE(hits(fast, inside, short_of_face));
 }
 
+// A robot at full speed strikes a puck (about 1 m/s): with physics.fast.restitution_threshold
+// above every approach speed the run is the same as one without restitution, and with Bullet's
+// 0.2 m/s it is not (the impact bounces). Fast's default, 0.5 m/s, is in docs/fidelity.md.
+TEST(Fidelity, FastBouncesOnlyAboveItsRestitutionThreshold) {
+  auto hashWith = [](std::vector<desc::Override> sets) {
+    std::vector<desc::Override> all =
+        test::oneRobotOverrides("[1.35, 0.464, 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 1.0);
+    all.push_back({"physics.fidelity", "fast"});
+    all.insert(all.end(), sets.begin(), sets.end());
+    World w(desc::loadWorld("worlds/line.yaml", all));
+    runFor(w, 1.0);
+    return w.stateHash();
+  };
+  const auto no_bounce = hashWith({{"physics.restitution", "0"}});
+  EXPECT_EQ(hashWith({{"physics.fast.restitution_threshold", "100"}}), no_bounce);
+  EXPECT_NE(hashWith({{"physics.fast.restitution_threshold", "0.2"}}), no_bounce);
+}
+
 class BothFidelities : public ::testing::TestWithParam<const char*> {
  protected:
   desc::WorldDescription world(const std::string& file, std::vector<desc::Override> sets = {}) {
