@@ -78,6 +78,19 @@ def test_reused_full_side_is_matched_by_seed(same, tmp_path):
     assert not (out / "full").exists()
 
 
+def test_two_existing_sides_are_compared_without_running_either(same, tmp_path):
+    # The control's two folders, given as they are: nothing runs, and the table is the control's.
+    exp, first = same
+    out = tmp_path / "both"
+    r = run([exp, "--out", out, "--full", first / "full", "--compared", first / "fast",
+             "--fast-fidelity", "full", "--margin", "5"])
+    assert r.returncode == 0, r.stderr
+    assert not (out / "full").exists() and not (out / "fast").exists()
+    a = pd.read_csv(out / "equivalence.csv")
+    b = pd.read_csv(first / "equivalence.csv")
+    assert a.drop(columns="ks_p").equals(b.drop(columns="ks_p")) and a.verdict[0] == "equivalent"
+
+
 def test_fast_side_runs_say_their_fidelity(same, tmp_path):
     exp, first = same
     out = tmp_path / "fast"

@@ -30,6 +30,8 @@ def parse_args(argv):
     p.add_argument("experiment", help="experiment file (worlds/experiments/*.yaml)")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--full", help="existing full-side folder with a runs.csv (not run again)")
+    p.add_argument("--compared", help="existing compared-side folder with a runs.csv (not run "
+                                      "again; e.g. an experiment run at fast by itself)")
     p.add_argument("--trials", type=int, default=0, help="trials per condition (both sides)")
     p.add_argument("-j", "--jobs", type=int, default=1, help="parallel runs (the runner's -j)")
     p.add_argument("--metric", default="pucks_in_goal", help="runs.csv column compared")
@@ -107,10 +109,12 @@ def read_runs(path, side, fidelity):
         if col not in d.columns:
             raise common.InputError(csv, col, "a runs.csv column the comparison needs")
     d = d[d["status"] == "ok"].copy()
+    # Runs written by a zumotwin older than the column (a whole folder, or the first runs of a
+    # resumed one): the side's own fidelity (what its experiment file sets), which is "full" for
+    # runs from before physics.fidelity.
     if "physics_fidelity" not in d.columns:
-        # Written by a zumotwin older than the column: the side's own fidelity (what its
-        # experiment file sets), which is "full" for a folder from before physics.fidelity.
         d["physics_fidelity"] = fidelity
+    d["physics_fidelity"] = d["physics_fidelity"].fillna(fidelity)
     d["side"] = side
     return d
 
@@ -259,8 +263,11 @@ def main(argv):
     else:
         f = side_experiment(exp_path, exp, "full", "full", {}, out)
         full_runs = read_runs(run_side(f, out / "full", args), "full", "full")
-    g = side_experiment(exp_path, exp, "fast", args.fast_fidelity, extra, out)
-    fast_runs = read_runs(run_side(g, out / "fast", args), "fast", args.fast_fidelity)
+    if args.compared:
+        fast_runs = read_runs(args.compared, "fast", args.fast_fidelity)
+    else:
+        g = side_experiment(exp_path, exp, "fast", args.fast_fidelity, extra, out)
+        fast_runs = read_runs(run_side(g, out / "fast", args), "fast", args.fast_fidelity)
     for d, where in ((full_runs, "full side"), (fast_runs, "compared side")):
         if args.metric not in d.columns:
             raise common.InputError(where, args.metric, "not a runs.csv column")
