@@ -94,9 +94,7 @@ void benchVisionAndViews(const desc::WorldDescription& w, int timed_frames,
     render::SceneState s = scenes.front();
     s.field = &field;
     s.field_version = static_cast<std::uint64_t>(i) + 1;
-    const auto [unused, cam] = camera(0);
-    (void)unused;
-    r.renderCamera(s, cam, LensDef{});
+    r.renderCamera(s, camera(0).second, LensDef{});
   });
   printRow("fisheye frame + a new 1920 x 1080 field (upload)", cf);
 }

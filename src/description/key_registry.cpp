@@ -139,16 +139,15 @@ std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
   std::vector<std::pair<std::string, YAML::Node>> out;
   if (map.IsNull()) return out;
   std::set<std::string> seen;
+  // A key that is no name (not a scalar, or empty) is reported under its map.
+  const std::string map_field = prefix.empty() ? std::string("file") : prefix;
   for (auto it = map.begin(); it != map.end(); ++it) {
     if (!it->first.IsScalar()) {
-      ctx.fail(prefix.empty() ? "file" : prefix,
-               "a map whose keys are names, got a key that is " + shown(it->first));
+      ctx.fail(map_field, "a map whose keys are names, got a key that is " + shown(it->first));
     }
     const std::string& part = it->first.Scalar();
     const std::string name = prefix.empty() ? part : prefix + "." + part;
-    // An empty key is reported under its map, as it has no name of its own.
-    if (part.empty())
-      ctx.fail(prefix.empty() ? "file" : prefix, "keys that are names, got an empty one");
+    if (part.empty()) ctx.fail(map_field, "keys that are names, got an empty one");
     if (part.find('.') != std::string::npos) {
       ctx.fail(
           name,
