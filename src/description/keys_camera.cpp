@@ -111,6 +111,23 @@ void addCameraLinkKeys(std::vector<KeySpec>& t) {
       ZT_FIELD(camera.dropout), closed(0, 1)));
 }
 
+// camera.mount.*: where the Pixy stands on its post (moves the URDF's `pixy` link and its
+// optical frame, collision box and mesh with it).
+void addCameraMountKeys(std::vector<KeySpec>& t) {
+  t.push_back(numberKey("camera.mount.forward", "m",
+                        "Pixy's origin (the `pixy` link) ahead of the body origin, on the centre "
+                        "line, within the skirt's 69 mm radius (naming no camera.mount key keeps the robot "
+                        "URDF's own camera pose)",
+                        ZT_FIELD(camera.mount.forward), closed(-0.069, 0.069)));
+  t.push_back(numberKey("camera.mount.height", "m",
+                        "Pixy's origin (the `pixy` link) above the screen",
+                        ZT_FIELD(camera.mount.height), openClosed(0, 0.3)));
+  t.push_back(numberKey("camera.mount.pitch", "rad",
+                        "Pixy's tilt down from level (0.5236 = 30 deg; negative looks up)",
+                        ZT_FIELD(camera.mount.pitch),
+                        closed(-1.5707963267948966, 1.5707963267948966)));
+}
+
 // camera.render.*: how the rendered camera draws.
 void addCameraRenderKeys(std::vector<KeySpec>& t) {
   t.push_back(numberKey(
@@ -141,6 +158,7 @@ void addCameraKeys(std::vector<KeySpec>& t) {
   addCameraBlockKeys(t);
   addCameraCccKeys(t);
   addCameraLinkKeys(t);
+  addCameraMountKeys(t);
   addCameraRenderKeys(t);
 }
 

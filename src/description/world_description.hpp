@@ -226,6 +226,16 @@ struct CameraRenderDef {
   double lod_angle = 0.3;
 };
 
+// Where the Pixy sits on its post: the `pixy` link's origin in the body frame, on the centre line.
+// The paper shows the camera on a post but gives neither height nor tilt (docs/hardware.md §8:
+// 80-120 mm and 20-40 deg are plausible). The defaults are the stock URDF's pose; a world that
+// names no camera.mount key keeps its robot URDF's own pose, whatever the URDF.
+struct CameraMountDef {
+  double forward = 0.05;        // m, ahead of the body origin
+  double height = 0.12;         // m, above the body origin (the screen)
+  double pitch = 0.523598776;   // rad, down from level (30 deg)
+};
+
 struct CameraDef {
   // Geometric by default: it is the fast path (>= 50x real time is the target) and the
   // rendered path needs the taught signature file; camera-check holds the two against each other.
@@ -261,6 +271,7 @@ struct CameraDef {
   // block of each frame independently (lighting flicker, motion blur, the colour threshold at its
   // edge). 0 = every block reported (the firmware's pipeline alone).
   double dropout = 0.0;
+  CameraMountDef mount;
   CameraRenderDef render;
 };
 

@@ -302,6 +302,46 @@ void placeMarker(BodyDescription& robot, const MarkerDef& m) {
     if (f.name == "marker") f.pose.translation().z() = m.height;
 }
 
+// The `pixy` link's pose that camera.mount asks for: on the centre line, pitched about the body's y
+// axis (positive pitch turns the viewing direction x down).
+Iso3 mountPose(const CameraMountDef& m) {
+  Iso3 pose = Iso3::Identity();
+  pose.translate(Vec3(m.forward, 0.0, m.height));
+  pose.rotate(Eigen::AngleAxisd(m.pitch, Vec3::UnitY()));
+  return pose;
+}
+
+// Whether the world (with its profile, --randomize and --set) names any camera.mount key: a robot
+// URDF keeps its own camera pose unless one is named.
+bool namesCameraMount(const YAML::Node& root) {
+  if (!root.IsMap()) return false;
+  const YAML::Node camera = root["camera"];
+  if (!camera || !camera.IsMap()) return false;
+  const YAML::Node mount = camera["mount"];
+  return mount && !mount.IsNull();
+}
+
+// camera.mount: the Pixy (the `pixy` link and the `pixy_optical` frame on it: shapes, visuals,
+// frames) moved rigidly to the mount's pose. A mount equal to the URDF's (to a relative 1e-9)
+// leaves the URDF's own poses untouched, so the stock robot at the default mount is exactly the
+// URDF's. A URDF without a `pixy` link keeps its camera frame as it is.
+void placePixy(BodyDescription& robot, const CameraMountDef& m) {
+  const Frame* pixy = robot.findFrame("pixy");
+  if (pixy == nullptr) return;
+  const Iso3 target = mountPose(m);
+  if (pixy->pose.isApprox(target, 1e-9)) return;
+  const Iso3 move = target * pixy->pose.inverse();
+  const auto onCamera = [](const std::string& link) {
+    return link == "pixy" || link == "pixy_optical";
+  };
+  for (CollisionShape& s : robot.shapes)
+    if (onCamera(s.link)) s.pose = move * s.pose;
+  for (Visual& v : robot.visuals)
+    if (onCamera(v.link)) v.pose = move * v.pose;
+  for (Frame& f : robot.frames)
+    if (onCamera(f.name)) f.pose = move * f.pose;
+}
+
 }  // namespace
 
 Override parseOverride(const std::string& text) {
@@ -351,6 +391,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   moveWalls(w.arena.body, w.arena.wall_offset);
   w.robots.body = loadBody(resolvePath(w.robots.urdf, file), BodyRole::Robot);
   placeMarker(w.robots.body, w.robots.marker);
+  if (namesCameraMount(root)) placePixy(w.robots.body, w.camera.mount);
   checkSensorFrames(w, ctx);
   if (!w.robots.skirt.empty()) {
     w.robots.skirt_def = loadSkirtFile(resolvePath(w.robots.skirt, file));

@@ -159,6 +159,9 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "camera.ccc.drop_one_line_blobs",
                         "camera.max_blocks_sent",
                         "camera.dropout",
+                        "camera.mount.forward",
+                        "camera.mount.height",
+                        "camera.mount.pitch",
                         "camera.render.supersample",
                         "camera.render.fisheye",
                         "camera.render.lod_angle"}) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -46,6 +47,35 @@ TEST(WorldLoader, MinimalWorldTakesEveryOtherValueFromTheStructDefaults) {
   EXPECT_EQ(loaded, defaults);
   EXPECT_TRUE(endsWith(w.file, "minimal.yaml"));
   EXPECT_TRUE(std::holds_alternative<ctl::WanderParams>(w.robots.controller));
+}
+
+Iso3 opticalFrame(const WorldDescription& w) {
+  const Frame* f = w.robots.body.findFrame("pixy_optical");
+  return f ? f->pose : Iso3::Identity();
+}
+
+TEST(WorldLoader, NamingNoCameraMountKeepsTheRobotUrdfsCameraPose) {
+  // The fixture robot's pixy link stands 0.03 m ahead, 0.06 m up, level; its lens 0.01 m ahead.
+  const Vec3 lens = opticalFrame(loadWorld(kMinimal)).translation();
+  EXPECT_NEAR(lens.x(), 0.04, 1e-12);
+  EXPECT_NEAR(lens.z(), 0.06, 1e-12);
+}
+
+TEST(WorldLoader, CameraMountMovesThePixyAndItsOpticalFrameTogether) {
+  const WorldDescription w = loadWorld(
+      kMinimal, {Override{"camera.mount.height", "0.10"}, Override{"camera.mount.pitch", "0.5"}});
+  const Frame* pixy = w.robots.body.findFrame("pixy");
+  ASSERT_NE(pixy, nullptr);
+  EXPECT_NEAR(pixy->pose.translation().x(), 0.05, 1e-12);  // forward's default
+  EXPECT_NEAR(pixy->pose.translation().z(), 0.10, 1e-12);
+  const Iso3 optical = opticalFrame(w);
+  // The lens stays 0.01 m along the camera's x, which now points 0.5 rad down.
+  EXPECT_NEAR(optical.translation().x(), 0.05 + 0.01 * std::cos(0.5), 1e-12);
+  EXPECT_NEAR(optical.translation().z(), 0.10 - 0.01 * std::sin(0.5), 1e-12);
+  const Vec3 view = optical.linear().col(2);  // the optical frame looks along its z
+  EXPECT_NEAR(view.x(), std::cos(0.5), 1e-12);
+  EXPECT_NEAR(view.y(), 0.0, 1e-12);
+  EXPECT_NEAR(view.z(), -std::sin(0.5), 1e-12);
 }
 
 TEST(WorldLoader, ArenaSizeAndBodiesComeFromTheNamedUrdfs) {

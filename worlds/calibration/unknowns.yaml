@@ -176,6 +176,24 @@ unknowns:
     source: "the Pixy's 'Min block area' default is 20 px; the paper does not say whether it was
       changed"
     group: camera
+  - key: camera.mount.height
+    unit: m
+    kind: real
+    range: [0.08, 0.12]
+    value: 0.12
+    source: "the paper shows the Pixy on a post but gives no height: 80-120 mm is plausible for
+      the post on the Zumo's plate (docs/hardware.md §8); below about 0.10 m the skirt's 27 mm wall
+      can hide a puck at the wedge's apex (docs/oc2-diagnosis.md §3). camera.mount.forward stays
+      0.05 m, the twin's choice"
+    group: camera
+  - key: camera.mount.pitch
+    unit: rad
+    kind: real
+    range: [0.349066, 0.698132]
+    value: 0.523598776
+    source: "the Pixy's tilt down from level is not published: 20-40 deg is plausible for a lens
+      that must see the wedge's apex and pucks up to 0.7 m ahead (docs/hardware.md §8)"
+    group: camera
   - key: camera.dropout
     unit: "-"
     kind: real

@@ -46,6 +46,8 @@ camera.latency: 0.03                                 # twin
 camera.max_blocks_sent: 8                            # twin: I2C budget at 100 kHz
 camera.ccc.min_block_area: 20                        # twin: the Pixy default, kept
 camera.dropout: 0.0                                  # twin: no drop-outs
+camera.mount.height: 0.12                            # twin: the lens sees the wedge's apex
+camera.mount.pitch: 0.523598776                      # twin: 30 deg down
 arena.field: worlds/fields/line/field.png            # twin: fall-off exponent 2
 arena.gamma: 2.2                                     # twin
 arena.blemish.radius: 0.0                            # twin: no blemish
