@@ -1,6 +1,7 @@
 """Domain randomisation: `zumotwin run --randomize` and the experiment key `randomize:` draw the
 register's unknowns inside their ranges, per (seed, trial, key), as register.draw does."""
 
+import json
 import os
 import shlex
 import subprocess
@@ -73,6 +74,8 @@ def test_an_experiment_randomizes_each_run_by_its_own_seed(tmp_path):
             assert e["range"][0] <= got[e["key"]] <= e["range"][1]
         seen.append(got)
     assert seen[0] != seen[1] != seen[2]
+    # experiment.json names what was drawn, for the report's side-by-side Table I
+    assert json.loads((tmp_path / "out" / "experiment.json").read_text())["randomize"] == ["camera"]
 
 
 def test_an_experiment_naming_no_unknown_is_refused(tmp_path):

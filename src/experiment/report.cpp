@@ -592,6 +592,104 @@ void plotsSection(std::ostream& out, const std::vector<Study>& studies,
 }
 
 // The physics.fidelity values of a study's runs ("full" for runs.csv written before the column).
+// A hardware study's name in the comparison: randomised (which unknowns) or a point, and its
+// profile.
+std::string studyLabel(const Study& s) {
+  std::string label = "point";
+  if (const auto it = s.exp.find("randomize"); it != s.exp.end()) {
+    std::string names;
+    if (it->is_string()) names = it->get<std::string>();
+    for (const auto& n : it->is_array() ? *it : json::array())
+      names += (names.empty() ? "" : ", ") + n.get<std::string>();
+    label = "randomised (" + names + ")";
+  }
+  const std::string profile = s.exp.value("profile", std::string());
+  return label + ", " + (profile.empty() ? "defaults" : fs::path(profile).filename().string());
+}
+
+// The q-quantile of a sample (linear between order statistics, as numpy's default).
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+// Welch's 95 % interval of mean(b) - mean(a) (Welch-Satterthwaite degrees of freedom, rounded
+// down to the integer the t quantile takes); none below 2 trials a side.
+std::optional<std::pair<double, double>> welch95(const std::vector<double>& a,
+                                                 const std::vector<double>& b) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const auto moments = [](const std::vector<double>& v) {
+    double m = 0, ss = 0;
+    for (double x : v) m += x / static_cast<double>(v.size());
+    for (double x : v) ss += (x - m) * (x - m);
+    return std::pair{m, ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size())};
+  };
+  const auto [ma, va] = moments(a);
+  const auto [mb, vb] = moments(b);
+  const double se2 = va + vb;
+  const double dof = se2 * se2 / (va * va / static_cast<double>(a.size() - 1) +
+                                  vb * vb / static_cast<double>(b.size() - 1));
+  const double t = se2 > 0 ? studentTQuantileTwoSided(
+                                 0.95, std::max(1, static_cast<int>(std::floor(dof))))
+                           : 0.0;
+  const double half = t * std::sqrt(se2);
+  return std::pair{mb - ma - half, mb - ma + half};
+}
+
+// Several Table I studies (a randomised one beside the point profile, or two profiles): per robot
+// count each study's mean and the 5-95 % range of its trials, where one hardware trial falls if
+// the twin is right; randomising the unknowns widens that range by what the register leaves open.
+void hardwareComparison(std::ostream& out, const std::vector<const Study*>& studies) {
+  if (studies.size() < 2) return;
+  out << "## Table I: the studies side by side\n\n"
+      << "Per study and robot count: the mean of its trials with the mean's 95 % interval, and "
+         "the 5-95 % range of the trials themselves (where a single hardware trial would fall "
+         "if the twin were right). A randomised study draws the named unknowns of the register "
+         "per trial from their ranges (docs/unknowns.md), so its range holds what the unknowns "
+         "leave open as well as the trial noise. Difference: each study's mean minus the first's, "
+         "Welch's 95 % interval. Paper inside: how many of the paper's 3 trials lie in the "
+         "study\'s 5-95 % range.\n\n";
+  out << "| Robots | paper trials |";
+  for (std::size_t i = 0; i < studies.size(); ++i)
+    out << " " << i + 1 << ": " << studyLabel(*studies[i])
+        << " mean [95 %] | 5-95 % | paper inside |" << (i ? " difference to 1 [95 %] |" : "");
+  out << "\n|---|---|";
+  for (std::size_t i = 0; i < studies.size(); ++i) out << (i ? "---|---|---|---|" : "---|---|---|");
+  out << "\n";
+  std::vector<std::map<double, std::vector<double>>> pucks;
+  for (const Study* s : studies) pucks.push_back(finalsByKey(*s, "robots.count", "pucks_in_goal"));
+  for (const auto& [count, paper] : kPaperTable) {
+    out << "| " << count << " | " << paper[0] << ", " << paper[1] << ", " << paper[2] << " |";
+    for (std::size_t i = 0; i < studies.size(); ++i) {
+      const auto it = pucks[i].find(count);
+      if (it == pucks[i].end() || it->second.empty()) {
+        out << " not run | | |" << (i ? " |" : "");
+        continue;
+      }
+      const std::vector<double>& v = it->second;
+      const double lo = quantile(v, 0.05), hi = quantile(v, 0.95);
+      int inside = 0;
+      for (int p : paper) inside += (p >= lo && p <= hi) ? 1 : 0;
+      out << " " << fmt(summarize(v).mean, 1) << " " << interval(summarize(v), 1) << " | "
+          << fmt(lo, 0) << "-" << fmt(hi, 0) << " | " << inside << " of 3 |";
+      if (i == 0) continue;
+      const auto first = pucks[0].find(count);
+      const auto d = first == pucks[0].end() ? std::nullopt : welch95(first->second, v);
+      if (d) {
+        out << " " << fmt(0.5 * (d->first + d->second), 1) << " [" << fmt(d->first, 1) << ", "
+            << fmt(d->second, 1) << "] |";
+      } else {
+        out << " - |";
+      }
+    }
+    out << "\n";
+  }
+  out << "\n";
+}
+
 std::string fidelitiesOf(const Csv& runs) {
   const int c = runs.col("physics_fidelity");
   if (c < 0) return "full";
@@ -642,6 +740,10 @@ void writeReport(const std::vector<fs::path>& dirs, const fs::path& out_file) {
   }
   out << "\n";
   hardwareSection(out, find("hardware"));
+  std::vector<const Study*> hardware;
+  for (const Study& s : studies)
+    if (s.exp.value("report", std::string()) == "hardware") hardware.push_back(&s);
+  hardwareComparison(out, hardware);
   out << "## The paper's qualitative claims\n\n";
   robotsClaims(out, find("robots"));
   lshapeClaims(out, find("lshape"));

@@ -98,6 +98,10 @@ nlohmann::json experimentJson(const desc::ExperimentDescription& e, int trials) 
     j["conditions"].push_back(values);
   }
   if (!e.profile.empty()) j["profile"] = fs::absolute(e.profile).string();
+  if (e.randomize) {
+    j["randomize"] = e.randomize_names.empty() ? nlohmann::json("all")
+                                               : nlohmann::json(e.randomize_names);
+  }
   j["set"] = nlohmann::json::object();
   for (const desc::Override& o : e.fixed) j["set"][o.key] = o.value;
   if (!e.cross.empty()) {

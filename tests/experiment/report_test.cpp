@@ -104,6 +104,34 @@ TEST(Report, TableIAndClaimsFromKnownNumbers) {
   EXPECT_NE(r.find("### L shape and puck-sensing range\n\nNot measured"), std::string::npos) << r;
 }
 
+TEST(Report, ARandomisedTableIStudyIsComparedWithThePointStudy) {
+  const fs::path dir = scratch("report-randomised");
+  syntheticStudy(dir / "point", "hardware", "robots.count", {1}, {{30, 32, 34, 36}}, {100});
+  syntheticStudy(dir / "randomised", "hardware", "robots.count", {1}, {{20, 30, 40, 36}}, {100});
+  std::string exp = slurp(dir / "randomised" / "experiment.json");
+  exp.insert(1, R"("randomize": "all", )");
+  writeFile(dir / "randomised" / "experiment.json", exp);
+  writeReport({dir / "point", dir / "randomised"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(r.find("| Robots | paper trials | 1: point, defaults mean [95 %] | 5-95 % | paper "
+                   "inside | 2: randomised (all), defaults mean [95 %] |"),
+            std::string::npos)
+      << r;
+  // Point: 5-95 % of 30, 32, 34, 36 is 30.3-35.7, which holds the paper's 31 alone; randomised:
+  // 21.5-39.4 holds 39, 36 and 31; its mean 31.5 is 1.5 below the point's 33.0.
+  EXPECT_NE(r.find("| 1 | 39, 36, 31 | 33.0 ["), std::string::npos) << r;
+  EXPECT_NE(r.find("] | 30-36 | 1 of 3 | 31.5 ["), std::string::npos) << r;
+  EXPECT_NE(r.find("] | 22-39 | 3 of 3 | -1.5 ["), std::string::npos) << r;
+  EXPECT_NE(r.find("| 2 | 40, 36, 40 | not run | | | not run | | | |"), std::string::npos) << r;
+}
+
+TEST(Report, OneTableIStudyHasNoSideBySideTable) {
+  const fs::path dir = scratch("report-one-hardware");
+  syntheticStudy(dir / "point", "hardware", "robots.count", {1}, {{30, 32, 34, 36}}, {100});
+  writeReport({dir / "point"}, dir / "report.md");
+  EXPECT_EQ(slurp(dir / "report.md").find("side by side"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace zt::exp
 
