@@ -112,3 +112,45 @@ def test_tost_and_power_match_hand_figures():
     # diff 0, se 1, df large: p = P(T > 4) ~ 3e-5; power at se = 10 sqrt(2/150), margin 4: 0.93.
     assert equivalence.tost(0.0, 1.0, 1e6, 4.0) == pytest.approx(3.17e-5, rel=1e-2)
     assert equivalence.power_at_zero(10.0, 150, 150, 4.0) == pytest.approx(0.93, abs=0.01)
+
+
+def skirt_bench(out, skirt, fidelity):
+    r = subprocess.run([common.zumotwin_binary(), "skirt-bench", skirt, "--scenario", "clearance",
+                        "--trials", "6", "--render-width", "0", "--fidelity", fidelity,
+                        "--out", out], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+def test_bench_compares_two_skirt_benches_cell_by_cell(tmp_path):
+    skirt = ROOT / "worlds/skirt/skirts/default.yaml"
+    full = skirt_bench(tmp_path / "full", skirt, "full")
+    fast = skirt_bench(tmp_path / "fast", skirt, "fast")
+    assert "physics.fidelity fast" in (fast / "bench.md").read_text()
+    r = run(["--bench", full, fast, "--out", tmp_path / "eq", "--margin", "0.1"])
+    assert r.returncode == 0, r.stderr
+    t = pd.read_csv(tmp_path / "eq" / "equivalence.csv")
+    # The default skirt keeps the 4x4 plate out in every trial at both fidelities.
+    assert list(zip(t.skirt, t.scenario, t.n_full, t.mean_full, t.mean_fast, t.verdict)) == [
+        ("default", "clearance", 6, 1.0, 1.0, "equivalent")]
+
+
+def test_bench_with_a_planted_skirt_difference_is_not_equivalent(tmp_path):
+    # The compared side's "default" skirt is lifted 12 mm: the plate slips under it every trial.
+    lifted = tmp_path / "lifted.yaml"
+    lifted.write_text("name: default\nstyle: tangent\nclearance: 0.012\n")
+    full = skirt_bench(tmp_path / "full", ROOT / "worlds/skirt/skirts/default.yaml", "full")
+    fast = skirt_bench(tmp_path / "fast", lifted, "fast")
+    r = run(["--bench", full, fast, "--out", tmp_path / "eq", "--margin", "0.1"])
+    assert r.returncode == 0, r.stderr
+    t = pd.read_csv(tmp_path / "eq" / "equivalence.csv")
+    assert t.mean_full[0] == 1.0 and t.mean_fast[0] == 0.0
+    assert t.verdict[0] == "not equivalent (different)"
+
+
+def test_bench_without_a_bench_csv_is_one_line_and_exit_2(tmp_path):
+    r = run(["--bench", tmp_path, tmp_path, "--out", tmp_path / "eq"])
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines() == [
+        f"zumotwin: {tmp_path}: bench.csv: a skirt-bench folder (zumotwin skirt-bench)"]
+    assert not (tmp_path / "eq").exists()

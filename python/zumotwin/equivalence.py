@@ -8,6 +8,11 @@ with its 90 % Welch interval, the two one-sided tests (TOST) against +-margin, t
 Kolmogorov-Smirnov p-value on the metric, the stuck-event means and a verdict: equivalent when the
 90 % interval lies inside the margin. Also the health of each side (escaped pucks, NaN bodies,
 rejected contacts, penetration). Output: DIR/equivalence.md, DIR/equivalence.csv.
+
+`zumotwin equivalence --bench FULL FAST --out DIR` compares two skirt-bench folders instead
+(`zumotwin skirt-bench ... --fidelity full` and `--fidelity fast`, the same skirts, trials and
+seed): per skirt and scenario the success rate (or --metric: a bench.csv column), paired by trial,
+with the margin in its unit (--margin 0.1 for a rate).
 """
 
 import argparse
@@ -27,7 +32,9 @@ ALPHA = 0.05  # each one-sided test; the 90 % interval is its two-sided picture
 
 def parse_args(argv):
     p = argparse.ArgumentParser(prog="zumotwin equivalence", description=__doc__.split("\n")[0])
-    p.add_argument("experiment", help="experiment file (worlds/experiments/*.yaml)")
+    p.add_argument("experiment", nargs="?", help="experiment file (worlds/experiments/*.yaml)")
+    p.add_argument("--bench", nargs=2, metavar=("FULL", "FAST"),
+                   help="compare two skirt-bench folders (bench.csv) instead of an experiment")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--full", help="existing full-side folder with a runs.csv (not run again)")
     p.add_argument("--compared", help="existing compared-side folder with a runs.csv (not run "
@@ -241,8 +248,71 @@ def markdown(exp_path, table, sides, args, keys):
     return "\n".join(lines) + "\n"
 
 
+def read_bench(path, side):
+    """A skirt-bench folder's bench.csv as runs: one condition per (skirt, scenario), the trial
+    as the seed that pairs the two sides, failed (non-finite) trials left out."""
+    csv = Path(path) / "bench.csv"
+    if not csv.is_file():
+        raise common.InputError(path, "bench.csv", "a skirt-bench folder (zumotwin skirt-bench)")
+    d = pd.read_csv(csv)
+    for col in ("skirt", "scenario", "trial", "ok"):
+        if col not in d.columns:
+            raise common.InputError(csv, col, "a bench.csv column the comparison needs")
+    d["status"] = np.where(d["ok"] == 1, "ok", "failed")
+    d["seed"] = d["trial"]
+    d["stuck_events"] = d["stuck"] if "stuck" in d.columns else float("nan")
+    d["escaped_pucks"] = d["escaped"] if "escaped" in d.columns else float("nan")
+    d["physics_fidelity"] = side
+    d["side"] = side
+    return d[d["status"] == "ok"].copy()
+
+
+def bench_main(args):
+    """--bench FULL FAST: the two skirt benches' cells side by side."""
+    if args.margin <= 0:
+        raise common.InputError("--margin", str(args.margin), "a positive number")
+    full, fast = (read_bench(p, s) for p, s in zip(args.bench, SIDES))
+    if args.metric == "pucks_in_goal":
+        args.metric = "success"  # the bench's own outcome; pucks_in_goal is the experiments'
+    for d, where in ((full, args.bench[0]), (fast, args.bench[1])):
+        if args.metric not in d.columns:
+            raise common.InputError(where, args.metric, "not a bench.csv column")
+    cells = sorted(set(zip(full["skirt"], full["scenario"])) | set(zip(fast["skirt"],
+                                                                       fast["scenario"])))
+    index = {c: i for i, c in enumerate(cells)}
+    for d in (full, fast):
+        d["condition"] = [index[c] for c in zip(d["skirt"], d["scenario"])]
+    table = compare(full, fast, ["skirt", "scenario"], args.metric, args.margin)
+    if table.empty:
+        raise common.InputError(args.out, "runs", "no skirt and scenario with two or more trials "
+                                "on both sides")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    sides = {"full": bench_health(full), "compared": bench_health(fast)}
+    args.fast_fidelity = "fast"
+    common.write_atomic(out / "equivalence.csv", table.to_csv(index=False))
+    common.write_atomic(out / "equivalence.md",
+                        markdown(f"skirt benches {args.bench[0]} and {args.bench[1]}", table,
+                                 sides, args, ["skirt", "scenario"]))
+    print((out / "equivalence.md").read_text(), end="")
+    return 0
+
+
+def bench_health(d):
+    h = {k: float("nan") for k in ("nan", "rejected", "max_depth_mm", "p999_mean_mm",
+                                   "steps_over_2mm_pct", "cpu_s")}
+    h.update({"runs": len(d), "fidelity": d["physics_fidelity"].iloc[0], "rate_hz": "",
+              "escaped": d["escaped_pucks"].sum()})
+    return h
+
+
 def main(argv):
     args = parse_args(argv)
+    if args.bench:
+        return bench_main(args)
+    if not args.experiment:
+        raise common.InputError("equivalence", "experiment", "an experiment file, or --bench "
+                                "FULL FAST")
     exp_path = Path(args.experiment)
     if not exp_path.is_file():
         raise common.InputError(exp_path, "file", "no such experiment file")

@@ -24,6 +24,7 @@ struct SkirtBenchArgs {
   std::string scenario_dir = "worlds/skirt";
   std::vector<std::string> scenarios;
   int render_width = 1100;  // px for the whole arena (~1.5 mm/px); 0 = no renders
+  std::string fidelity = "full";
 };
 
 int runSkirtBenchCommand(const SkirtBenchArgs& a) {
@@ -33,6 +34,7 @@ int runSkirtBenchCommand(const SkirtBenchArgs& a) {
   o.seed = a.seed;
   o.scenario_dir = a.scenario_dir;
   o.scenarios = a.scenarios;
+  o.fidelity = a.fidelity;
   std::vector<fs::path> files(a.skirts.begin(), a.skirts.end());
   const tools::SkirtBenchRun run = tools::runSkirtBench(files, o);
   tools::writeSkirtBench(run, a.out, a.render_width);
@@ -69,6 +71,10 @@ Command addSkirtBenchCommand(CLI::App& app) {
       ->check(CLI::Range(0, 8000))
       ->capture_default_str();
   cmd->add_option("--scenario-dir", args->scenario_dir, "Folder of the scenario worlds")
+      ->capture_default_str();
+  cmd->add_option("--fidelity", args->fidelity,
+                  "physics.fidelity of every scenario world (fast: docs/fidelity.md)")
+      ->check(CLI::IsMember({"full", "fast"}))
       ->capture_default_str();
   return {cmd, [args] { return runSkirtBenchCommand(*args); }};
 }

@@ -426,6 +426,7 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
   run.jobs = std::max(1, o.jobs);
   run.trials = o.trials;
   run.seed = o.seed;
+  run.fidelity = o.fidelity;
   // Worlds loaded once per skirt and scenario; trials copy them.
   std::vector<desc::WorldDescription> worlds;
   for (const fs::path& file : skirt_files) {
@@ -435,7 +436,8 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
       desc::WorldDescription w =
           desc::loadWorld(world_file, {{"robots.skirt", "'" + abs + "'"},
                                        {"trial.seed", std::to_string(o.seed)},
-                                       {"trial.record_rate", "0"}});
+                                       {"trial.record_rate", "0"},
+                                       {"physics.fidelity", o.fidelity}});
       const std::size_t need = sc->both_drive || sc->other_idle ? 2 : 1;
       if (w.robots.poses.size() < need || w.pucks.poses.size() < (sc->both_drive ? 0u : 1u)) {
         throw InputError(
@@ -640,8 +642,8 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   exp::PartFile md(out_dir / "bench.md");
   std::ostream& m = md.stream();
   m << "# Skirt bench\n\n"
-    << run.trials << " trials per skirt and scenario, seed " << run.seed << ", " << run.jobs
-    << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
+    << run.trials << " trials per skirt and scenario, seed " << run.seed << ", physics.fidelity "
+    << run.fidelity << ", " << run.jobs << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
   for (std::size_t i = 0; i < run.skirts.size(); ++i)
     m << (i ? ", " : " ") << "`" << run.skirts[i] << "` (" << run.skirt_files[i] << ")";
   m << ".\n\n## Success rate\n\n| skirt |";

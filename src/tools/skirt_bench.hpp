@@ -106,6 +106,7 @@ struct SkirtBenchOptions {
   std::uint64_t seed = 1;
   std::filesystem::path scenario_dir = "worlds/skirt";
   std::vector<std::string> scenarios;  // names to run; empty = all
+  std::string fidelity = "full";       // physics.fidelity of every scenario world
 };
 
 struct SkirtBenchRun {
@@ -120,6 +121,7 @@ struct SkirtBenchRun {
   int jobs = 1;
   int trials = 0;
   std::uint64_t seed = 1;
+  std::string fidelity = "full";
 };
 
 // Throws InputError for a bad skirt or scenario file.
