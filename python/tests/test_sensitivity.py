@@ -95,3 +95,19 @@ def test_the_shipped_study_files_load():
     for f in sorted((sensitivity.ROOT / "worlds" / "calibration").glob("sensitivity-*.yaml")):
         cfg = sensitivity.load_config(f, keys)
         assert cfg["trajectories"] >= 1 and cfg["entries"], f
+
+
+def test_ranges_narrow_a_factor_inside_the_register_and_reject_one_outside(tmp_path):
+    keys = sensitivity.register.world_keys(os.environ["ZUMOTWIN_BIN"])
+    cfg = sensitivity.load_config(
+        tiny_study(tmp_path, ranges={"pucks.count": {"range": [10, 20]}}), keys)
+    counts = next(e for e in cfg["entries"] if e["key"] == "pucks.count")
+    assert counts["range"] == [10, 20] and counts["group"] == "geometry"
+    design = sensitivity.build_design(cfg)
+    assert {p["values"]["pucks.count"] for p in design["points"]} <= set(range(10, 21))
+    for ranges, field in (({"pucks.count": {"range": [10, 50]}}, "ranges.pucks.count.range"),
+                          ({"robots.count": {"range": [1, 2]}}, "ranges.robots.count")):
+        out = tmp_path / "out"
+        r = zumotwin_sensitivity(tiny_study(tmp_path, ranges=ranges), "--out", out)
+        assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert f": {field}: " in r.stderr and not out.exists()

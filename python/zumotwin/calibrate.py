@@ -74,52 +74,6 @@ def _register_entries(path):
     return {e["key"]: e for e in register.load(str(path))}
 
 
-def _narrow(entry, spec, path, field):
-    """The entry's domain, narrowed by the calibration file's range/choices (inside the register)."""
-    if spec is None:
-        spec = {}
-    if not isinstance(spec, dict):
-        raise InputError(path, field, "a map with an optional range: [lo, hi] or choices: [...]")
-    for k in spec:
-        if k not in ("range", "choices"):
-            raise InputError(path, f"{field}.{k}", "unknown key (range, choices)")
-    kind = entry["kind"]
-    out = {"key": entry["key"], "kind": kind, "unit": entry.get("unit", ""),
-           "value": entry.get("value")}
-    if kind in ("real", "int"):
-        lo, hi = entry["range"]
-        if "choices" in spec:
-            raise InputError(path, f"{field}.choices", f"a {kind} unknown takes a range")
-        if "range" in spec:
-            r = spec["range"]
-            if (not isinstance(r, list) or len(r) != 2
-                    or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in r)
-                    or r[0] >= r[1]):
-                raise InputError(path, f"{field}.range", "[lo, hi] with lo < hi")
-            if r[0] < lo or r[1] > hi:
-                raise InputError(path, f"{field}.range",
-                                 f"[{r[0]}, {r[1]}] outside the register's [{lo}, {hi}]")
-            if kind == "int" and not all(isinstance(x, int) for x in r):
-                raise InputError(path, f"{field}.range", "whole numbers for an int unknown")
-            lo, hi = r
-        out["range"] = [lo, hi]
-    else:
-        choices = list(entry["choices"])
-        if "range" in spec:
-            raise InputError(path, f"{field}.range", "a choice unknown takes choices")
-        if "choices" in spec:
-            c = spec["choices"]
-            if not isinstance(c, list) or len(c) < 2:
-                raise InputError(path, f"{field}.choices", "a list of at least 2 alternatives")
-            for i, x in enumerate(c):
-                if x not in choices:
-                    raise InputError(path, f"{field}.choices[{i}]",
-                                     f"{x!r} is not one of the register's {choices}")
-            choices = c
-        out["choices"] = choices
-    return out
-
-
 def _read_yaml(path, what):
     try:
         with open(path) as f:
@@ -184,7 +138,7 @@ def load_cal(path):
             raise InputError(p, field, f"not in the register {reg_path.name}")
         if key in fixed:
             raise InputError(p, field, "also fixed by set/profile: fit it or fix it, not both")
-        cal["unknowns"].append(_narrow(registered[key], spec, p, field))
+        cal["unknowns"].append(register.narrow(registered[key], spec, p, field))
     cal["entries"] = [registered[u["key"]] for u in cal["unknowns"]]
 
     cal["objective"] = doc.get("objective", "nll")

@@ -122,6 +122,53 @@ def select(entries, names, path="--randomize"):
     return picked
 
 
+def narrow(entry, spec, path, field):
+    """The entry's domain narrowed by a study file's `range: [lo, hi]` or `choices: [...]`
+    (inside the register's; the calibration's unknowns, the sensitivity's ranges)."""
+    if spec is None:
+        spec = {}
+    if not isinstance(spec, dict):
+        raise InputError(path, field, "a map with an optional range: [lo, hi] or choices: [...]")
+    for k in spec:
+        if k not in ("range", "choices"):
+            raise InputError(path, f"{field}.{k}", "unknown key (range, choices)")
+    kind = entry["kind"]
+    out = {"key": entry["key"], "kind": kind, "unit": entry.get("unit", ""),
+           "value": entry.get("value")}
+    if kind in ("real", "int"):
+        lo, hi = entry["range"]
+        if "choices" in spec:
+            raise InputError(path, f"{field}.choices", f"a {kind} unknown takes a range")
+        if "range" in spec:
+            r = spec["range"]
+            if (not isinstance(r, list) or len(r) != 2
+                    or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in r)
+                    or r[0] >= r[1]):
+                raise InputError(path, f"{field}.range", "[lo, hi] with lo < hi")
+            if r[0] < lo or r[1] > hi:
+                raise InputError(path, f"{field}.range",
+                                 f"[{r[0]}, {r[1]}] outside the register's [{lo}, {hi}]")
+            if kind == "int" and not all(isinstance(x, int) for x in r):
+                raise InputError(path, f"{field}.range", "whole numbers for an int unknown")
+            lo, hi = r
+        out["range"] = [lo, hi]
+    else:
+        choices = list(entry["choices"])
+        if "range" in spec:
+            raise InputError(path, f"{field}.range", "a choice unknown takes choices")
+        if "choices" in spec:
+            c = spec["choices"]
+            if not isinstance(c, list) or len(c) < 2:
+                raise InputError(path, f"{field}.choices", "a list of at least 2 alternatives")
+            for i, x in enumerate(c):
+                if x not in choices:
+                    raise InputError(path, f"{field}.choices[{i}]",
+                                     f"{x!r} is not one of the register's {choices}")
+            choices = c
+        out["choices"] = choices
+    return out
+
+
 def value_at(entry, u):
     """The value of one entry at u in [0, 1]: linear for real, equal bins for int and choice."""
     if not 0.0 <= u <= 1.0:

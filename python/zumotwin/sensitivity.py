@@ -37,8 +37,8 @@ from zumotwin import evaluate as ev
 
 ROOT = ev.ROOT
 DUMMY = "dummy (seed only)"
-FIELDS = ("register", "factors", "dummy", "trajectories", "levels", "design_seed", "evaluation",
-          "primary", "bootstrap")
+FIELDS = ("register", "factors", "ranges", "dummy", "trajectories", "levels", "design_seed",
+          "evaluation", "primary", "bootstrap")
 EVAL_FIELDS = ("trials", "seed", "counts", "duration", "world", "set", "jobs")
 
 
@@ -64,6 +64,7 @@ def load_config(path, world_keys=None):
     if not isinstance(names, list):
         raise InputError(path, "factors", "a list of register keys or groups, or all")
     entries = register.select(entries, names, f"{path}: factors")
+    entries = _narrowed(entries, doc.get("ranges"), path)
     r = _positive_int(path, "trajectories", doc.get("trajectories", 10))
     p = doc.get("levels", 4)
     if not isinstance(p, int) or p < 2 or p % 2:
@@ -105,6 +106,26 @@ def load_config(path, world_keys=None):
                        "duration": float(duration),
                        "world": str(ev.resolve(world, path)) if world else None, "set": base_set},
     }
+
+
+def _narrowed(entries, ranges, path):
+    """The factors with the file's `ranges:` (key -> {range: [lo, hi]} or {choices: [...]}, inside
+    the register's) in place of the register's own; the other fields of each entry kept."""
+    if ranges is None:
+        return entries
+    if not isinstance(ranges, dict):
+        raise InputError(path, "ranges", "a map of factor key -> {range: [lo, hi]} or {choices}")
+    by_key = {e["key"]: e for e in entries}
+    for key in ranges:
+        if key not in by_key:
+            raise InputError(path, f"ranges.{key}", "not a factor of this study")
+    out = []
+    for e in entries:
+        if e["key"] in ranges:
+            domain = register.narrow(e, ranges[e["key"]], path, f"ranges.{e['key']}")
+            e = {**e, **{k: domain[k] for k in ("range", "choices") if k in domain}}
+        out.append(e)
+    return out
 
 
 def _default_primary(counts):
