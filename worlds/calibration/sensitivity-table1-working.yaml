@@ -21,6 +21,7 @@ ranges:
   robots.phototransistors.half_angle: {range: [0.82, 1.2]}
   robots.phototransistors.noise: {range: [0.0, 1.25e-5]}
   robots.drive.steering_efficiency: {range: [0.715, 0.91]}
+  robots.motor.time_constant: {range: [0.02, 0.075]}
   robots.marker.height: {range: [0.05, 0.0775]}
   camera.mount.height: {range: [0.10, 0.12]}
   arena.gamma: {range: [1.8, 2.4]}
