@@ -2,7 +2,7 @@
 # gathers at all (docs/sensitivity.md, "Stage 2"). The whole-register study
 # (sensitivity-table1.yaml) found the box almost everywhere broken: 2-4 robots gather 2.5 of 40
 # pucks on average over its first 126 points, where the hardware gathers 29-39. One extreme at a
-# time from today's values (scripts/register-extremes.sh, docs/sensitivity/extremes/) found the
+# time from today's values (scripts/register-extremes.py, docs/sensitivity/extremes/) found the
 # values that break a 2-robot trial by themselves (<= 5 pucks on both seeds, 22-26 at today's
 # values on those seeds); the hardware's Table I rules those out. Each such unknown keeps the half
 # of its range between today's value and the midpoint towards the breaking end (omega_max, broken

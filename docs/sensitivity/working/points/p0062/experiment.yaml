@@ -1,0 +1,26 @@
+name: evaluate
+world: /work/wt/unknowns/worlds/line.yaml
+set: {arena.blemish.radius: 0.03333333333333333, arena.field: worlds/fields/line-p3/field.png,
+  arena.gamma: 2.4, arena.wall_offset: 0.019999999999999997, camera.ccc.min_block_area: 50,
+  camera.dropout: 0.3, camera.latency: 0.04666666666666666, camera.lens.h_fov: 1.9198666666666666,
+  camera.max_blocks_sent: 4, camera.mount.height: 0.10666666666666667, camera.mount.pitch: 0.5817766666666666,
+  camera.puck_range: 0.8, camera.robot_range: 0.173, physics.puck_friction: 0.3333333333333333,
+  physics.restitution: 0.13333333333333336, physics.skirt_friction: 0.5, physics.skirt_skirt_friction: 0.6,
+  physics.wall_friction: 0.43333333333333335, pucks.count: 40, pucks.min_wall_distance: 0.05,
+  pucks.urdf: urdf/lego_4x4_plate.urdf, robots.controller.black_from_current_right: true,
+  robots.controller.black_threshold: 0.14, robots.controller.omega_max: 3.5, robots.controller.recovery_change: 0.025,
+  robots.controller.recovery_duration: 1.0833333333333333, robots.controller.recovery_encoders_gate: true,
+  robots.controller.recovery_omega_max: 6.25, robots.controller.recovery_omega_min: -6.25,
+  robots.controller.recovery_speed_max: 0.25949999999999995, robots.controller.recovery_stall_fraction: 0.45,
+  robots.controller.recovery_window: 3.0, robots.controller.slow_fraction: 0.5, robots.controller.type: oc2,
+  robots.controller.v_max: 0.2165, robots.drive.steering_efficiency: 0.715, robots.drive.track_friction: 1.5,
+  robots.marker.height: 0.05, robots.marker.length: 0.04, robots.marker.radius: 0.015,
+  robots.motor.time_constant: 0.03833333333333333, robots.phototransistors.half_angle: 1.2,
+  robots.phototransistors.noise: 1.25e-05, robots.phototransistors.queue_length: 6,
+  trial.record_rate: 0}
+grid:
+  robots.count: [2, 3, 4]
+trials: 1
+seed: 100
+duration: 240.0
+plots: [pucks_in_goal]
