@@ -1,0 +1,15 @@
+# Study 4's condition of 1 OC2 robot, 150 trials, for the equivalence of physics fidelities
+# (the fast side: physics.fidelity fast). Same world, set and duration as worlds/experiments/hardware.yaml.
+name: study4-r1-fast20
+world: ../../../worlds/line.yaml
+set:
+  robots.controller.type: oc2
+  robots.count: 1
+  pucks.count: 40
+  pucks.min_wall_distance: 0.05
+  trial.record_rate: 0
+  physics.fidelity: fast
+  physics.fast.solver_iterations: 20
+trials: 150
+seed: 4
+duration: 240
