@@ -106,15 +106,22 @@ def run_side(exp_file, folder, args):
     return runs
 
 
+def read_table(csv, where, missing, columns):
+    """A side's CSV (runs.csv, bench.csv) with the columns the comparison needs, checked."""
+    if not csv.is_file():
+        raise common.InputError(where, csv.name, missing)
+    d = pd.read_csv(csv)
+    for col in columns:
+        if col not in d.columns:
+            raise common.InputError(csv, col, f"a {csv.name} column the comparison needs")
+    return d
+
+
 def read_runs(path, side, fidelity):
     path = Path(path)
     csv = path / "runs.csv" if path.is_dir() else path
-    if not csv.exists():
-        raise common.InputError(path, "runs.csv", "no runs.csv in this folder")
-    d = pd.read_csv(csv)
-    for col in ("condition", "trial", "seed", "status"):
-        if col not in d.columns:
-            raise common.InputError(csv, col, "a runs.csv column the comparison needs")
+    d = read_table(csv, path, "no runs.csv in this folder",
+                   ("condition", "trial", "seed", "status"))
     d = d[d["status"] == "ok"].copy()
     # Runs written by a zumotwin older than the column (a whole folder, or the first runs of a
     # resumed one): the side's own fidelity (what its experiment file sets), which is "full" for
@@ -251,13 +258,8 @@ def markdown(exp_path, table, sides, args, keys):
 def read_bench(path, side):
     """A skirt-bench folder's bench.csv as runs: one condition per (skirt, scenario), the trial
     as the seed that pairs the two sides, failed (non-finite) trials left out."""
-    csv = Path(path) / "bench.csv"
-    if not csv.is_file():
-        raise common.InputError(path, "bench.csv", "a skirt-bench folder (zumotwin skirt-bench)")
-    d = pd.read_csv(csv)
-    for col in ("skirt", "scenario", "trial", "ok"):
-        if col not in d.columns:
-            raise common.InputError(csv, col, "a bench.csv column the comparison needs")
+    d = read_table(Path(path) / "bench.csv", path, "a skirt-bench folder (zumotwin skirt-bench)",
+                   ("skirt", "scenario", "trial", "ok"))
     d["status"] = np.where(d["ok"] == 1, "ok", "failed")
     d["seed"] = d["trial"]
     d["stuck_events"] = d["stuck"] if "stuck" in d.columns else float("nan")
