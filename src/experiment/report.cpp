@@ -591,7 +591,6 @@ void plotsSection(std::ostream& out, const std::vector<Study>& studies,
   rendersSection(out, studies, report_dir);
 }
 
-// The physics.fidelity values of a study's runs ("full" for runs.csv written before the column).
 // A hardware study's name in the comparison: randomised (which unknowns) or a point, and its
 // profile.
 std::string studyLabel(const Study& s) {
@@ -639,6 +638,25 @@ std::optional<std::pair<double, double>> welch95(const std::vector<double>& a,
   return std::pair{mb - ma - half, mb - ma + half};
 }
 
+// One study's cells of a robot count: mean [95 %], the 5-95 % range of its trials, how many of
+// the paper's trials that range holds, and (with_difference) the difference to the first study's
+// trials with Welch's interval ("-" when the first study has none).
+void studyCells(std::ostream& out, const std::vector<double>& v, const std::vector<int>& paper,
+                bool with_difference, const std::vector<double>* first) {
+  const double lo = quantile(v, 0.05), hi = quantile(v, 0.95);
+  int inside = 0;
+  for (int p : paper) inside += (p >= lo && p <= hi) ? 1 : 0;
+  out << " " << fmt(summarize(v).mean, 1) << " " << interval(summarize(v), 1) << " | "
+      << fmt(lo, 0) << "-" << fmt(hi, 0) << " | " << inside << " of 3 |";
+  if (!with_difference) return;
+  if (const auto d = first ? welch95(*first, v) : std::nullopt) {
+    out << " " << fmt(0.5 * (d->first + d->second), 1) << " [" << fmt(d->first, 1) << ", "
+        << fmt(d->second, 1) << "] |";
+  } else {
+    out << " - |";
+  }
+}
+
 // Several Table I studies (a randomised one beside the point profile, or two profiles): per robot
 // count each study's mean and the 5-95 % range of its trials, where one hardware trial falls if
 // the twin is right; randomising the unknowns widens that range by what the register leaves open.
@@ -651,7 +669,7 @@ void hardwareComparison(std::ostream& out, const std::vector<const Study*>& stud
          "per trial from their ranges (docs/unknowns.md), so its range holds what the unknowns "
          "leave open as well as the trial noise. Difference: each study's mean minus the first's, "
          "Welch's 95 % interval. Paper inside: how many of the paper's 3 trials lie in the "
-         "study\'s 5-95 % range.\n\n";
+         "study's 5-95 % range.\n\n";
   out << "| Robots | paper trials |";
   for (std::size_t i = 0; i < studies.size(); ++i)
     out << " " << i + 1 << ": " << studyLabel(*studies[i])
@@ -669,27 +687,16 @@ void hardwareComparison(std::ostream& out, const std::vector<const Study*>& stud
         out << " not run | | |" << (i ? " |" : "");
         continue;
       }
-      const std::vector<double>& v = it->second;
-      const double lo = quantile(v, 0.05), hi = quantile(v, 0.95);
-      int inside = 0;
-      for (int p : paper) inside += (p >= lo && p <= hi) ? 1 : 0;
-      out << " " << fmt(summarize(v).mean, 1) << " " << interval(summarize(v), 1) << " | "
-          << fmt(lo, 0) << "-" << fmt(hi, 0) << " | " << inside << " of 3 |";
-      if (i == 0) continue;
       const auto first = pucks[0].find(count);
-      const auto d = first == pucks[0].end() ? std::nullopt : welch95(first->second, v);
-      if (d) {
-        out << " " << fmt(0.5 * (d->first + d->second), 1) << " [" << fmt(d->first, 1) << ", "
-            << fmt(d->second, 1) << "] |";
-      } else {
-        out << " - |";
-      }
+      studyCells(out, it->second, paper, i > 0,
+                 first == pucks[0].end() ? nullptr : &first->second);
     }
     out << "\n";
   }
   out << "\n";
 }
 
+// The physics.fidelity values of a study's runs ("full" for runs.csv written before the column).
 std::string fidelitiesOf(const Csv& runs) {
   const int c = runs.col("physics_fidelity");
   if (c < 0) return "full";
