@@ -206,6 +206,9 @@ def _bad(tmp_path, **over):
     ({"objective": "rmse"}, "objective"),
     ({"seed": 4}, "seed"),
     ({"colour": "red"}, "colour"),
+    ({"start": {"pucks.count": 6}}, "start.pucks.min_wall_distance"),
+    ({"start": {"pucks.count": 99, "pucks.min_wall_distance": 0.1}}, "start.pucks.count"),
+    ({"start": "profile"}, "start"),
 ])
 def test_a_bad_calibration_file_exits_2_naming_the_field_and_writes_nothing(tmp_path, over,
                                                                             field):
@@ -266,3 +269,18 @@ def test_the_orbit_check_tells_the_shipped_clockwise_orbit_from_the_papers_line_
     paper = c.orbit_check(cal, {"robots.controller.black_from_current_right": False,
                                 "robots.controller.omega_max": 6.25})
     assert all(v < 0 for vs in paper.values() for v in vs)
+
+
+def test_a_profile_is_the_base_and_its_fitted_values_the_first_candidate(tmp_path):
+    # The profile fixes the restitution and names a value of the fitted pucks.count: that value is
+    # evaluated first (start: profile), and the best profile keeps the base's other keys.
+    prof = tmp_path / "base.yaml"
+    prof.write_text(yaml.safe_dump({"pucks.count": 5, "physics.restitution": 0.2}))
+    out = tmp_path / "out"
+    calibrate(write_cal(tmp_path, profile=str(prof), start="profile", budget=2,
+                        set={"pucks.min_wall_distance": 0.14}, unknowns=["pucks.count"],
+                        confirm={"candidates": 0}), "--out", out)
+    first = rows(out)[0]
+    assert first["pucks.count"] == "5" and first["pucks_1"] == "5 5"
+    best = yaml.safe_load((out / "best_profile.yaml").read_text())
+    assert best["physics.restitution"] == 0.2 and "pucks.count" in best

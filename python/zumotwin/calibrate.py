@@ -41,7 +41,7 @@ DEFAULT_REGISTER = "worlds/calibration/unknowns.yaml"
 DEFAULT_HARDWARE = "worlds/calibration/table1.yaml"
 CAL_KEYS = {
     "name", "register", "hardware", "world", "profile", "set", "unknowns", "objective", "fit_counts",
-    "trials", "seed", "duration", "budget", "sampler", "confirm", "orbit_check",
+    "trials", "seed", "duration", "budget", "sampler", "confirm", "orbit_check", "start",
 }
 SAMPLERS = ("tpe", "qmc")
 VALIDATION_SEEDS = (1, 4)  # base seeds of worlds/experiments/*.yaml's validation studies
@@ -113,18 +113,16 @@ def load_cal(path):
     # The default world runs the Table I design's fixed keys (worlds/experiments/hardware.yaml).
     default_world = cal["world"] == (REPO / "worlds/line.yaml").resolve()
     fixed = dict(evaluate.table_i_set()[0]) if default_world else {}
+    overlay = {}
     if "profile" in doc:
         prof = _resolve(doc["profile"], path)
         overlay = _read_yaml(prof, "the profile")
         if not isinstance(overlay, dict):
             raise InputError(str(prof), "file", "a map of dotted world keys")
-        fixed.update(overlay)
         cal["profile"] = prof
     sets = doc.get("set", {}) or {}
     if not isinstance(sets, dict):
         raise InputError(p, "set", "a map of dotted world keys to values")
-    fixed.update(sets)
-    cal["set"] = fixed
 
     unknowns = doc.get("unknowns")
     if isinstance(unknowns, list):
@@ -136,10 +134,17 @@ def load_cal(path):
         field = f"unknowns.{key}"
         if key not in registered:
             raise InputError(p, field, f"not in the register {reg_path.name}")
-        if key in fixed:
-            raise InputError(p, field, "also fixed by set/profile: fit it or fix it, not both")
+        if key in sets or key in fixed:
+            raise InputError(p, field, "also fixed by set: fit it or fix it, not both")
         cal["unknowns"].append(register.narrow(registered[key], spec, p, field))
     cal["entries"] = [registered[u["key"]] for u in cal["unknowns"]]
+    # The profile is the base every candidate starts from: its fitted keys are the candidate's.
+    fitted = {u["key"] for u in cal["unknowns"]}
+    cal["profile_values"] = {k: v for k, v in overlay.items() if k not in fitted}
+    fixed.update(cal["profile_values"])
+    fixed.update(sets)
+    cal["set"] = fixed
+    cal["start"] = _start(doc, overlay, cal["unknowns"], p)
 
     cal["objective"] = doc.get("objective", "nll")
     if cal["objective"] not in obj.OBJECTIVES:
@@ -201,6 +206,43 @@ def load_cal(path):
     cal["orbit_check"] = oc
     cal["hash"] = _cal_hash(cal)
     return cal
+
+
+def _in_domain(u, v):
+    if u["kind"] == "choice":
+        return v in u["choices"]
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    if u["kind"] == "int" and not isinstance(v, int):
+        return False
+    return u["range"][0] <= v <= u["range"][1]
+
+
+def _start(doc, overlay, unknowns, p):
+    """The first candidate, {key: value}: `start: profile` takes the profile's value of every
+    fitted key, a map names them; each inside its fitted range. None: the sampler starts."""
+    if "start" not in doc:
+        return None
+    spec = doc["start"]
+    if spec == "profile":
+        if not overlay:
+            raise InputError(p, "start", "'profile' needs a profile: key")
+        spec = {u["key"]: overlay.get(u["key"]) for u in unknowns}
+    if not isinstance(spec, dict):
+        raise InputError(p, "start", "'profile' or a map of every fitted unknown to its value")
+    keys = [u["key"] for u in unknowns]
+    for k in spec:
+        if k not in keys:
+            raise InputError(p, f"start.{k}", "not one of the fitted unknowns")
+    for u in unknowns:
+        v = spec.get(u["key"])
+        if v is None:
+            raise InputError(p, f"start.{u['key']}", "no value (the start names every fitted "
+                             "unknown)")
+        if not _in_domain(u, v):
+            dom = u["choices"] if u["kind"] == "choice" else u["range"]
+            raise InputError(p, f"start.{u['key']}", f"{v!r} outside the fitted {dom}")
+    return {u["key"]: spec[u["key"]] for u in unknowns}
 
 
 def _cal_hash(cal):
@@ -575,9 +617,11 @@ def write_profile(cal, out, winner, n_evals):
         f"# winner of {len(winner['all'])} re-evaluated on {cal['confirm']['trials']} fresh "
         f"trials per count (seed {cal['confirm']['seed']}): {cal['objective']} "
         f"{winner['fresh'][cal['objective']]:.3f}.",
+        f"# Base: {cal['profile'].name} (its other keys below)." if cal.get("profile") else
         "# Every other key keeps the world's value.",
     ]
-    body = yaml.safe_dump(winner["params"], sort_keys=True, default_flow_style=False)
+    values = dict(cal["profile_values"]) | winner["params"]
+    body = yaml.safe_dump(values, sort_keys=True, default_flow_style=False)
     write_atomic(Path(out) / "best_profile.yaml", "\n".join(lines) + "\n" + body)
 
 
@@ -828,6 +872,8 @@ def main(argv=None):
     if any(worker_alive(out, p.stem) for p in (out / "workers").glob("*.lock") if p.stem != worker):
         salt += f"/{worker}"
     study = open_study(cal, out, storage, None if a.join else a.resume, salt=salt)
+    if cal["start"] and not study.trials:
+        study.enqueue_trial(cal["start"], user_attrs={"start": True})
     search(study, cal, out, a.jobs, worker)
     with flocked(out / "finish.lock"):
         finish(study, cal, out, a.jobs, time.time() - t0)
