@@ -4,8 +4,9 @@
 # value there. Fitted: the four unknowns whose effect on Table I stands above the noise inside the
 # cut register (stage 2's ranks 1, 2, 3 and 7), the next one (rank 4) and the turn rate that
 # decides the orbit's sense, each over its cut range; the search starts from p0166 itself. Budget sized for a 2-core machine: 3 trials per count
-# (the NLL's noise is 3.8 at 3 against 3.5 at 4, docs/calibration.md) and the winner confirmed on
-# 30 fresh trials per count, which is the fresh-seed Table I of the validation.
+# (the NLL's noise is 3.8 at 3 against 3.5 at 4, docs/calibration.md) and the best 3 re-run on 6
+# fresh trials per count to pick the winner; its fresh-seed Table I of 30 trials a count is the
+# validation's (worlds/experiments/hardware-calibrated.yaml, docs/validation.md).
 name: table1-fit
 world: worlds/line.yaml
 hardware: worlds/calibration/table1.yaml
@@ -23,4 +24,4 @@ trials: 3
 seed: 3000
 budget: 32
 sampler: {type: tpe, seed: 0, startup: 8}
-confirm: {candidates: 1, trials: 30, seed: 3001}
+confirm: {candidates: 3, trials: 6, seed: 3001}
