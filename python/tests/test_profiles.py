@@ -64,3 +64,21 @@ def test_an_experiments_profile_is_checked_and_recorded_in_runs_csv(tmp_path):
     r = zumotwin("experiment", exp, "--out", tmp_path / "out2")
     assert r.returncode == 2 and r.stderr.startswith(f"zumotwin: {bad}: camera.robot_range: ")
     assert not (tmp_path / "out2").exists()
+
+
+def test_experiment_profile_option_replaces_the_files_profile_for_every_run(tmp_path):
+    exp = tmp_path / "e.yaml"
+    doc = {"world": str(LINE), "profile": str(ROOT / "worlds" / "profiles" / "published.yaml"),
+           "set": {"robots.count": 0, "pucks.count": 0, "trial.record_rate": 0},
+           "trials": 2, "duration": 0.05}
+    exp.write_text(yaml.safe_dump(doc))
+    p = profile(tmp_path, {"camera.latency": 0.05})
+    r = zumotwin("experiment", exp, "--profile", p, "--out", tmp_path / "out", "-j", "2", "-q",
+                 "--no-plots")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(open(tmp_path / "out" / "runs.csv", encoding="utf-8")))
+    assert {row["profile"] for row in rows} == {str(p)}
+    bad = profile(tmp_path, {"camera.latency": 0.5}, "bad.yaml")
+    r = zumotwin("experiment", exp, "--profile", bad, "--out", tmp_path / "bad", "-q")
+    assert r.returncode == 2 and r.stderr.startswith(f"zumotwin: {bad}: camera.latency: inside")
+    assert not (tmp_path / "bad").exists()

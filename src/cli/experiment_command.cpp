@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "description/experiment_description.hpp"
+#include "description/profile.hpp"
 #include "experiment/runner.hpp"
 
 namespace zt::cli {
@@ -28,6 +29,7 @@ struct ExperimentArgs {
   bool quiet = false;
   bool no_plots = false;
   bool allow_outside_range = false;
+  std::string profile;  // replaces the file's profile: ("" = keep it)
 };
 
 // scripts/plot_experiment.py next to the binary's source tree, or in the source root it was built
@@ -43,7 +45,11 @@ int runExperimentCommand(const ExperimentArgs& a) {
   if (a.jobs < 0)
     throw InputError("--jobs", std::to_string(a.jobs),
                      "a number of processes >= 1 (0 = all cores)");
-  const desc::ExperimentDescription e = desc::loadExperiment(a.file);
+  desc::ExperimentDescription e = desc::loadExperiment(a.file);
+  if (!a.profile.empty()) {  // one study file, run with several profiles (published, calibrated)
+    e.profile = fs::absolute(a.profile);
+    e.profile_keys = desc::loadProfile(e.profile);
+  }
   if (!a.allow_outside_range) checkProfileRanges(e.profile_keys);
   exp::RunnerOptions o;
   o.out = a.out.empty() ? fs::path("out") / e.name : fs::path(a.out);
@@ -84,6 +90,8 @@ Command addExperimentCommand(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_flag("--allow-outside-range", args->allow_outside_range,
                 "Let the experiment's profile set unknowns outside their register ranges");
+  cmd->add_option("--profile", args->profile,
+                  "Profile file every run gets before the file's set: (replaces its profile:)");
   cmd->add_flag("--no-plots", args->no_plots,
                 "Write runs.csv and aggregate.csv but no plots (programs that run many small "
                 "experiments)");
