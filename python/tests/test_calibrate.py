@@ -257,6 +257,21 @@ def test_a_held_out_robot_count_is_predicted_and_judged(tmp_path):
         "holds)" in report
 
 
+def test_hold_out_fits_the_other_counts_and_a_count_the_hardware_lacks_exits_2(tmp_path):
+    cal = write_cal(tmp_path, unknowns={"pucks.count": {"range": [5, 7]}}, budget=2,
+                    set={"pucks.min_wall_distance": 0.2},
+                    confirm={"candidates": 1, "trials": 2, "seed": 12})
+    done = calibrate(cal, "--out", tmp_path / "bad", "--hold-out", "3", check=False)
+    assert done.returncode == 2 and "command line: --hold-out: one of the hardware's" in \
+        done.stderr
+    assert not (tmp_path / "bad").exists()
+    calibrate(cal, "--out", tmp_path / "out", "--hold-out", "2")
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "no (held out) |" in report and "Held out: 2 robots predicted" in report
+    with sqlite3.connect(tmp_path / "out" / "study.db") as c:
+        assert c.execute("select study_name from studies").fetchall() == [("frame-without-2",)]
+
+
 def test_the_orbit_check_tells_the_shipped_clockwise_orbit_from_the_papers_line_17():
     # docs/oc2-diagnosis.md §6-7: the defaults orbit clockwise from every start; line 17 on the
     # queued R with the 2D simulator's 6.25 rad/s turns the orbit round on the same field.

@@ -245,6 +245,16 @@ def _start(doc, overlay, unknowns, p):
     return {u["key"]: spec[u["key"]] for u in unknowns}
 
 
+def hold_out(cal, robots):
+    """Leave one robot count out: the fit sees the others, the report predicts this one."""
+    if robots not in cal["counts"]:
+        raise InputError("command line", "--hold-out",
+                         f"one of the hardware's robot counts {cal['counts']}, got {robots}")
+    cal["fit_counts"] = [c for c in cal["counts"] if c != robots]
+    cal["name"] = f"{cal['name']}-without-{robots}"
+    cal["hash"] = _cal_hash(cal)
+
+
 def _cal_hash(cal):
     """What the study's results depend on: a resume with another file is refused."""
     keep = {k: cal[k] for k in ("unknowns", "objective", "fit_counts", "trials", "seed",
@@ -844,6 +854,9 @@ def parse_args(argv):
                     help="continue or join the study in --out / --storage")
     ap.add_argument("--join", action="store_true",
                     help="start the study or join it if it exists with this file (job arrays)")
+    ap.add_argument("--hold-out", type=int, metavar="R",
+                    help="fit on every robot count but R and predict R (leave one count out; "
+                    "the study is named NAME-without-R)")
     ap.add_argument("--storage", help="optuna storage URL (default sqlite:///OUT/study.db), or "
                     "journal:FILE for a journal file on shared storage")
     return ap.parse_args(argv)
@@ -854,6 +867,8 @@ def main(argv=None):
     if a.jobs < 0:
         raise InputError("command line", "--jobs", "a number of processes >= 1 (0 = all cores)")
     cal = load_cal(a.cal)
+    if a.hold_out is not None:
+        hold_out(cal, a.hold_out)
     out = Path(a.out)
     if a.join and a.resume:
         raise InputError("command line", "--join", "either --join or --resume")

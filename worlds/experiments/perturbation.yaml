@@ -1,7 +1,10 @@
 # Study 3 (paper §IV-A, Fig. "all pucks are randomly repositioned at time step 2500"): 4 robots, 40
-# pucks, 30 trials; every puck moved to a fresh random place mid-trial. Step 2500 of the paper's
-# simulator = 2500 x 0.02 s = 50 s (one step per 50 Hz tick at v_max = 0.173 m/s,
-# docs/peer-2d-simulator.md §1). 150 s in all (7500 of its steps) leaves 100 s to recover.
+# pucks, 30 trials; every puck moved to a fresh random place mid-trial. The paper moves them at its
+# step 2500 (50 s, docs/peer-2d-simulator.md §1), once its robots have built part of the line. The
+# twin's robots build slower: at 50 s its 4 robots have 0.11 of the pucks on the line, what a random
+# placement leaves there, so moving them then tests nothing. The time is taken from the twin's own
+# study-1 curve instead (docs/example-report/robots, 4 robots): it passes half of its 240 s level
+# (0.52) at 120 s. Moving the pucks at 120 s of a 240 s trial leaves as long to recover as to build.
 name: perturbation
 report: perturbation
 world: worlds/line.yaml
@@ -9,9 +12,9 @@ set:
   robots.controller.type: oc2
   robots.count: 4
   pucks.count: 40
-  trial.reposition_pucks_at: 50
+  trial.reposition_pucks_at: 120
   trial.record_rate: 0
 trials: 30
 seed: 3
-duration: 150
+duration: 240
 plots: [proportion_in_goal]
