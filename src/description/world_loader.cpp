@@ -14,6 +14,7 @@
 #include "description/detail/png_file.hpp"
 #include "description/detail/screen.hpp"
 #include "description/detail/yaml_file.hpp"
+#include "description/profile.hpp"
 #include "description/signature_file.hpp"
 #include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
@@ -342,6 +343,21 @@ void placePixy(BodyDescription& robot, const CameraMountDef& m) {
     if (onCamera(f.name)) f.pose = move * f.pose;
 }
 
+// A world may name a profile (the values of its unknowns, worlds/profiles/): its keys apply
+// before every override, so a --profile or --set given with the world still has the last word.
+std::vector<Override> worldProfile(YAML::Node& root, const std::filesystem::path& file) {
+  if (!root.IsMap() || !root["profile"]) return {};
+  const YAML::Node p = root["profile"];
+  if (!p.IsScalar() || p.Scalar().empty())
+    throw InputError(file.string(), "profile", "the path of a profile file (worlds/profiles/)");
+  const std::filesystem::path path = resolvePath(p.Scalar(), file);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(file.string(), "profile", "an existing profile file, got " + p.Scalar());
+  root.remove("profile");
+  return loadProfile(path);
+}
+
 }  // namespace
 
 Override parseOverride(const std::string& text) {
@@ -359,13 +375,15 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     throw InputError(name, "file", "a YAML map of sections (arena, robots, pucks, trial, physics)");
   }
 
+  std::vector<Override> all = worldProfile(root, file);
+  all.insert(all.end(), overrides.begin(), overrides.end());
   // A controller type given with --set goes first, so the parameters set beside it survive its
   // reset.
   std::vector<const Override*> order;
-  for (const Override& o : overrides) {
+  for (const Override& o : all) {
     if (o.key == detail::kControllerTypeKey) order.push_back(&o);
   }
-  for (const Override& o : overrides) {
+  for (const Override& o : all) {
     if (o.key != detail::kControllerTypeKey) order.push_back(&o);
   }
   std::vector<std::pair<std::string, std::string>> overridden;  // (key, source)
@@ -377,7 +395,7 @@ WorldDescription loadWorld(const std::filesystem::path& file,
   const ParseContext ctx(name, overridden);
   WorldDescription w;
   w.file = name;
-  for (const Override& o : overrides) {
+  for (const Override& o : all) {
     if (o.source != "--set" && o.source != "--randomize") w.profile = o.source;
   }
   walk(root, "", w, ctx);

@@ -23,7 +23,8 @@ Override parseOverride(const std::string& text);
 // Overrides apply in order, except that robots.controller.type goes first: a type other than the
 // tree's replaces robots.controller with that type's defaults, and the other robots.controller.*
 // overrides then apply on top. An error about an overridden key names the override's source. URDF
-// paths resolve relative to the world file (zt::resolvePath).
+// paths resolve relative to the world file (zt::resolvePath). A world's top-level `profile:` (a
+// profile file, relative to the world) applies before every override.
 WorldDescription loadWorld(const std::filesystem::path& file,
                            const std::vector<Override>& overrides = {});
 

@@ -117,5 +117,37 @@ TEST(Profile, AFileThatIsNotAMapIsAnError) {
   EXPECT_EQ(missing.field(), "file");
 }
 
+// The minimal world with a `profile:` line: written beside the profile, naming the fixture URDFs.
+fs::path worldNaming(const std::string& name, const std::string& profile_line) {
+  const fs::path urdf = data("urdf");
+  const fs::path w = writeProfile(name, profile_line + "arena: {tv: " + (urdf / "arena.urdf").string() +
+                                            "}\nrobots: {urdf: " + (urdf / "robot.urdf").string() +
+                                            "}\npucks: {urdf: " + (urdf / "puck.urdf").string() + "}\n");
+  return w;
+}
+
+TEST(Profile, AWorldsProfileAppliesBeforeEveryOverride) {
+  const fs::path p = writeProfile("world-profile.yaml", "robots.count: 3\npucks.count: 7\n");
+  const fs::path w = worldNaming("with-profile.yaml", "profile: world-profile.yaml\n");
+  const WorldDescription plain = loadWorld(w);
+  EXPECT_EQ(plain.robots.count, 3);
+  EXPECT_EQ(plain.pucks.count, 7);
+  EXPECT_EQ(plain.profile, p.string());
+  const fs::path q = writeProfile("cli-profile.yaml", "robots.count: 1\n");
+  std::vector<Override> o = loadProfile(q);
+  o.push_back({"pucks.count", "2"});
+  const WorldDescription over = loadWorld(w, o);
+  EXPECT_EQ(over.robots.count, 1);
+  EXPECT_EQ(over.pucks.count, 2);
+  EXPECT_EQ(over.profile, q.string());
+}
+
+TEST(Profile, AWorldNamingAMissingProfileIsAnErrorOfItsProfileKey) {
+  const fs::path w = worldNaming("missing-profile.yaml", "profile: no-such-profile.yaml\n");
+  const InputError e = inputError([&] { loadWorld(w); });
+  EXPECT_EQ(e.file(), w.string());
+  EXPECT_EQ(e.field(), "profile");
+}
+
 }  // namespace
 }  // namespace zt::desc
