@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/steps.hpp"
+#include "sensors/encoders.hpp"
 #include "sensors/phototransistor.hpp"
 #include "sim/world.hpp"
 
@@ -29,6 +30,12 @@ constexpr double kSimSide = 0.0514;
 ctl::DriveCalibration driveOf(const desc::ControllerDef& def) {
   if (const auto* oc2 = std::get_if<ctl::Oc2Params>(&def)) return oc2->drive;
   return ctl::DriveCalibration{};
+}
+
+// The counts per metre of belt the controller assumes: the ideal encoders report exactly that.
+double encoderCountsPerMetre(const desc::ControllerDef& def) {
+  if (const auto* oc2 = std::get_if<ctl::Oc2Params>(&def)) return oc2->encoder_counts_per_metre;
+  return ctl::Oc2Params{}.encoder_counts_per_metre;
 }
 
 // Points of a disc of radius r about the origin: the centre and a sunflower spiral (m).
@@ -154,6 +161,11 @@ KinematicResult runKinematic(const desc::WorldDescription& w, const Pose2& start
   r.start = start;
   Pose2 p = start;
   double v = 0.0, omega = 0.0;
+  // Ideal encoders: each track's belt travel, no slip (an unstuck robot's tracks never stall, so
+  // a recovery that reads the encoders sees them turn).
+  double belt_left = 0.0, belt_right = 0.0;  // m/s, each belt after the motor lag
+  double counts_left = 0.0, counts_right = 0.0;  // counts
+  const double counts_per_metre = encoderCountsPerMetre(w.robots.controller);
   std::deque<float> left_q, right_q;
   double cw = 0.0;
   long long scored = 0, black = 0, near = 0;
@@ -180,11 +192,17 @@ KinematicResult runKinematic(const desc::WorldDescription& w, const Pose2& start
       in.right = sampler.read(p, kSimSide, -kSimSide);
       in.right_now = in.right;
     }
+    in.encoder_left = sensors::encoderRegister(std::llround(counts_left));
+    in.encoder_right = sensors::encoderRegister(std::llround(counts_right));
     const ctl::MotorCommand cmd = controller->update(in);
     const double bl = cmd.left / 400.0 * drive.full_speed,
                  br = cmd.right / 400.0 * drive.full_speed;
     v += keep * (0.5 * (bl + br) - v);
     omega += keep * ((br - bl) * drive.steering_efficiency / drive.gauge - omega);
+    belt_left += keep * (bl - belt_left);
+    belt_right += keep * (br - belt_right);
+    counts_left += belt_left * dt * counts_per_metre;
+    counts_right += belt_right * dt * counts_per_metre;
 
     Pose2 next = p;
     if (std::abs(omega) > 1e-9) {  // exact arc over the tick

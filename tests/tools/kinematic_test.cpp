@@ -100,6 +100,23 @@ TEST(Kinematic, DefaultOc2OrbitsTheLineClockwiseOffTheBandWithAMillimetreFootpri
   EXPECT_LT(slowest, -0.05);
 }
 
+// The ideal tracks never slip, so the encoders report the travel asked of them and a recovery
+// that reads the encoders finds no stall: the orbit is the one without it.
+TEST(Kinematic, AnEncoderStallTestSeesTheIdealTracksTurnAndLeavesTheOrbit) {
+  KinematicOptions o;
+  o.footprint_radius = 0.004;
+  o.duration = 60.0;
+  const auto plain = fromEveryDefaultStart(desc::loadWorld("worlds/line.yaml"), o);
+  const auto gated = fromEveryDefaultStart(
+      desc::loadWorld("worlds/line.yaml",
+                      {{"robots.controller.recovery_stall_fraction", "0.45"}}),
+      o);
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_GT(gated[k].clockwise_speed, 0.1) << "start " << k;
+    EXPECT_NEAR(gated[k].clockwise_speed, plain[k].clockwise_speed, 0.02) << "start " << k;
+  }
+}
+
 TEST(Kinematic, SameWorldAndStartGiveTheSamePath) {
   const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml");
   KinematicOptions o;
