@@ -299,3 +299,12 @@ def test_a_profile_is_the_base_and_its_fitted_values_the_first_candidate(tmp_pat
     assert first["pucks.count"] == "5" and first["pucks_1"] == "5 5"
     best = yaml.safe_load((out / "best_profile.yaml").read_text())
     assert best["physics.restitution"] == 0.2 and "pucks.count" in best
+
+
+@pytest.mark.parametrize("name", ["table1-fit.yaml", "table1-loco.yaml"])
+def test_the_shipped_calibration_files_load_inside_the_register(name):
+    from zumotwin import calibrate as cal_mod
+
+    cal = cal_mod.load_cal(REPO / "worlds" / "calibration" / name)
+    assert cal["start"] and set(cal["start"]) == {u["key"] for u in cal["unknowns"]}
+    assert not set(cal["start"]) & set(cal["set"])

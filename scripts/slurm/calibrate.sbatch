@@ -3,7 +3,7 @@
 # (optuna's journal file in the shared output folder), taking candidates until the budget is spent;
 # the last worker to finish writes the outputs (evaluations.csv, best_profile.yaml, plots, report).
 #
-#   sbatch --array=0-15 scripts/slurm/calibrate.sbatch worlds/calibration/example.yaml out/cal
+#   sbatch --array=0-15 scripts/slurm/calibrate.sbatch worlds/calibration/table1-fit.yaml out/cal
 #
 # Run from the source root on a shared filesystem (the workers' locks are flocks in OUT_DIR), with
 # zumotwin built in build/ (or set ZUMOTWIN). A task that dies leaves its trial RUNNING; the next

@@ -15,8 +15,8 @@ enum class ShippedYaml {
   Unknowns,     // worlds/calibration/unknowns.yaml, the register of unknowns
   Profile,      // worlds/profiles/, overlays of the default trial
   PythonInput,  // the Python tools' inputs, which python/tests/ load: sensitivity files
-                // (sensitivity-*.yaml), calibration files (worlds/calibration/example.yaml,
-                // table1.yaml) and trial records (worlds/validation/)
+                // (sensitivity-*.yaml), calibration files and the hardware's Table I
+                // (worlds/calibration/table1*.yaml) and trial records (worlds/validation/)
 };
 
 inline ShippedYaml classifyShippedYaml(const std::filesystem::path& file) {
@@ -28,7 +28,7 @@ inline ShippedYaml classifyShippedYaml(const std::filesystem::path& file) {
   if (name == "unknowns.yaml") return ShippedYaml::Unknowns;
   if (parent == "profiles") return ShippedYaml::Profile;
   if (name.starts_with("sensitivity-") || parent == "validation" ||
-      (parent == "calibration" && (name == "example.yaml" || name == "table1.yaml")))
+      (parent == "calibration" && name.starts_with("table1")))
     return ShippedYaml::PythonInput;
   return ShippedYaml::World;
 }
