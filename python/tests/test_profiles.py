@@ -48,12 +48,18 @@ def test_allow_outside_range_runs_it_and_the_summary_names_the_profile_and_its_h
         s["profile_hash"]
 
 
-def test_an_experiments_profile_is_checked_and_recorded_in_runs_csv(tmp_path):
+def tiny_experiment(tmp_path):
+    """An experiment of 2 empty 0.05 s trials naming the published profile: (file, its map)."""
     exp = tmp_path / "e.yaml"
     doc = {"world": str(LINE), "profile": str(ROOT / "worlds" / "profiles" / "published.yaml"),
            "set": {"robots.count": 0, "pucks.count": 0, "trial.record_rate": 0},
            "trials": 2, "duration": 0.05}
     exp.write_text(yaml.safe_dump(doc))
+    return exp, doc
+
+
+def test_an_experiments_profile_is_checked_and_recorded_in_runs_csv(tmp_path):
+    exp, doc = tiny_experiment(tmp_path)
     r = zumotwin("experiment", exp, "--out", tmp_path / "out", "-j", "2", "-q", "--no-plots")
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(open(tmp_path / "out" / "runs.csv", encoding="utf-8")))
@@ -67,11 +73,7 @@ def test_an_experiments_profile_is_checked_and_recorded_in_runs_csv(tmp_path):
 
 
 def test_experiment_profile_option_replaces_the_files_profile_for_every_run(tmp_path):
-    exp = tmp_path / "e.yaml"
-    doc = {"world": str(LINE), "profile": str(ROOT / "worlds" / "profiles" / "published.yaml"),
-           "set": {"robots.count": 0, "pucks.count": 0, "trial.record_rate": 0},
-           "trials": 2, "duration": 0.05}
-    exp.write_text(yaml.safe_dump(doc))
+    exp, _ = tiny_experiment(tmp_path)
     p = profile(tmp_path, {"camera.latency": 0.05})
     r = zumotwin("experiment", exp, "--profile", p, "--out", tmp_path / "out", "-j", "2", "-q",
                  "--no-plots")
