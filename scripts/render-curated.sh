@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ZT=${ZUMOTWIN:-build/zumotwin}
 
-rm -rf renders/line renders/teach renders/gradient
+rm -rf renders/line renders/line-calibrated renders/teach renders/gradient
 mkdir -p renders/gradient
 # A field for the TV: grey rising from black (west) to white (east), 960 x 540 (the size of
 # worlds/fields/line/eval.png, which line.yaml scores with), written as an
@@ -23,6 +23,9 @@ PY
 # The default trial (worlds/line.yaml): the whole arena and robot 0's Pixy at the start, after a
 # minute and at the end of the 4-minute trial.
 "$ZT" render worlds/line.yaml --robot 0 --time 0 --time 60 --time 240 --out renders/line
+# The quick start's trial: the default trial with the calibrated profile, from above at the end.
+"$ZT" render worlds/line.yaml --profile worlds/profiles/calibrated.yaml --robot 0 --time 240 \
+  --out renders/line-calibrated
 # The same trial with the gradient on the TV: the screen is emissive, so the pucks and robots
 # stay lit by the room while the floor shows the field.
 "$ZT" render worlds/line.yaml --robot 0 --time 30 --set arena.field=renders/gradient/field.png \

@@ -16,7 +16,7 @@ enum class ShippedYaml {
   Profile,      // worlds/profiles/, overlays of the default trial
   PythonInput,  // the Python tools' inputs, which python/tests/ load: sensitivity files
                 // (sensitivity-*.yaml), calibration files and the hardware's Table I
-                // (worlds/calibration/table1*.yaml) and trial records (worlds/validation/)
+                // (table1.yaml and table1-*.yaml in worlds/calibration/) and trial records (worlds/validation/)
 };
 
 inline ShippedYaml classifyShippedYaml(const std::filesystem::path& file) {

@@ -6,7 +6,7 @@
 # decides the orbit's sense, each over its cut range; the search starts from p0166 itself. Budget sized for a 2-core machine: 3 trials per count
 # (the NLL's noise is 3.8 at 3 against 3.5 at 4, docs/calibration.md) and the best 3 re-run on 6
 # fresh trials per count to pick the winner; its fresh-seed Table I of 30 trials a count is the
-# validation's (worlds/experiments/hardware-calibrated.yaml, docs/validation.md).
+# validation's (worlds/experiments/hardware.yaml with --profile worlds/profiles/calibrated.yaml).
 name: table1-fit
 world: worlds/line.yaml
 hardware: worlds/calibration/table1.yaml
