@@ -308,3 +308,16 @@ def test_the_shipped_calibration_files_load_inside_the_register(name):
     cal = cal_mod.load_cal(REPO / "worlds" / "calibration" / name)
     assert cal["start"] and set(cal["start"]) == {u["key"] for u in cal["unknowns"]}
     assert not set(cal["start"]) & set(cal["set"])
+
+
+def test_the_default_world_is_told_by_content_so_another_checkouts_copy_runs_the_table_i_design(
+        tmp_path):
+    from zumotwin import calibrate as cal_mod
+
+    copy = tmp_path / "line.yaml"
+    copy.write_bytes((REPO / "worlds" / "line.yaml").read_bytes())
+    f = tmp_path / "cal.yaml"
+    f.write_text(yaml.safe_dump({"world": str(copy), "unknowns": ["camera.latency"],
+                                 "budget": 1}))
+    cal = cal_mod.load_cal(f)
+    assert cal["set"]["trial.record_rate"] == 0 and cal["orbit_check"]

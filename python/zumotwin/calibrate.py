@@ -111,7 +111,8 @@ def load_cal(path):
     registered = _register_entries(reg_path)
 
     # The default world runs the Table I design's fixed keys (worlds/experiments/hardware.yaml).
-    default_world = cal["world"] == (REPO / "worlds/line.yaml").resolve()
+    # Told by content, so a checkout's own line.yaml counts whichever tree runs the code.
+    default_world = cal["world"].read_bytes() == (REPO / "worlds/line.yaml").read_bytes()
     fixed = dict(evaluate.table_i_set()[0]) if default_world else {}
     overlay = {}
     if "profile" in doc:
