@@ -21,10 +21,17 @@ namespace zt::sim {
 namespace {
 
 constexpr double kPenetrationLimit = 0.002;  // m, the health target
-constexpr double kEscapeTolerance = 0.01;    // m, beyond the screen edge (walls are 2 cm thick)
+constexpr double kEscapeTolerance = 0.01;    // m, beyond the walls' inner face (they are 2 cm thick)
 constexpr double kBelowScreen = -0.005;      // m, a puck origin this far under z = 0 has fallen
 
 }  // namespace
+
+bool puckEscaped(const Vec3& p, const desc::ArenaDef& arena) {
+  // The walls stand arena.wall_offset outside the lit area: a puck on edge against them is home.
+  const double t = kEscapeTolerance + arena.wall_offset;
+  return p.x() < -t || p.x() > arena.width + t || p.y() < -t || p.y() > arena.height + t ||
+         p.z() < kBelowScreen || !p.allFinite();
+}
 
 const char* controllerSeedStream(const desc::ControllerDef& def) {
   return std::holds_alternative<ctl::Oc2Params>(def) ? "oc2" : "wander";
@@ -298,11 +305,8 @@ void World::recordHealth(const phys::StepHealth& h) {
   health_.rejected_contacts += h.rejected_contacts;
   if (physics_->stepCount() % steps_per_control_ != 0) return;
   for (int i = 0; i < physics_->puckCount(); ++i) {
-    const Vec3 p = physics_->puckPose(i).translation();
-    const bool off = p.x() < -kEscapeTolerance || p.x() > desc_.arena.width + kEscapeTolerance ||
-                     p.y() < -kEscapeTolerance || p.y() > desc_.arena.height + kEscapeTolerance ||
-                     p.z() < kBelowScreen || !p.allFinite();
-    if (off) health_.escaped_pucks.insert(i);
+    if (puckEscaped(physics_->puckPose(i).translation(), desc_.arena))
+      health_.escaped_pucks.insert(i);
   }
 }
 

@@ -27,6 +27,10 @@ namespace zt::sim {
 // otherwise (deriveSeed(trial seed, trial, robot, name)).
 const char* controllerSeedStream(const desc::ControllerDef& def);
 
+// The health check's escape: a puck origin beyond the walls' inner face (the lit area grown by
+// arena.wall_offset) by more than 1 cm, under the screen, or not finite.
+bool puckEscaped(const Vec3& p, const desc::ArenaDef& arena);
+
 // The controller a robot runs, from its world definition; `seed` seeds its random streams (the
 // simulator derives it from controllerSeedStream).
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def, std::uint64_t seed);
