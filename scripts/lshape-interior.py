@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""How well the L is formed: the share of the L's stroke that the pucks on it cover, per puck range.
+"""How well the L is formed, per puck range: how many pucks lie across its interior, off the
+stroke, and how much of the stroke the pucks cover.
 
 Usage: scripts/lshape-interior.py DIR [DIR ...]
 DIR: a folder of `zumotwin experiment worlds/experiments/lshape*.yaml` with its runs/ (each run's
@@ -8,10 +9,14 @@ summary.json gives the pucks' final positions). Prints a Markdown table per fold
 The paper (§IV-A) says that at the default puck range "the interior of the shape is not
 well-formed" and that at the middle range "the shape is much more accurate"; the fraction of
 pucks in the goal does not see that (pucks piled on one arm count as much as pucks along the whole
-L). Measure: the L's centreline (the polyline of the field's shape.yaml) cut into 0.05 m pieces;
-a piece is built when a puck lies on the stroke (within half its width plus half a puck's side)
-beside it. Coverage = built pieces / pieces. Rule: the interior is malformed at the longest range
-when its mean coverage lies below the middle range's 95 % interval (as the report judges "worse").
+L). Measures, from the L's centreline (the polyline of the field's shape.yaml):
+- interior: the share of the pucks inside the L's concavity (the triangle its three points span)
+  and off the stroke (farther than half its width plus half a puck's side): pucks gathered across
+  the inner corner instead of along the arms;
+- coverage: the centreline cut into 0.05 m pieces; a piece is built when a puck lies on the stroke
+  beside it; built pieces / pieces.
+Rule: the interior is malformed at the longest range when its mean interior share lies above the
+middle range's 95 % interval (as the report judges "worse": a mean outside the other's interval).
 """
 
 import json
@@ -61,6 +66,26 @@ def near(p, seg, reach):
     return math.hypot(p[0] - (ax + t * dx), p[1] - (ay + t * dy)) <= reach
 
 
+def on_stroke(p, segs, width):
+    reach = width / 2 + PUCK_HALF
+    return any(near(p, s, reach) for s in segs) or any(
+        math.dist(p, end) <= reach for seg in segs for end in seg)
+
+
+def in_triangle(p, a, b, c):
+    def side(u, v):
+        return (v[0] - u[0]) * (p[1] - u[1]) - (v[1] - u[1]) * (p[0] - u[0])
+    s1, s2, s3 = side(a, b), side(b, c), side(c, a)
+    return (s1 >= 0 and s2 >= 0 and s3 >= 0) or (s1 <= 0 and s2 <= 0 and s3 <= 0)
+
+
+def interior(pucks, points, segs, width):
+    """The share of the pucks across the L's concavity, off its stroke."""
+    a, b, c = points
+    inside = [p for p in pucks if in_triangle(p, a, b, c) and not on_stroke(p, segs, width)]
+    return len(inside) / len(pucks)
+
+
 def coverage(pucks, segs, width):
     reach = width / 2 + PUCK_HALF
     return sum(any(near(p, s, reach) for p in pucks) for s in segs) / len(segs)
@@ -87,26 +112,34 @@ def by_range(folder):
             continue
         s = json.loads(summary.read_text())
         r = ranges[int(run.name[1:4])]
-        out.setdefault(r, []).append(coverage([tuple(p[:2]) for p in s["pucks"]], segs, width))
+        pucks = [tuple(p[:2]) for p in s["pucks"]]
+        out.setdefault(r, []).append((interior(pucks, points, segs, width),
+                                      coverage(pucks, segs, width)))
     return out
 
 
+def _text(ci):
+    return f"{ci[0]:.2f}-{ci[1]:.2f}" if ci else "-"
+
+
 def report(folder):
-    cov = by_range(folder)
+    per_run = by_range(folder)
     print(f"### {folder}\n")
-    print("| puck range (m) | stroke coverage, mean | 95 % interval | n |\n|---|---|---|---|")
+    print("| puck range (m) | interior share, mean | 95 % interval | stroke coverage, mean | "
+          "95 % interval | n |\n|---|---|---|---|---|---|")
     rows = {}
-    for r in sorted(cov, reverse=True):
-        m, ci = interval(cov[r])
-        rows[r] = (m, ci)
-        ci_text = f"{ci[0]:.2f}-{ci[1]:.2f}" if ci else "-"
-        print(f"| {r:.3f} | {m:.2f} | {ci_text} | {len(cov[r])} |")
+    for r in sorted(per_run, reverse=True):
+        m_in, ci_in = interval([x[0] for x in per_run[r]])
+        m_cov, ci_cov = interval([x[1] for x in per_run[r]])
+        rows[r] = (m_in, ci_in)
+        print(f"| {r:.3f} | {m_in:.2f} | {_text(ci_in)} | {m_cov:.2f} | {_text(ci_cov)} | "
+              f"{len(per_run[r])} |")
     longest, middle = sorted(rows, reverse=True)[:2]
     (m_long, _), (m_mid, ci_mid) = rows[longest], rows[middle]
-    holds = ci_mid is not None and m_long < ci_mid[0]
-    print(f"\n- Interior malformed at the longest range (its mean coverage below the middle range's "
-          f"interval): {'holds' if holds else 'does not hold'} ({longest:.3f} m: {m_long:.2f}, "
-          f"{middle:.3f} m: {m_mid:.2f}).\n")
+    holds = ci_mid is not None and m_long > ci_mid[1]
+    print(f"\n- Interior malformed at the longest range (its mean interior share above the middle "
+          f"range's interval): {'holds' if holds else 'does not hold'} ({longest:.3f} m: "
+          f"{m_long:.2f}, {middle:.3f} m: {m_mid:.2f}).\n")
 
 
 def main(argv):

@@ -41,11 +41,24 @@ def test_pucks_along_the_whole_l_cover_it_and_pucks_on_one_arm_cover_that_arm():
     assert abs(li.coverage(foot_beyond_the_corner, segs, 0.1007) - 7 / 18) < 1e-9
 
 
-def test_the_verdict_holds_only_when_the_longest_range_covers_less(tmp_path, capsys):
-    full, half = along_the_l(18), along_the_l(9)
-    li.report(folder(tmp_path / "a", {0.726: [half, half, half],
-                                      0.173: [full, full, along_the_l(17)]}))
-    assert "holds (0.726 m: 0.50, 0.173 m: 0.98)" in capsys.readouterr().out
-    li.report(folder(tmp_path / "b", {0.726: [full, full, full],
-                                      0.173: [full, full, along_the_l(17)]}))
+ACROSS = [(0.70 + 0.02 * k, 0.55 - 0.02 * k) for k in range(10)]  # the inner corner's diagonal
+
+
+def test_pucks_across_the_inner_corner_count_as_interior_and_pucks_on_the_stroke_do_not():
+    segs = li.pieces(POINTS)
+    assert li.interior(ACROSS, POINTS, segs, 0.1007) == 1.0
+    assert li.interior(along_the_l(18), POINTS, segs, 0.1007) == 0.0
+    outside = [(0.3, 0.5), (1.3, 0.6), (0.8, 0.1)]  # beyond the L's arms
+    assert li.interior(outside, POINTS, segs, 0.1007) == 0.0
+
+
+def test_the_verdict_holds_only_when_the_longest_range_gathers_across_the_interior(tmp_path,
+                                                                                  capsys):
+    along, across = along_the_l(18), along_the_l(8) + ACROSS
+    li.report(folder(tmp_path / "a", {0.726: [across, across, across],
+                                      0.173: [along, along, along_the_l(16) + ACROSS[:2]]}))
+    out = capsys.readouterr().out
+    assert "holds (0.726 m: 0.56, 0.173 m: 0.04)" in out and "does not hold" not in out
+    li.report(folder(tmp_path / "b", {0.726: [along, along, along],
+                                      0.173: [along, along, along_the_l(16) + ACROSS[:2]]}))
     assert "does not hold" in capsys.readouterr().out
