@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -226,6 +227,16 @@ void robotsClaims(std::ostream& out, const Study* s) {
       << ", 4: " << fmt(final[4]) << " " << runInterval(4) << ").\n\n";
 }
 
+// The verdict line scripts/lshape-interior.py wrote into the study's interior.md ("" if none):
+// the measure needs the runs' final puck positions, which that script reads.
+std::string interiorVerdict(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("- Interior malformed", 0) == 0) return line;
+  return "";
+}
+
 void lshapeClaims(std::ostream& out, const Study* s) {
   out << "### L shape and puck-sensing range\n\n";
   if (s == nullptr) {
@@ -253,10 +264,17 @@ void lshapeClaims(std::ostream& out, const Study* s) {
       << verdict(at_mid.ci95 && at_short.mean < at_mid.ci95->first) << " (" << fmt(shortest, 3)
       << " m: " << fmt(at_short.mean) << ", " << fmt(middle, 3) << " m: " << fmt(at_mid.mean)
       << ").\n";
-  out << "- Interior malformed at the longest range: not judged (needs a shape metric of the L's "
-         "interior, which the proportion in the goal does not see); "
+  const std::string judged = interiorVerdict(s->dir / "interior.md");
+  if (!judged.empty()) {
+    out << judged << " (interior.md, scripts/lshape-interior.py)\n";
+  } else {
+    out << "- Interior malformed at the longest range: not judged (needs the L's interior, which "
+           "the proportion in the goal does not see: scripts/lshape-interior.py "
+        << s->dir.string() << " > " << (s->dir / "interior.md").string() << ")\n";
+  }
+  out << "- Final states: "
       << (fs::is_directory(s->dir / "renders")
-              ? "see the final states below."
+              ? "see below."
               : "scripts/render-final.sh " + s->dir.string() + " adds final-state renders.")
       << "\n\n";
 }

@@ -294,7 +294,7 @@ TEST(Report, EmbedsFinalStateRendersWithTheirRunsCondition) {
   writeFile(dir / "lshape" / "renders" / ".c002-t00.part" / "overhead_240.png", "unfinished");
   writeReport({dir / "lshape"}, dir / "report.md");
   const std::string r = slurp(dir / "report.md");
-  EXPECT_NE(r.find("see the final states below"), std::string::npos) << r;
+  EXPECT_NE(r.find("Final states: see below."), std::string::npos) << r;
   EXPECT_NE(r.find("## Final states"), std::string::npos) << r;
   EXPECT_NE(r.find("![" + run + "](lshape/renders/" + run + "/overhead_240.png)"),
             std::string::npos)
@@ -313,6 +313,22 @@ TEST(Report, WithoutRendersItSaysHowToMakeThem) {
   const std::string r = slurp(dir / "report.md");
   EXPECT_NE(r.find("scripts/render-final.sh"), std::string::npos) << r;
   EXPECT_EQ(r.find("## Final states"), std::string::npos) << r;
+  EXPECT_NE(r.find("Interior malformed at the longest range: not judged"), std::string::npos) << r;
+}
+
+TEST(Report, TheLsInteriorVerdictComesFromTheFoldersInteriorMd) {
+  const fs::path dir = scratch("report5");
+  syntheticStudy(dir / "lshape", "lshape", "camera.puck_range", {1, 2, 3}, {{10}, {8}, {2}},
+                 {100, 100, 100});
+  writeFile(dir / "lshape" / "interior.md",
+            "| table |\n\n- Interior malformed at the longest range (rule): holds (3 m: 0.21).\n");
+  writeReport({dir / "lshape"}, dir / "report.md");
+  const std::string r = slurp(dir / "report.md");
+  EXPECT_NE(r.find("- Interior malformed at the longest range (rule): holds (3 m: 0.21). "
+                   "(interior.md, scripts/lshape-interior.py)"),
+            std::string::npos)
+      << r;
+  EXPECT_EQ(r.find("not judged"), std::string::npos) << r;
 }
 
 }  // namespace
