@@ -3,8 +3,9 @@
 stroke, and how much of the stroke the pucks cover.
 
 Usage: scripts/lshape-interior.py DIR [DIR ...]
-DIR: a folder of `zumotwin experiment worlds/experiments/lshape*.yaml` with its runs/ (each run's
-summary.json gives the pucks' final positions). Prints a Markdown table per folder and the verdict.
+DIR: a folder of `zumotwin experiment` of worlds/experiments/lshape.yaml (or lshape-calibrated.yaml)
+with its runs/ (each run's summary.json gives the pucks' final positions). Prints a Markdown table
+per folder and the verdict.
 
 The paper (§IV-A) says that at the default puck range "the interior of the shape is not
 well-formed" and that at the middle range "the shape is much more accurate"; the fraction of
