@@ -1,6 +1,7 @@
 """The figures README.md and docs/benchmark.md state about the default trial and study 4 are the
-ones the suite pins: the default trial's golden results (tests/data/golden/results.json, which
-Golden.* checks against a fresh run of `zumotwin run worlds/line.yaml`) and the example report's
+ones the suite pins: the default trial's and the quick start's golden results
+(tests/data/golden/results.json, which Golden.* checks against fresh runs of worlds/line.yaml
+without and with worlds/profiles/calibrated.yaml) and the example report's
 aggregate.csv (`zumotwin experiment worlds/experiments/hardware.yaml`, whose runs Golden.* also
 pins). A figure that drifts from them fails here."""
 import csv
@@ -20,14 +21,23 @@ def default_trial():
     return json.loads((ROOT / "tests/data/golden/results.json").read_text())["default_trial"]
 
 
-def test_readme_states_the_default_trials_golden_results():
-    g = default_trial()
+def golden(key):
+    return json.loads((ROOT / "tests/data/golden/results.json").read_text())[key]
+
+
+def test_readme_states_the_quick_starts_and_the_default_trials_golden_results():
     readme = text("README.md")
-    assert f"**{g['pucks_in_goal']} of 40 pucks in or touching the goal**" in readme
-    assert f"(proportion {g['pucks_in_goal'] / 40:.3f}, {g['pucks_wholly_in_goal']} wholly inside)" in readme
-    assert f"{g['stuck_events']} stuck events" in readme
-    assert f"state hash **{g['state_hash']}**" in readme
+    q = golden("quick_start")  # worlds/line.yaml with worlds/profiles/calibrated.yaml
+    assert f"**{q['pucks_in_goal']} of 40 pucks in or touching the goal** " \
+           f"({q['pucks_wholly_in_goal']} wholly inside), {q['stuck_events']} stuck events and " \
+           f"state hash **{q['state_hash']}**" in readme
+    quickstart = text("scripts/quickstart.sh")
+    assert "profile=worlds/profiles/calibrated.yaml" in quickstart
+    assert 'run worlds/line.yaml --profile "$profile"' in quickstart
+    g = default_trial()
     assert "`./build/zumotwin run worlds/line.yaml --out /tmp/q`" in readme
+    assert f"**{g['pucks_in_goal']} of 40** ({g['pucks_wholly_in_goal']} wholly inside), " \
+           f"{g['stuck_events']} stuck events, state hash **{g['state_hash']}**" in readme
 
 
 def test_benchmark_states_the_default_trials_golden_results():
@@ -49,10 +59,10 @@ def final_means(report):
     return {n: m for n, (_, m) in last.items()}
 
 
-def test_readme_states_study_4s_means_from_the_example_report():
-    means = final_means("docs/example-report/hardware")
+def test_readme_states_study_4s_means_from_the_example_report_for_both_profiles():
     readme = text("README.md")
-    assert f"One robot ends with {means[1]:.1f} of 40 pucks" in readme
-    swarm = [means[n] for n in (2, 3, 4)]
-    assert f"2-4 robots get {round(min(swarm))}-{round(max(swarm))}" in readme
-    assert "`zumotwin experiment worlds/experiments/hardware.yaml`" in readme
+    for folder in ("docs/example-report/hardware-calibrated", "docs/example-report/hardware"):
+        m = final_means(folder)
+        assert " / ".join(f"{m[n]:.1f}" for n in (1, 2, 3, 4)) in readme, folder
+    assert "`zumotwin experiment worlds/experiments/hardware.yaml --profile " \
+           "worlds/profiles/calibrated.yaml`" in readme

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "description/experiment_description.hpp"
+#include "description/profile.hpp"
 #include "description/world_loader.hpp"
 #include "experiment/files.hpp"
 #include "experiment/runner.hpp"
@@ -88,6 +89,19 @@ TEST(Golden, TheDefaultTrialEndsAtItsPinnedStateHashAndCounts) {
   for (const char* k : kCounts) measured[k] = s[k];
   if (regenerating()) return writeGolden("default_trial", measured);
   const json pinned = readGolden().value("default_trial", json());
+  ASSERT_TRUE(pinned.is_object()) << kGolden << ": run scripts/regenerate-golden.sh";
+  for (const auto& [k, v] : pinned.items()) EXPECT_EQ(measured[k], v) << k;
+}
+
+// The README's quick start: the default trial with the calibrated profile.
+TEST(Golden, TheQuickStartTrialEndsAtItsPinnedStateHashAndCounts) {
+  const json s = summaryOf(
+      desc::loadWorld("worlds/line.yaml", desc::loadProfile("worlds/profiles/calibrated.yaml")),
+      "quick_start");
+  json measured{{"state_hash", s["state_hash"]}};
+  for (const char* k : kCounts) measured[k] = s[k];
+  if (regenerating()) return writeGolden("quick_start", measured);
+  const json pinned = readGolden().value("quick_start", json());
   ASSERT_TRUE(pinned.is_object()) << kGolden << ": run scripts/regenerate-golden.sh";
   for (const auto& [k, v] : pinned.items()) EXPECT_EQ(measured[k], v) << k;
 }
