@@ -83,27 +83,26 @@ std::string reportHash(const std::string& study, const std::string& id) {
   return "";
 }
 
-TEST(Golden, TheDefaultTrialEndsAtItsPinnedStateHashAndCounts) {
-  const json s = summaryOf(desc::loadWorld("worlds/line.yaml"), "default");
+// A trial's state hash and final counts against results.json's entry `key` (or written there).
+void expectPinned(const desc::WorldDescription& world, const std::string& key) {
+  const json s = summaryOf(world, key);
   json measured{{"state_hash", s["state_hash"]}};
   for (const char* k : kCounts) measured[k] = s[k];
-  if (regenerating()) return writeGolden("default_trial", measured);
-  const json pinned = readGolden().value("default_trial", json());
+  if (regenerating()) return writeGolden(key, measured);
+  const json pinned = readGolden().value(key, json());
   ASSERT_TRUE(pinned.is_object()) << kGolden << ": run scripts/regenerate-golden.sh";
   for (const auto& [k, v] : pinned.items()) EXPECT_EQ(measured[k], v) << k;
 }
 
+TEST(Golden, TheDefaultTrialEndsAtItsPinnedStateHashAndCounts) {
+  expectPinned(desc::loadWorld("worlds/line.yaml"), "default_trial");
+}
+
 // The README's quick start: the default trial with the calibrated profile.
 TEST(Golden, TheQuickStartTrialEndsAtItsPinnedStateHashAndCounts) {
-  const json s = summaryOf(
+  expectPinned(
       desc::loadWorld("worlds/line.yaml", desc::loadProfile("worlds/profiles/calibrated.yaml")),
       "quick_start");
-  json measured{{"state_hash", s["state_hash"]}};
-  for (const char* k : kCounts) measured[k] = s[k];
-  if (regenerating()) return writeGolden("quick_start", measured);
-  const json pinned = readGolden().value("quick_start", json());
-  ASSERT_TRUE(pinned.is_object()) << kGolden << ": run scripts/regenerate-golden.sh";
-  for (const auto& [k, v] : pinned.items()) EXPECT_EQ(measured[k], v) << k;
 }
 
 TEST(Golden, ExampleReportRunsEndAtTheStateHashesTheReportShows) {
