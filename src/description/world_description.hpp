@@ -2,6 +2,7 @@
 // A world file (worlds/*.yaml) after loading: plain Def structs with in-class defaults. Each field
 // maps one to one onto a dotted world key (see key_registry.hpp, `zumotwin list`).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/lens.hpp"
 #include "core/pose.hpp"
 #include "description/body_description.hpp"
+#include "description/shape_loader.hpp"
 #include "skirt/skirt.hpp"
 #include "vision/ccc.hpp"
 #include "vision/signature.hpp"
@@ -45,6 +47,10 @@ struct ArenaDef {
   double peak_luminance = 300.0;  // cd/m^2, full white (docs/hardware.md §11, EST)
   double black_luminance = 0.3;   // cd/m^2, full black, 1000:1 (docs/hardware.md §11, EST)
   ImageRgba8 field_image;         // loaded from `field`; empty (0 x 0) when `field` is ""
+  // loaded from the shape.yaml beside `field` (worlds/fields/*/: the file `zumotwin field` drew
+  // it from), when there is one; the trial measures an L's form from its polyline
+  // (experiment/lshape.hpp)
+  std::optional<ShapeDescription> field_shape;
   // PNG goal mask for the metric (same pixel size as `field`, same stretch over the screen): a
   // pixel with red < 128 is goal; "" = no goal metric (no metrics.csv)
   std::string eval;

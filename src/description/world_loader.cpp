@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/lens.hpp"
@@ -15,6 +16,7 @@
 #include "description/detail/screen.hpp"
 #include "description/detail/yaml_file.hpp"
 #include "description/profile.hpp"
+#include "description/shape_loader.hpp"
 #include "description/signature_file.hpp"
 #include "description/skirt_loader.hpp"
 #include "description/urdf_loader.hpp"
@@ -237,6 +239,16 @@ void warnIfPucksFitUnder(const WorldDescription& w) {
   }
 }
 
+// The shape file a field image was drawn from: `zumotwin field SHAPE.yaml --out DIR` is run with
+// DIR the shape file's folder (scripts/make-fields.sh), so worlds/fields/*/ hold both. A field
+// image elsewhere has none; a broken one fails the world's load, not the end of its trial.
+std::optional<ShapeDescription> shapeBeside(const fs::path& field_image) {
+  const fs::path shape = field_image.parent_path() / "shape.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(shape, ec)) return std::nullopt;
+  return loadShape(shape);
+}
+
 // The eval mask is scored in the field image's pixels: a different size would shift the goal.
 void checkEvalSize(const WorldDescription& w, const ParseContext& ctx) {
   const ImageRgba8& f = w.arena.field_image;
@@ -417,8 +429,11 @@ WorldDescription loadWorld(const std::filesystem::path& file,
     w.physics.skirt_friction = w.robots.skirt_def.friction;
     w.physics.skirt_skirt_friction = w.robots.skirt_def.friction;  // both robots wear this foam
   }
-  if (!w.arena.field.empty())
-    w.arena.field_image = detail::readPng(resolvePath(w.arena.field, file), "arena.field");
+  if (!w.arena.field.empty()) {
+    const fs::path field = resolvePath(w.arena.field, file);
+    w.arena.field_image = detail::readPng(field, "arena.field");
+    w.arena.field_shape = shapeBeside(field);
+  }
   if (!w.arena.eval.empty()) {
     w.arena.eval_image = detail::readPng(resolvePath(w.arena.eval, file), "arena.eval");
     checkEvalSize(w, ctx);

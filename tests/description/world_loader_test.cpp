@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "core/paths.hpp"
 #include "description/key_registry.hpp"
 #include "test_support.hpp"
 
@@ -468,6 +469,31 @@ TEST(WorldLoader, EveryFileTheWorldNamesIsCheckedWhenItLoadsWhateverTheRunReads)
     const std::string named = key == "pucks.urdf" ? "broken.stl" : path;
     EXPECT_TRUE(endsWith(e.file(), named)) << key << " = " << path << ": " << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+// worlds/fields/*/ hold each field image beside the shape file it was drawn from: the world
+// brings the shape along (the trial measures an L by it); an image elsewhere has none, and a
+// broken shape file fails the load as any file the world names does.
+TEST(WorldLoader, TheShapeFileBesideTheFieldImageIsLoadedWithIt) {
+  const WorldDescription l = loadWorld(kMinimal, {{"arena.field", "worlds/fields/L/field.png"}});
+  ASSERT_TRUE(l.arena.field_shape);
+  ASSERT_EQ(l.arena.field_shape->primitives.size(), 1u);
+  EXPECT_EQ(l.arena.field_shape->primitives[0].type, ShapeType::Polyline);
+  EXPECT_EQ(l.arena.field_shape->primitives[0].points.size(), 3u);
+  EXPECT_FALSE(loadWorld(kMinimal).arena.field_shape) << "no field, no shape";
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("zt_field_shape_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(sourceRoot() / "worlds/fields/L/field.png", dir / "field.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::vector<Override> alone{{"arena.field", (dir / "field.png").string()}};
+  EXPECT_FALSE(loadWorld(kMinimal, alone).arena.field_shape);
+  std::ofstream(dir / "shape.yaml") << "shapes: [{type: polyline, points: [[0, 0], [1, 0]]}]\n";
+  const InputError e = inputError([&] { loadWorld(kMinimal, alone); });
+  EXPECT_TRUE(endsWith(e.file(), "shape.yaml")) << e.what();
+  EXPECT_EQ(e.field(), "shapes[0].width");
   std::filesystem::remove_all(dir);
 }
 
