@@ -9,9 +9,11 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "core/steps.hpp"
 #include "experiment/files.hpp"
+#include "experiment/lshape.hpp"
 #include "sim/world.hpp"
 
 namespace zt::exp {
@@ -98,6 +100,16 @@ nlohmann::json stuckJson(const sim::StuckStats& s) {
   return per_robot;
 }
 
+nlohmann::json numberOrNull(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+std::vector<Vec2> finalPuckPositions(const sim::World& w) {
+  std::vector<Vec2> out;
+  for (int i = 0; i < w.puckCount(); ++i) out.push_back({w.puckPose(i).x, w.puckPose(i).y});
+  return out;
+}
+
 std::string hex(std::uint64_t v) {
   std::ostringstream s;
   s << std::hex << std::setw(16) << std::setfill('0') << v;
@@ -151,6 +163,10 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   j["pucks_in_goal"] = goal ? nlohmann::json(goal->touching) : nlohmann::json(nullptr);
   j["pucks_wholly_in_goal"] = goal ? nlohmann::json(goal->wholly) : nlohmann::json(nullptr);
   j["proportion_in_goal"] = goal ? nlohmann::json(goal->proportion()) : nlohmann::json(nullptr);
+  // null without an L (a field shape with one polyline): runs.csv then has no such column
+  const LShapeMeasures l = measureLShape(world.arena.field_shape, finalPuckPositions(w));
+  j[kInteriorShareKey] = numberOrNull(l.interior_share);
+  j[kStrokeCoverageKey] = numberOrNull(l.stroke_coverage);
   j["stuck_events"] = w.stuck().stuck_events;
   j["recovery_episodes"] = w.stuck().recoveryEpisodes();
   j["recovery_time"] = w.stuck().recoveryTime();

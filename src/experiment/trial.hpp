@@ -2,7 +2,8 @@
 // One trial from a loaded world to files on disk:
 //   DIR/trace.csv     poses of every robot and puck at trial.record_rate, written as the run goes
 //   DIR/metrics.csv   pucks on the arena.eval goal at trial.metric_rate (only with arena.eval)
-//   DIR/summary.json  final state, goal metric, stuck counts, health figures, timing (last)
+//   DIR/summary.json  final state, goal metric, the L's form (lshape.hpp), stuck counts, health
+//                     figures, timing (last)
 // Every file is written under a ".part" name and renamed when complete, so a killed run never
 // leaves a folder that looks finished.
 #include <cstdint>

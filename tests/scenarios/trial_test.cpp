@@ -7,8 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "description/world_loader.hpp"
+#include "experiment/lshape.hpp"
 
 namespace zt::exp {
 namespace {
@@ -132,6 +134,27 @@ TEST(Trial, WithoutAnEvalMaskThereIsNoMetricsCsv) {
   EXPECT_FALSE(fs::exists(outDir("no_eval") / "metrics.csv"));
   const auto j = nlohmann::json::parse(std::ifstream(outDir("no_eval") / "summary.json"));
   EXPECT_TRUE(j["pucks_in_goal"].is_null());
+}
+
+// The L field's shape file has one polyline: the summary measures the final pucks against it
+// (experiment/lshape.hpp); the line field's shape is a segment, so there is nothing to measure.
+TEST(Trial, SummaryMeasuresTheLsFormOnAnLFieldOnly) {
+  const auto l = desc::loadWorld("worlds/lshape.yaml",
+                                 {{"trial.duration", "0.004"}, {"trial.record_rate", "0"}});
+  runTrial(l, outDir("lshape"));
+  const auto j = nlohmann::json::parse(std::ifstream(outDir("lshape") / "summary.json"));
+  std::vector<Vec2> pucks;
+  for (const auto& p : j["pucks"]) pucks.push_back({p[0].get<double>(), p[1].get<double>()});
+  const LShapeMeasures m = measureLShape(l.arena.field_shape, pucks);
+  ASSERT_TRUE(m.interior_share && m.stroke_coverage);
+  EXPECT_EQ(j["l_interior_share"].get<double>(), *m.interior_share);
+  EXPECT_EQ(j["l_stroke_coverage"].get<double>(), *m.stroke_coverage);
+  const auto line = desc::loadWorld("worlds/line.yaml",
+                                    {{"trial.duration", "0.004"}, {"trial.record_rate", "0"}});
+  runTrial(line, outDir("line_form"));
+  const auto k = nlohmann::json::parse(std::ifstream(outDir("line_form") / "summary.json"));
+  EXPECT_TRUE(k["l_interior_share"].is_null());
+  EXPECT_TRUE(k["l_stroke_coverage"].is_null());
 }
 
 TEST(Trial, CrowdedTrialStaysHealthy) {
