@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,6 +17,7 @@
 #include "control/oc2.hpp"
 #include "core/error.hpp"
 #include "experiment/files.hpp"
+#include "experiment/lshape.hpp"
 #include "experiment/stats.hpp"
 
 namespace zt::exp {
@@ -227,14 +227,43 @@ void robotsClaims(std::ostream& out, const Study* s) {
       << ", 4: " << fmt(final[4]) << " " << runInterval(4) << ").\n\n";
 }
 
-// The verdict line scripts/lshape-interior.py wrote into the study's interior.md ("" if none):
-// the measure needs the runs' final puck positions, which that script reads.
-std::string interiorVerdict(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("- Interior malformed", 0) == 0) return line;
-  return "";
+// The L's form per puck range (experiment/lshape.hpp), beside the proportion in the goal: what
+// the claim "the interior of the shape is not well-formed" is judged by.
+void lshapeFormTable(std::ostream& out, const std::map<double, std::vector<double>>& interior,
+                     const std::map<double, std::vector<double>>& coverage) {
+  out << "\n| puck range (m) | interior share, mean | 95 % interval | stroke coverage, mean | "
+         "95 % interval | n |\n|---|---|---|---|---|---|\n";
+  for (const auto& [r, v] : interior) {
+    const SampleSummary in = summarize(v);
+    const auto c = coverage.find(r);
+    const std::optional<SampleSummary> cov =
+        c == coverage.end() ? std::nullopt : std::optional(summarize(c->second));
+    out << "| " << fmt(r, 3) << " | " << fmt(in.mean) << " | " << interval(in, 2) << " | "
+        << (cov ? fmt(cov->mean) + " | " + interval(*cov, 2) : std::string("- | -")) << " | "
+        << in.n << " |\n";
+  }
+}
+
+// One line: the longest range's mean interior share above the middle range's 95 % interval, or
+// why it is not judged (runs.csv written before the trials measured the L).
+void interiorClaim(std::ostream& out, const Study& s,
+                   const std::map<double, std::vector<double>>& interior, double longest,
+                   double middle) {
+  out << "- Interior malformed at the longest range";
+  if (!interior.count(longest) || !interior.count(middle)) {
+    out << ": not judged (runs.csv has no " << kInteriorShareKey
+        << " at the longest and the middle range: its trials predate the measure, or their field "
+           "is no L; re-run the study to get it: zumotwin experiment "
+        << s.exp.value("experiment", std::string("EXPERIMENT.yaml")) << " --out DIR)\n";
+    return;
+  }
+  const SampleSummary at_long = summarize(interior.at(longest)),
+                      at_mid = summarize(interior.at(middle));
+  out << " (its mean interior share, pucks across the L's concavity and off its stroke, above "
+         "the middle range's interval): "
+      << verdict(at_mid.ci95 && at_long.mean > at_mid.ci95->second) << " (" << fmt(longest, 3)
+      << " m: " << fmt(at_long.mean) << ", " << fmt(middle, 3) << " m: " << fmt(at_mid.mean) << " "
+      << interval(at_mid, 2) << ").\n";
 }
 
 void lshapeClaims(std::ostream& out, const Study* s) {
@@ -243,7 +272,8 @@ void lshapeClaims(std::ostream& out, const Study* s) {
     out << "Not measured: no folder of worlds/experiments/lshape.yaml given.\n\n";
     return;
   }
-  const auto finals = finalsByKey(*s, "camera.puck_range", "proportion_in_goal");
+  const std::string key = "camera.puck_range";
+  const auto finals = finalsByKey(*s, key, "proportion_in_goal");
   if (finals.size() < 3) {
     out << "Not measured: runs.csv has no final proportion_in_goal for the three camera.puck_range "
            "values.\n\n";
@@ -255,7 +285,10 @@ void lshapeClaims(std::ostream& out, const Study* s) {
     out << "| " << fmt(r, 3) << " | " << fmt(sum.mean) << " | " << interval(sum, 2) << " | "
         << sum.n << " |\n";
   }
-  const double shortest = finals.begin()->first, middle = std::next(finals.begin())->first;
+  const auto interior = finalsByKey(*s, key, kInteriorShareKey);
+  if (!interior.empty()) lshapeFormTable(out, interior, finalsByKey(*s, key, kStrokeCoverageKey));
+  const double shortest = finals.begin()->first, middle = std::next(finals.begin())->first,
+               longest = finals.rbegin()->first;
   const SampleSummary at_short = summarize(finals.begin()->second),
                       at_mid = summarize(std::next(finals.begin())->second);
   out << "\n- Gathered incompletely at the shortest range (its mean final proportion below the "
@@ -264,14 +297,7 @@ void lshapeClaims(std::ostream& out, const Study* s) {
       << verdict(at_mid.ci95 && at_short.mean < at_mid.ci95->first) << " (" << fmt(shortest, 3)
       << " m: " << fmt(at_short.mean) << ", " << fmt(middle, 3) << " m: " << fmt(at_mid.mean)
       << ").\n";
-  const std::string judged = interiorVerdict(s->dir / "interior.md");
-  if (!judged.empty()) {
-    out << judged << " (interior.md, scripts/lshape-interior.py)\n";
-  } else {
-    out << "- Interior malformed at the longest range: not judged (needs the L's interior, which "
-           "the proportion in the goal does not see: scripts/lshape-interior.py "
-        << s->dir.string() << " > " << (s->dir / "interior.md").string() << ")\n";
-  }
+  interiorClaim(out, *s, interior, longest, middle);
   out << "- Final states: "
       << (fs::is_directory(s->dir / "renders")
               ? "see below."

@@ -316,19 +316,68 @@ TEST(Report, WithoutRendersItSaysHowToMakeThem) {
   EXPECT_NE(r.find("Interior malformed at the longest range: not judged"), std::string::npos) << r;
 }
 
-TEST(Report, TheLsInteriorVerdictComesFromTheFoldersInteriorMd) {
-  const fs::path dir = scratch("report5");
-  syntheticStudy(dir / "lshape", "lshape", "camera.puck_range", {1, 2, 3}, {{10}, {8}, {2}},
-                 {100, 100, 100});
-  writeFile(dir / "lshape" / "interior.md",
-            "| table |\n\n- Interior malformed at the longest range (rule): holds (3 m: 0.21).\n");
-  writeReport({dir / "lshape"}, dir / "report.md");
-  const std::string r = slurp(dir / "report.md");
-  EXPECT_NE(r.find("- Interior malformed at the longest range (rule): holds (3 m: 0.21). "
-                   "(interior.md, scripts/lshape-interior.py)"),
+// An L study at puck ranges 0.138, 0.173 and 0.726 m whose run (c, t) ends with an interior
+// share of interior[c][t], a stroke coverage of 0.3 and half its pucks in the goal.
+fs::path lshapeStudy(const fs::path& dir, const std::vector<std::vector<double>>& interior) {
+  writeFile(dir / "experiment.json",
+            R"({"name": "lshape", "report": "lshape", "keys": ["camera.puck_range"],
+                "conditions": [["0.138"], ["0.173"], ["0.726"]], "base_seed": 1})");
+  for (std::size_t c = 0; c < interior.size(); ++c) {
+    for (std::size_t t = 0; t < interior[c].size(); ++t) {
+      const fs::path run = dir / "runs" / runId(static_cast<int>(c), static_cast<int>(t), 3, 3);
+      writeFile(run / "run.json", R"({"run_wall_time_s": 1, "status": "ok"})");
+      writeFile(run / "summary.json",
+                "{\"proportion_in_goal\": 0.5, \"l_stroke_coverage\": 0.3, "
+                "\"l_interior_share\": " +
+                    std::to_string(interior[c][t]) + "}");
+    }
+  }
+  aggregateExperiment(dir, {});
+  return dir;
+}
+
+std::string reportOf(const fs::path& study) {
+  writeReport({study}, study / "report.md");
+  return slurp(study / "report.md");
+}
+
+TEST(Report, TheInteriorIsMalformedWhenTheLongestRangesMeanShareLiesAboveTheMiddlesInterval) {
+  // 0.173 m: 0.05 [-0.07, 0.17] (t = 4.30 at 2 degrees of freedom, sd 0.05); 0.726 m: 0.55.
+  const std::string r = reportOf(
+      lshapeStudy(scratch("report5"), {{0.0, 0.0, 0.0}, {0.05, 0.1, 0.0}, {0.5, 0.6, 0.55}}));
+  EXPECT_NE(r.find("| puck range (m) | interior share, mean | 95 % interval | stroke coverage, "
+                   "mean | 95 % interval | n |"),
             std::string::npos)
       << r;
+  EXPECT_NE(r.find("| 0.726 | 0.55 | [0.43, 0.67] | 0.30 | [0.30, 0.30] | 3 |"), std::string::npos)
+      << r;
+  EXPECT_NE(r.find("above the middle range's interval): **holds** (0.726 m: 0.55, 0.173 m: 0.05 "
+                   "[-0.07, 0.17])."),
+            std::string::npos)
+      << r;
+}
+
+TEST(Report, TheInteriorIsNotMalformedWhenTheLongestRangesMeanLiesInsideTheMiddlesInterval) {
+  // 0.726 m's mean 0.12 is above 0.173 m's mean 0.05 but inside its interval [-0.07, 0.17].
+  const std::string r = reportOf(
+      lshapeStudy(scratch("report6"), {{0.0, 0.0, 0.0}, {0.05, 0.1, 0.0}, {0.1, 0.15, 0.1}}));
+  EXPECT_NE(r.find("interval): **does not hold** (0.726 m: 0.12, 0.173 m: 0.05"), std::string::npos)
+      << r;
   EXPECT_EQ(r.find("not judged"), std::string::npos) << r;
+}
+
+TEST(Report, AStudyWithoutTheInteriorColumnIsNotJudgedAndSaysToReRunIt) {
+  const fs::path dir = scratch("report7");
+  syntheticStudy(dir / "lshape", "lshape", "camera.puck_range", {1, 2, 3}, {{10}, {8}, {2}},
+                 {100, 100, 100});
+  const std::string r = reportOf(dir / "lshape");
+  EXPECT_NE(r.find("- Interior malformed at the longest range: not judged (runs.csv has no "
+                   "l_interior_share"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("re-run the study to get it: zumotwin experiment"), std::string::npos) << r;
+  EXPECT_EQ(r.find("interior share, mean"), std::string::npos) << "no table without the column";
+  EXPECT_EQ(r.find("interior.md"), std::string::npos) << r;
 }
 
 }  // namespace
