@@ -28,6 +28,9 @@ from pathlib import Path
 import yaml
 from scipy import stats
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from zumotwin.evaluate import resolve  # noqa: E402  (the field's path as zumotwin resolves it)
+
 PIECE = 0.05  # m of centreline per piece
 PUCK_HALF = 0.016  # m, half a 4x4 brick's side (docs/hardware.md)
 
@@ -39,8 +42,7 @@ def shape_of(folder):
     if field is None:
         world = yaml.safe_load(open(exp["world"]))
         field = world["arena"]["field"]
-    root = Path(exp["world"]).parent.parent  # worlds/<file> -> the checkout
-    shape = yaml.safe_load(open(root / Path(field).parent / "shape.yaml"))
+    shape = yaml.safe_load(open(resolve(field, exp["world"]).parent / "shape.yaml"))
     (line,) = [s for s in shape["shapes"] if s["type"] == "polyline"]
     return [tuple(p) for p in line["points"]], line["width"]
 
@@ -125,6 +127,11 @@ def _text(ci):
 
 def report(folder):
     per_run = by_range(folder)
+    if len(per_run) < 2:
+        # Shipped example folders keep runs.csv but not runs/: say so instead of a traceback.
+        print(f"zumotwin: {folder}: runs: finished runs of at least two puck ranges needed "
+              f"(runs/*/summary.json); found {len(per_run)}", file=sys.stderr)
+        return False
     print(f"### {folder}\n")
     print("| puck range (m) | interior share, mean | 95 % interval | stroke coverage, mean | "
           "95 % interval | n |\n|---|---|---|---|---|---|")
@@ -141,6 +148,7 @@ def report(folder):
     print(f"\n- Interior malformed at the longest range (its mean interior share above the middle "
           f"range's interval): {'holds' if holds else 'does not hold'} ({longest:.3f} m: "
           f"{m_long:.2f}, {middle:.3f} m: {m_mid:.2f}).\n")
+    return True
 
 
 def main(argv):
@@ -148,7 +156,8 @@ def main(argv):
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
     for folder in argv:
-        report(folder)
+        if not report(folder):
+            return 2
     return 0
 
 

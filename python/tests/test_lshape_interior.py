@@ -62,3 +62,10 @@ def test_the_verdict_holds_only_when_the_longest_range_gathers_across_the_interi
     li.report(folder(tmp_path / "b", {0.726: [along, along, along],
                                       0.173: [along, along, along_the_l(16) + ACROSS[:2]]}))
     assert "does not hold" in capsys.readouterr().out
+
+
+def test_a_folder_without_its_runs_is_one_line_naming_it_and_exit_2(tmp_path, capsys):
+    shipped = folder(tmp_path / "shipped", {0.726: [], 0.173: []})  # runs.csv only, no runs/
+    assert li.main([str(shipped)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"zumotwin: {shipped}: runs: ")

@@ -169,3 +169,14 @@ def test_the_published_profile_applied_to_the_default_trial_changes_nothing(tmp_
                        capture_output=True)
         hashes.append(yaml.safe_load((out / "summary.json").read_text())["state_hash"])
     assert hashes[0] == hashes[1]
+
+
+def test_inside_takes_a_domains_choices_and_range_of_its_kind():
+    real = {"kind": "real", "range": [0.1, 0.6]}
+    whole = {"kind": "int", "range": [1, 5]}
+    choice = {"kind": "choice", "choices": ["a.png", "b.png"]}
+    assert register.inside(real, 0.1) and register.inside(real, 0.6)
+    assert not register.inside(real, 0.61) and not register.inside(real, "0.3")
+    assert not register.inside(real, True) and not register.inside(real, float("nan"))
+    assert register.inside(whole, 3) and not register.inside(whole, 2.5)
+    assert register.inside(choice, "b.png") and not register.inside(choice, "c.png")

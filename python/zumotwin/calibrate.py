@@ -209,16 +209,6 @@ def load_cal(path):
     return cal
 
 
-def _in_domain(u, v):
-    if u["kind"] == "choice":
-        return v in u["choices"]
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        return False
-    if u["kind"] == "int" and not isinstance(v, int):
-        return False
-    return u["range"][0] <= v <= u["range"][1]
-
-
 def _start(doc, overlay, unknowns, p):
     """The first candidate, {key: value}: `start: profile` takes the profile's value of every
     fitted key, a map names them; each inside its fitted range. None: the sampler starts."""
@@ -240,7 +230,7 @@ def _start(doc, overlay, unknowns, p):
         if v is None:
             raise InputError(p, f"start.{u['key']}", "no value (the start names every fitted "
                              "unknown)")
-        if not _in_domain(u, v):
+        if not register.inside(u, v):
             dom = u["choices"] if u["kind"] == "choice" else u["range"]
             raise InputError(p, f"start.{u['key']}", f"{v!r} outside the fitted {dom}")
     return {u["key"]: spec[u["key"]] for u in unknowns}

@@ -24,6 +24,16 @@ def _number(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
+def inside(domain, v):
+    """Whether v is a value of a register entry or a narrowed domain (`narrow`): one of its
+    choices, or a number of its kind inside its range."""
+    if domain["kind"] == "choice":
+        return v in domain["choices"]
+    if not _number(v) or (domain["kind"] == "int" and not float(v).is_integer()):
+        return False
+    return domain["range"][0] <= v <= domain["range"][1]
+
+
 def _check_entry(path, i, e):
     where = f"unknowns[{i}]"
     if not isinstance(e, dict):
@@ -53,7 +63,7 @@ def _check_entry(path, i, e):
         ch = e.get("choices")
         if not isinstance(ch, list) or len(ch) < 2:
             raise InputError(path, f"{where}.choices", "a list of at least two values")
-        if value not in ch:
+        if not inside(e, value):
             raise InputError(path, f"{where}.value", f"one of the choices, got {value!r}")
         return
     if "choices" in e:
@@ -68,7 +78,7 @@ def _check_entry(path, i, e):
         raise InputError(path, f"{where}.value", f"a number, got {value!r}")
     if e["kind"] == "int" and not float(value).is_integer():
         raise InputError(path, f"{where}.value", f"a whole number, got {value!r}")
-    if not r[0] <= value <= r[1]:
+    if not inside(e, value):
         raise InputError(path, f"{where}.range",
                          f"[{r[0]}, {r[1]}] does not contain today's value {value}")
     if "mirror" in e and (not isinstance(e["mirror"], str) or not e["mirror"]):
