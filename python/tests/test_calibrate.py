@@ -321,3 +321,17 @@ def test_the_default_world_is_told_by_content_so_another_checkouts_copy_runs_the
                                  "budget": 1}))
     cal = cal_mod.load_cal(f)
     assert cal["set"]["trial.record_rate"] == 0 and cal["orbit_check"]
+
+
+def test_without_a_confirmation_the_report_and_profile_give_the_best_on_the_search_seeds(tmp_path):
+    out = tmp_path / "out"
+    calibrate(write_cal(tmp_path, budget=3, confirm={"candidates": 0}), "--out", out)
+    best = min(rows(out), key=lambda r: float(r["objective"]))
+    table = [line.split("|") for line in (out / "report.md").read_text().splitlines()
+             if line.startswith("| pucks.")]
+    assert {c[1].strip(): c[4].strip() for c in table} == {
+        "pucks.count": best["pucks.count"],
+        "pucks.min_wall_distance": best["pucks.min_wall_distance"]}
+    profile = (out / "best_profile.yaml").read_text()
+    assert "not re-evaluated (confirm.candidates 0)" in profile
+    assert yaml.safe_load(profile)["pucks.count"] == int(best["pucks.count"])

@@ -617,7 +617,9 @@ def write_profile(cal, out, winner, n_evals):
         f"count x {cal['duration']:g} s (seed {cal['seed']}),",
         f"# winner of {len(winner['all'])} re-evaluated on {cal['confirm']['trials']} fresh "
         f"trials per count (seed {cal['confirm']['seed']}): {cal['objective']} "
-        f"{winner['fresh'][cal['objective']]:.3f}.",
+        f"{winner['fresh'][cal['objective']]:.3f}." if winner["all"] else
+        f"# the best on the search seeds, not re-evaluated (confirm.candidates 0): "
+        f"{cal['objective']} {winner['fresh'][cal['objective']]:.3f}.",
         f"# Base: {cal['profile'].name} (its other keys below)." if cal.get("profile") else
         "# Every other key keeps the world's value.",
     ]
@@ -734,8 +736,9 @@ def _held_out_line(r, winner, hw):
             f"(rule: within 4 pucks: {verdict})")
 
 
-def write_report(study, cal, out, rows, imp, wall_s):
-    """report.md: the search, the confirmation, Table I on fresh seeds, the held-out counts."""
+def write_report(study, cal, out, rows, winner, imp, wall_s):
+    """report.md: the search, the confirmation, Table I on fresh seeds, the held-out counts.
+    winner: the best confirmed candidate, or the best on the search seeds when none was."""
     ev = evaluations(study)
     keys = [u["key"] for u in cal["unknowns"]]
     hw = cal["hardware"]["counts"]
@@ -747,7 +750,6 @@ def write_report(study, cal, out, rows, imp, wall_s):
              f"run time of the evaluations (summed over their runs, resumes included) "
              f"{sum(_eval_wall(out, t) for t in ev) / 60:.1f} min.")
     L += ["", "| unknown | unit | range | fitted |", "|---|---|---|---|"]
-    winner = rows[0] if rows else None
     for u in cal["unknowns"]:
         dom = u.get("range", u.get("choices"))
         L.append(f"| {u['key']} | {u['unit']} | {dom} | "
@@ -828,7 +830,7 @@ def finish(study, cal, out, jobs, wall_s):
         [{k: v for k, v in r.items() if k != "design"} | {
             "design": {str(c): d for c, d in r["design"].items()}} for r in rows],
         indent=1, default=str))
-    write_report(study, cal, out, rows, imp, wall_s)
+    write_report(study, cal, out, rows, winner, imp, wall_s)
 
 
 # ----------------------------------------------------------------------------------------------
