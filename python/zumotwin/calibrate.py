@@ -209,16 +209,6 @@ def load_cal(path):
     return cal
 
 
-def _in_domain(u, v):
-    if u["kind"] == "choice":
-        return v in u["choices"]
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        return False
-    if u["kind"] == "int" and not isinstance(v, int):
-        return False
-    return u["range"][0] <= v <= u["range"][1]
-
-
 def _start(doc, overlay, unknowns, p):
     """The first candidate, {key: value}: `start: profile` takes the profile's value of every
     fitted key, a map names them; each inside its fitted range. None: the sampler starts."""
@@ -240,7 +230,7 @@ def _start(doc, overlay, unknowns, p):
         if v is None:
             raise InputError(p, f"start.{u['key']}", "no value (the start names every fitted "
                              "unknown)")
-        if not _in_domain(u, v):
+        if not register.inside(u, v):
             dom = u["choices"] if u["kind"] == "choice" else u["range"]
             raise InputError(p, f"start.{u['key']}", f"{v!r} outside the fitted {dom}")
     return {u["key"]: spec[u["key"]] for u in unknowns}
@@ -627,7 +617,9 @@ def write_profile(cal, out, winner, n_evals):
         f"count x {cal['duration']:g} s (seed {cal['seed']}),",
         f"# winner of {len(winner['all'])} re-evaluated on {cal['confirm']['trials']} fresh "
         f"trials per count (seed {cal['confirm']['seed']}): {cal['objective']} "
-        f"{winner['fresh'][cal['objective']]:.3f}.",
+        f"{winner['fresh'][cal['objective']]:.3f}." if winner["all"] else
+        f"# the best on the search seeds, not re-evaluated (confirm.candidates 0): "
+        f"{cal['objective']} {winner['fresh'][cal['objective']]:.3f}.",
         f"# Base: {cal['profile'].name} (its other keys below)." if cal.get("profile") else
         "# Every other key keeps the world's value.",
     ]
@@ -744,8 +736,9 @@ def _held_out_line(r, winner, hw):
             f"(rule: within 4 pucks: {verdict})")
 
 
-def write_report(study, cal, out, rows, imp, wall_s):
-    """report.md: the search, the confirmation, Table I on fresh seeds, the held-out counts."""
+def write_report(study, cal, out, rows, winner, imp, wall_s):
+    """report.md: the search, the confirmation, Table I on fresh seeds, the held-out counts.
+    winner: the best confirmed candidate, or the best on the search seeds when none was."""
     ev = evaluations(study)
     keys = [u["key"] for u in cal["unknowns"]]
     hw = cal["hardware"]["counts"]
@@ -757,7 +750,6 @@ def write_report(study, cal, out, rows, imp, wall_s):
              f"run time of the evaluations (summed over their runs, resumes included) "
              f"{sum(_eval_wall(out, t) for t in ev) / 60:.1f} min.")
     L += ["", "| unknown | unit | range | fitted |", "|---|---|---|---|"]
-    winner = rows[0] if rows else None
     for u in cal["unknowns"]:
         dom = u.get("range", u.get("choices"))
         L.append(f"| {u['key']} | {u['unit']} | {dom} | "
@@ -838,7 +830,7 @@ def finish(study, cal, out, jobs, wall_s):
         [{k: v for k, v in r.items() if k != "design"} | {
             "design": {str(c): d for c, d in r["design"].items()}} for r in rows],
         indent=1, default=str))
-    write_report(study, cal, out, rows, imp, wall_s)
+    write_report(study, cal, out, rows, winner, imp, wall_s)
 
 
 # ----------------------------------------------------------------------------------------------
