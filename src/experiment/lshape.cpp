@@ -1,7 +1,7 @@
 // The L's interior share and stroke coverage (lshape.hpp). Each step is written in the order the
 // measure was first defined in (a Python script of the L study, from the runs' summary.json), with
 // std::hypot for its math.hypot and math.dist and std::nearbyint for its round (half to even),
-// so the shipped studies' figures (docs/example-report/lshape*/interior.md) keep their meaning.
+// so the figures first published from that script keep their meaning.
 #include "experiment/lshape.hpp"
 
 #include <algorithm>

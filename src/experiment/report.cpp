@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -54,6 +55,9 @@ std::optional<double> number(const std::string& s) {
 std::string fmt(double v, int decimals = 2) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  // A value that rounds to zero prints without a sign: an interval of all-zero trials has a
+  // lower end of -1e-17 after the t quantile's arithmetic, not a negative share.
+  if (std::strtod(buf, nullptr) == 0.0) std::snprintf(buf, sizeof buf, "%.*f", decimals, 0.0);
   return buf;
 }
 
