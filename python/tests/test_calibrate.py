@@ -301,7 +301,7 @@ def test_a_profile_is_the_base_and_its_fitted_values_the_first_candidate(tmp_pat
     assert best["physics.restitution"] == 0.2 and "pucks.count" in best
 
 
-@pytest.mark.parametrize("name", ["table1-fit.yaml", "table1-loco.yaml"])
+@pytest.mark.parametrize("name", ["table1-fit.yaml", "table1-loco.yaml", "pseudo/fit.yaml"])
 def test_the_shipped_calibration_files_load_inside_the_register(name):
     from zumotwin import calibrate as cal_mod
 

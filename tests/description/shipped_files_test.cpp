@@ -68,7 +68,8 @@ TEST(ShippedFiles, EveryShippedUrdfAndWorldLoads) {
         case test::ShippedYaml::World:
           loadWorld(world);
           break;
-        case test::ShippedYaml::Experiment:  // EveryShippedExperimentLoads, below
+        case test::ShippedYaml::Experiment:  // those of worlds/experiments/: below
+          if (world.parent_path().filename() != "experiments") loadExperiment(world);
           break;
         case test::ShippedYaml::Shape:
           loadShape(world);

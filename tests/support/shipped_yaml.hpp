@@ -13,16 +13,23 @@ enum class ShippedYaml {
   Shape,        // worlds/fields/<name>/shape.yaml, a field's shape
   Skirt,        // SKIRT.yaml files in worlds/**/skirts/
   Unknowns,     // worlds/calibration/unknowns.yaml, the register of unknowns
-  Profile,      // worlds/profiles/, overlays of the default trial
+  Profile,      // worlds/profiles/ and a pseudo-reality's hidden truth.yaml, overlays of the
+                // default trial
   PythonInput,  // the Python tools' inputs, which python/tests/ load: sensitivity files
                 // (sensitivity-*.yaml), calibration files and the hardware's Table I
-                // (table1.yaml and table1-*.yaml in worlds/calibration/) and trial records (worlds/validation/)
+                // (table1.yaml and table1-*.yaml in worlds/calibration/, fit.yaml and table1.yaml
+                // in worlds/calibration/pseudo/) and trial records (worlds/validation/)
 };
 
 inline ShippedYaml classifyShippedYaml(const std::filesystem::path& file) {
   const std::string parent = file.parent_path().filename().string();
   const std::string name = file.filename().string();
   if (parent == "experiments") return ShippedYaml::Experiment;
+  if (parent == "pseudo") {  // worlds/calibration/pseudo/: a pseudo-reality check's files
+    if (name == "truth.yaml") return ShippedYaml::Profile;
+    if (name == "truth-table1.yaml") return ShippedYaml::Experiment;
+    return ShippedYaml::PythonInput;
+  }
   if (name == "shape.yaml") return ShippedYaml::Shape;
   if (parent == "skirts") return ShippedYaml::Skirt;
   if (name == "unknowns.yaml") return ShippedYaml::Unknowns;
