@@ -40,8 +40,17 @@ def winner_of(caldir):
     rows = json.loads(path.read_text())
     if not rows:
         fail(path, "file", "no confirmed candidate (confirm.candidates 0)")
-    best = min(rows, key=lambda r: r["fresh"]["nll"])
-    return best
+    return rows[0]  # calibrate writes the candidates best first by its objective
+
+
+def judged(value, truth, tolerance):
+    """(found, rule) for one fitted key: a choice (a file, a flag) must be the truth exactly, a
+    number within its tolerance; a number given no tolerance is not judged (found None)."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or isinstance(truth, str):
+        return value == truth, "exact"
+    if tolerance is None:
+        return None, "not judged"
+    return abs(value - truth) <= tolerance, f"±{tolerance:g}"
 
 
 def main(argv):
@@ -73,13 +82,8 @@ def main(argv):
     print("\n| key | truth | fitted | tolerance | found |\n|---|---|---|---|---|")
     found_all = True
     for key, value in winner["params"].items():
+        ok, rule = judged(value, truth.get(key), tol.get(key))
         t = truth.get(key)
-        if isinstance(t, str) or key not in tol and not isinstance(value, (int, float)):
-            ok, rule = value == t, "exact"
-        elif key in tol:
-            ok, rule = abs(value - t) <= tol[key], f"±{tol[key]:g}"
-        else:
-            ok, rule = None, "not judged"
         if ok is not None:
             found_all &= ok
         shown = f"{value:.4g}" if isinstance(value, float) else str(value)

@@ -20,15 +20,18 @@ png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 
 png += chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b"")
 open(sys.argv[1], "wb").write(png)
 PY
-# The default trial (worlds/line.yaml): the whole arena and robot 0's Pixy at the start, after a
-# minute and at the end of the 4-minute trial.
-"$ZT" render worlds/line.yaml --robot 0 --time 0 --time 60 --time 240 --out renders/line
-# The quick start's trial: the default trial with the calibrated profile, from above at the end.
-"$ZT" render worlds/line.yaml --profile worlds/profiles/calibrated.yaml --robot 0 --time 240 \
-  --out renders/line-calibrated
-# The same trial with the gradient on the TV: the screen is emissive, so the pucks and robots
+# The paper's trial with the published profile: the whole arena and robot 0's Pixy at the start,
+# after a minute and at the end of the 4-minute trial.
+published=worlds/profiles/published.yaml
+"$ZT" render worlds/line.yaml --profile "$published" --robot 0 --time 0 --time 60 --time 240 \
+  --out renders/line
+# The quick start's trial: worlds/line.yaml as shipped (the calibrated profile), at the end.
+"$ZT" render worlds/line.yaml --robot 0 --time 240 --out renders/line-calibrated
+# The published trial with the gradient on the TV: the screen is emissive, so the pucks and robots
 # stay lit by the room while the floor shows the field.
-"$ZT" render worlds/line.yaml --robot 0 --time 30 --set arena.field=renders/gradient/field.png \
-  --out renders/gradient
-# What the signatures in worlds/pixy/signatures.json were taught from, with the drawn rectangles.
-"$ZT" teach worlds/line.yaml --out renders/teach/signatures.json --frames renders/teach
+"$ZT" render worlds/line.yaml --profile "$published" --robot 0 --time 30 \
+  --set arena.field=renders/gradient/field.png --out renders/gradient
+# What the signatures in worlds/pixy/signatures.json were taught from, with the drawn rectangles
+# (the published world's Lego brick).
+"$ZT" teach worlds/line.yaml --profile "$published" --out renders/teach/signatures.json \
+  --frames renders/teach

@@ -2,6 +2,11 @@
 # 40 red 4x4 Lego bricks placed at random >= 5 cm from the boundary, the line-segment field on the
 # TV (worlds/fields/line), 240 s of Orbital Construction 2.0 with the paper's masks. Scored by
 # the pucks on the goal mask (metrics.csv, summary.json).
+# What the paper does not publish (friction, the field's fall-off, the recovery's stall test, ...)
+# takes the calibrated profile's values: on data the fit did not see they come nearer the hardware
+# than the published defaults (docs/validation.md). --profile worlds/profiles/published.yaml gives
+# the published defaults instead.
+profile: worlds/profiles/calibrated.yaml
 arena:
   tv: urdf/lg_75uk6190.urdf
   field: worlds/fields/line/field.png

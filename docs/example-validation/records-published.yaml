@@ -1,6 +1,7 @@
 # Pseudo-hardware records made by `zumotwin pseudo-records` (seed 34, truth profile docs/example-validation/planted.yaml); format: docs/validation-records.md
 defaults:
   world: ../../worlds/line.yaml
+  profile: ../../worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
   duration: 240.0
   uncertainty: {position: 0.005, yaw: 0.05}
 records:

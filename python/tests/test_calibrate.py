@@ -111,7 +111,11 @@ def test_a_pseudo_reality_is_predicted_and_its_count_recovered(tmp_path):
     # The fitted profile's fresh-seed mean inside the pseudo-hardware's own 95 % interval.
     from zumotwin import objective as obj
 
-    winner = json.loads((out / "confirm.json").read_text())[0]
+    rows = json.loads((out / "confirm.json").read_text())
+    # Best first by the calibration's own objective (here mean_z2, not nll): the first is the winner.
+    assert [r["fresh"]["mean_z2"] for r in rows] == sorted(r["fresh"]["mean_z2"] for r in rows)
+    winner = rows[0]
+    assert best["pucks.count"] == winner["params"]["pucks.count"]
     predicted = obj.mean_and_var(winner["design"]["1"]["pucks_in_goal"])[0]
     _, lo, hi = obj.t_interval(counts)
     assert lo <= predicted <= hi, (counts, predicted)
@@ -273,12 +277,13 @@ def test_hold_out_fits_the_other_counts_and_a_count_the_hardware_lacks_exits_2(t
 
 
 def test_the_orbit_check_tells_the_shipped_clockwise_orbit_from_the_papers_line_17():
-    # docs/oc2-diagnosis.md §6-7: the defaults orbit clockwise from every start; line 17 on the
+    # docs/oc2-diagnosis.md §6-7: the published defaults orbit clockwise from every start; line 17 on the
     # queued R with the 2D simulator's 6.25 rad/s turns the orbit round on the same field.
     from zumotwin import calibrate as c
 
     os.environ.setdefault("ZUMOTWIN_BIN", _env()["ZUMOTWIN_BIN"])
-    cal = {"world": REPO / "worlds/line.yaml", "set": {}, "entries": []}
+    published = yaml.safe_load((REPO / "worlds/profiles/published.yaml").read_text())
+    cal = {"world": REPO / "worlds/line.yaml", "set": published, "entries": []}
     shipped = c.orbit_check(cal, {})
     assert c.orbits_clockwise(shipped) and len(shipped[0.003]) == 4
     paper = c.orbit_check(cal, {"robots.controller.black_from_current_right": False,

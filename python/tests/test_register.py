@@ -158,17 +158,25 @@ def test_the_published_profile_holds_every_unknown_at_todays_value():
             assert same(profile[e["mirror"]], -e["value"]), e["mirror"]
 
 
-def test_the_published_profile_applied_to_the_default_trial_changes_nothing(tmp_path):
+def test_the_published_profile_gives_back_the_default_worlds_own_values(tmp_path):
+    # worlds/line.yaml names the calibrated profile; without that line its keys are the published
+    # defaults, and --profile published must give exactly them back.
+    own = tmp_path / "line-own-values.yaml"
+    text = (ROOT / "worlds" / "line.yaml").read_text()
+    assert "\nprofile: worlds/profiles/calibrated.yaml\n" in text
+    own.write_text(text.replace("\nprofile: worlds/profiles/calibrated.yaml\n", "\n"))
     tiny = ["--set", "trial.duration=0.5", "trial.record_rate=0"]
     hashes = []
-    for name, extra in (("plain", []),
-                        ("published", ["--profile", ROOT / "worlds/profiles/published.yaml"])):
+    for name, world, extra in (
+            ("own", own, []),
+            ("published", ROOT / "worlds" / "line.yaml",
+             ["--profile", ROOT / "worlds/profiles/published.yaml"]),
+            ("calibrated", ROOT / "worlds" / "line.yaml", [])):
         out = tmp_path / name
-        subprocess.run([os.environ["ZUMOTWIN_BIN"], "run", str(ROOT / "worlds" / "line.yaml"),
-                        "--out", str(out), *map(str, extra), *tiny], check=True,
-                       capture_output=True)
+        subprocess.run([os.environ["ZUMOTWIN_BIN"], "run", str(world), "--out", str(out),
+                        *map(str, extra), *tiny], check=True, capture_output=True, cwd=ROOT)
         hashes.append(yaml.safe_load((out / "summary.json").read_text())["state_hash"])
-    assert hashes[0] == hashes[1]
+    assert hashes[0] == hashes[1] != hashes[2]
 
 
 def test_inside_takes_a_domains_choices_and_range_of_its_kind():

@@ -9,11 +9,13 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 LINE = ROOT / "worlds" / "line.yaml"
+# The published values (the default world names the calibrated profile, whose walls stand 1 cm out).
+PUBLISHED = ["--profile", str(ROOT / "worlds" / "profiles" / "published.yaml")]
 
 
 def run(tmp_path, name, *sets):
     out = tmp_path / name
-    r = subprocess.run([os.environ["ZUMOTWIN_BIN"], "run", str(LINE), "--out", str(out),
+    r = subprocess.run([os.environ["ZUMOTWIN_BIN"], "run", str(LINE), "--out", str(out), *PUBLISHED,
                         "--set", "pucks.count=0", "trial.record_rate=50", *sets],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

@@ -45,8 +45,9 @@ def test_a_well_formed_record_loads_with_its_defaults(tmp_path):
     (dict(goal="{300: 1}"),  # a time past the duration
      "records[t03].pucks_in_goal[300]: a time in (0, duration = 4] s, got 300"),
     (dict(start="{robots: [[0.5, 0.4, 0.0]], pucks: [[0.8, 0.5], [2.5, 0.3]]}"),  # off the screen
-     "records[t03].start.pucks[1]: a position inside the arena, x in [0, 1.649] m and y in "
-     "[0, 0.928] m, got (2.5, 0.3)"),
+     # (worlds/line.yaml's calibrated walls stand 1 cm outside the lit area)
+     "records[t03].start.pucks[1]: a position inside the arena, x in [-0.01, 1.659] m and y in "
+     "[-0.01, 0.938] m, got (2.5, 0.3)"),
 ])
 def test_a_malformed_record_is_one_line_naming_record_and_field_and_nothing_written(
         tmp_path, case, line):
@@ -62,7 +63,7 @@ def test_an_end_puck_off_the_screen_is_caught_too(tmp_path):
     r = validate(f, "--out", tmp_path / "out")
     assert r.returncode == 2
     assert r.stderr == (f"zumotwin: {f}: records[t03].end.pucks[1]: a position inside the "
-                        "arena, x in [0, 1.649] m and y in [0, 0.928] m, got (0.3, -0.2)\n")
+                        "arena, x in [-0.01, 1.659] m and y in [-0.01, 0.938] m, got (0.3, -0.2)\n")
 
 
 def test_an_unknown_profile_key_is_reported_against_the_record(tmp_path):
@@ -95,3 +96,11 @@ def test_the_shipped_example_record_is_well_formed_and_its_start_accepted_by_the
     assert sorted(recs[0].paths) == [0, 1] and recs[0].pucks_in_goal == {120.0: 1, 240.0: 3}
     arena = validate_mod.check_records(recs, f)[recs[0].id]
     assert arena.width > arena.height > 0.5
+
+
+def test_a_pose_beyond_the_lit_area_is_inside_as_far_as_the_walls_stand_out():
+    from zumotwin import records
+    walls_out = records.Arena(1.0, 0.5, 0.01)
+    assert walls_out.inside(-0.009, 0.509) and not walls_out.inside(-0.011, 0.2)
+    assert walls_out.bounds() == "x in [-0.01, 1.01] m and y in [-0.01, 0.51] m"
+    assert not records.Arena(1.0, 0.5).inside(-0.001, 0.2)

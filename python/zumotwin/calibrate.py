@@ -826,6 +826,7 @@ def finish(study, cal, out, jobs, wall_s):
         winner = None
     if winner:
         write_profile(cal, out, winner, len(ev))
+    # Best first, so the first candidate is the winner (scripts/pseudo-verdict.py reads it so).
     write_atomic(Path(out) / "confirm.json", json.dumps(
         [{k: v for k, v in r.items() if k != "design"} | {
             "design": {str(c): d for c, d in r["design"].items()}} for r in rows],

@@ -37,7 +37,8 @@ def placement(args_world, robots, pucks, seed):
     pose = {k: [[float(r["x"]), float(r["y"]), float(r["yaw"])] for r in rows if r["kind"] == k]
             for k in ("robot", "puck")}
     return pose["robot"], pose["puck"], rec_mod.Arena(summary["arena_width_m"],
-                                                      summary["arena_height_m"])
+                                                      summary["arena_height_m"],
+                                                      summary["arena_wall_offset_m"])
 
 
 def make_record(i, a, out):

@@ -51,6 +51,18 @@ class Record:
 class Arena:
     width: float   # m, the screen's active area along x
     height: float  # m, along y
+    wall_offset: float = 0.0  # m, the walls stand this far outside it (arena.wall_offset)
+
+    def inside(self, x, y):
+        """Inside the walls: a body pressed against one lies wall_offset beyond the lit area."""
+        o = self.wall_offset
+        return -o <= x <= self.width + o and -o <= y <= self.height + o
+
+    def bounds(self):
+        """The inside as an error message states it."""
+        o = self.wall_offset
+        return (f"x in [{-o if o else 0:g}, {self.width + o:g}] m and y in "
+                f"[{-o if o else 0:g}, {self.height + o:g}] m")
 
 
 class _Where:
@@ -244,19 +256,18 @@ def _read_paths(file, robots, duration, where):
 
 
 def check_on_screen(rec, arena, file):
-    """Every stated pose lies on the screen's active area [0, W] x [0, H]."""
+    """Every stated pose lies inside the walls: the screen's active area [0, W] x [0, H], grown
+    by the walls' offset."""
     where = _Where(file, rec.id)
     lists = [("start.robots", rec.start_robots), ("start.pucks", rec.start_pucks),
              ("end.robots", rec.end_robots), ("end.pucks", rec.end_pucks)]
     for fld, poses in lists:
         for i, p in enumerate(poses or []):
-            if not (0 <= p[0] <= arena.width and 0 <= p[1] <= arena.height):
-                where.fail(f"{fld}[{i}]",
-                           f"a position inside the arena, x in [0, {arena.width:g}] m and y in "
-                           f"[0, {arena.height:g}] m, got ({p[0]:g}, {p[1]:g})")
+            if not arena.inside(p[0], p[1]):
+                where.fail(f"{fld}[{i}]", f"a position inside the arena, {arena.bounds()}, "
+                           f"got ({p[0]:g}, {p[1]:g})")
     for r, samples in (rec.paths or {}).items():
         for t, x, y, _ in samples:
-            if not (0 <= x <= arena.width and 0 <= y <= arena.height):
+            if not arena.inside(x, y):
                 where.fail(f"paths ({rec.paths_file.name}, robot {r}, t = {t:g} s)",
-                           f"a position inside the arena, x in [0, {arena.width:g}] m and y in "
-                           f"[0, {arena.height:g}] m, got ({x:g}, {y:g})")
+                           f"a position inside the arena, {arena.bounds()}, got ({x:g}, {y:g})")

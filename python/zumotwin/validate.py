@@ -146,7 +146,8 @@ def check_records(records, records_file, jobs=1):
     def check(rec):
         try:
             summary = dry_run(rec, records_file)
-            arena = rec_mod.Arena(summary["arena_width_m"], summary["arena_height_m"])
+            arena = rec_mod.Arena(summary["arena_width_m"], summary["arena_height_m"],
+                                  summary["arena_wall_offset_m"])
             rec_mod.check_on_screen(rec, arena, records_file)
             if rec.pucks_in_goal and summary.get("pucks_in_goal") is None:
                 raise common.InputError(records_file, f"records[{rec.id}].pucks_in_goal",

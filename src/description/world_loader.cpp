@@ -201,14 +201,21 @@ void checkCrossKeys(const WorldDescription& w, const ParseContext& ctx) {
   }
 }
 
+// Inside the walls: arena.wall_offset moves them outwards, and a body pushed against one then lies
+// that far beyond the lit area (a trial's end, handed back as a start by `zumotwin validate`).
 void checkInside(const std::vector<Pose2>& poses, const std::string& key, const ArenaDef& arena,
                  const ParseContext& ctx) {
+  const double lo = arena.wall_offset > 0 ? -arena.wall_offset : 0.0;  // no "-0" in the message
+  const double x_hi = arena.width + arena.wall_offset;
+  const double y_hi = arena.height + arena.wall_offset;
+  // To the nanometre, so a sum such as 0.928 + 0.01 reads 0.938 in the message.
+  const auto bound = [](double v) { return detail::formatNumber(std::round(v * 1e9) / 1e9); };
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Pose2& p = poses[i];
-    if (p.x < 0.0 || p.x > arena.width || p.y < 0.0 || p.y > arena.height) {
+    if (p.x < lo || p.x > x_hi || p.y < lo || p.y > y_hi) {
       ctx.fail(key + "[" + std::to_string(i) + "]",
-               "a position inside the arena, x in [0, " + detail::formatNumber(arena.width) +
-                   "] m and y in [0, " + detail::formatNumber(arena.height) + "] m, got (" +
+               "a position inside the arena, x in [" + bound(lo) + ", " + bound(x_hi) +
+                   "] m and y in [" + bound(lo) + ", " + bound(y_hi) + "] m, got (" +
                    detail::formatNumber(p.x) + ", " + detail::formatNumber(p.y) + ")");
     }
   }

@@ -130,6 +130,7 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
   // The screen's active area, so a reader can check or clip poses without the TV's URDF.
   j["arena_width_m"] = world.arena.width;
   j["arena_height_m"] = world.arena.height;
+  j["arena_wall_offset_m"] = world.arena.wall_offset;  // the walls stand this far outside it
   j["status"] = r.ok ? "ok" : "failed";
   if (!r.ok) j["error"] = r.error;
   j["sim_time_s"] = r.sim_time;

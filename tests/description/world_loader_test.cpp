@@ -195,6 +195,23 @@ TEST(WorldLoader, PoseOutsideTheArenaIsRejectedWithItsIndex) {
   EXPECT_TRUE(startsWith(e.expected(), "a position inside the arena")) << e.expected();
 }
 
+// Walls moved out by arena.wall_offset let a body lie that far beyond the lit area, so a pose
+// there is inside the arena; one more millimetre is not.
+TEST(WorldLoader, PoseBeyondTheLitAreaIsInsideOnlyAsFarAsTheWallsStandOut) {
+  const auto puckAt = [](const std::string& xy, const std::string& offset) {
+    return std::vector<Override>{{"robots.count", "0"},
+                                 {"pucks.count", "1"},
+                                 {"pucks.poses", "[" + xy + "]"},
+                                 {"arena.wall_offset", offset}};
+  };
+  EXPECT_NO_THROW(loadWorld(kMinimal, puckAt("[-0.009, 0.1]", "0.01")));
+  const InputError e = inputError([&] { loadWorld(kMinimal, puckAt("[-0.011, 0.1]", "0.01")); });
+  EXPECT_EQ(e.field(), "pucks.poses[0]");
+  EXPECT_TRUE(startsWith(e.expected(), "a position inside the arena, x in [-0.01, "))
+      << e.expected();
+  EXPECT_THROW(loadWorld(kMinimal, puckAt("[-0.009, 0.1]", "0")), InputError);
+}
+
 TEST(WorldLoader, UnknownControllerTypeIsRejected) {
   const InputError e = worldError("unknown_controller.yaml");
   EXPECT_EQ(e.field(), "robots.controller.type");
@@ -527,8 +544,9 @@ TEST(WorldLoaderCamera, UnreadableSignatureFileIsRejectedWhateverTheCameraMode) 
   const InputError e = inputError([&] { loadWorld(kMinimal, rendered); });
   EXPECT_TRUE(endsWith(e.file(), "no_such_signatures.json")) << e.file();
   // Geometric mode does not use the file, but a world naming a bad one is still bad input.
-  const InputError g =
-      inputError([&] { loadWorld(kMinimal, {{"camera.signatures", "no_such_signatures.json"}}); });
+  const InputError g = inputError([&] {
+    loadWorld(kMinimal, {{"camera.signatures", "no_such_signatures.json"}});
+  });
   EXPECT_TRUE(endsWith(g.file(), "no_such_signatures.json")) << g.file();
 }
 

@@ -17,31 +17,29 @@ def text(rel):
     return re.sub(r"\s+", " ", (ROOT / rel).read_text())
 
 
-def default_trial():
-    return json.loads((ROOT / "tests/data/golden/results.json").read_text())["default_trial"]
-
-
 def golden(key):
     return json.loads((ROOT / "tests/data/golden/results.json").read_text())[key]
 
 
-def test_readme_states_the_quick_starts_and_the_default_trials_golden_results():
+def test_readme_states_the_default_trials_golden_results_with_both_profiles():
     readme = text("README.md")
-    q = golden("quick_start")  # worlds/line.yaml with worlds/profiles/calibrated.yaml
+    world = (ROOT / "worlds/line.yaml").read_text()
+    assert "\nprofile: worlds/profiles/calibrated.yaml\n" in world
+    q = golden("default_trial")  # worlds/line.yaml as shipped: the calibrated profile
     assert f"**{q['pucks_in_goal']} of 40 pucks in or touching the goal** " \
            f"({q['pucks_wholly_in_goal']} wholly inside), {q['stuck_events']} stuck events and " \
            f"state hash **{q['state_hash']}**" in readme
     quickstart = text("scripts/quickstart.sh")
-    assert "profile=worlds/profiles/calibrated.yaml" in quickstart
-    assert 'run worlds/line.yaml --profile "$profile"' in quickstart
-    g = default_trial()
-    assert "`./build/zumotwin run worlds/line.yaml --out /tmp/q`" in readme
+    assert "./build/zumotwin run worlds/line.yaml --out out/line" in quickstart
+    g = golden("published_trial")
+    assert "`./build/zumotwin run worlds/line.yaml --profile worlds/profiles/published.yaml " \
+           "--out /tmp/q`" in readme
     assert f"**{g['pucks_in_goal']} of 40** ({g['pucks_wholly_in_goal']} wholly inside), " \
            f"{g['stuck_events']} stuck events, state hash **{g['state_hash']}**" in readme
 
 
-def test_benchmark_states_the_default_trials_golden_results():
-    g = default_trial()
+def test_benchmark_states_the_published_trials_golden_results():
+    g = golden("published_trial")
     bench = text("docs/benchmark.md")
     assert f"state hash {g['state_hash']}, {g['pucks_in_goal']} of 40 pucks in or touching the goal" in bench
     assert f"({g['pucks_wholly_in_goal']} wholly inside), {g['stuck_events']} stuck events, " \

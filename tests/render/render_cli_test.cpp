@@ -77,7 +77,8 @@ TEST(RenderCli, BadFlagsAndAnUnreadableFieldAreBadInput) {
 
 TEST(RenderCli, TeachReproducesTheShippedSignatureFile) {
   const fs::path out = scratch("teach") / "signatures.json";
-  const Result r = zumotwin("teach worlds/line.yaml --out " + out.string());
+  const Result r = zumotwin(
+      "teach worlds/line.yaml --profile worlds/profiles/published.yaml --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto made = zt::desc::loadSignatures(out);
   const auto shipped = zt::desc::loadSignatures(ZT_SOURCE_ROOT "/worlds/pixy/signatures.json");

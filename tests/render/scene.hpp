@@ -4,11 +4,12 @@
 
 #include "description/world_loader.hpp"
 #include "render/renderer.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::render::test {
 
 inline const desc::WorldDescription& lineWorld() {
-  static const desc::WorldDescription w = desc::loadWorld(ZT_SOURCE_ROOT "/worlds/line.yaml");
+  static const desc::WorldDescription w = zt::test::publishedLine({}, ZT_SOURCE_ROOT);
   return w;
 }
 

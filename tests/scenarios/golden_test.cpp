@@ -1,7 +1,8 @@
-// Golden results: the default trial (worlds/line.yaml as shipped) and a few runs of the example
-// report (docs/example-report/) end where tests/data/golden/results.json says, bit for bit. A
-// change of behaviour, a compiler or a library version that moves them fails here; a deliberate
-// change reruns scripts/regenerate-golden.sh and the new values show in review.
+// Golden results: the default trial (worlds/line.yaml as shipped), the same with the published
+// profile, and a few runs of the example report (docs/example-report/) end where
+// tests/data/golden/results.json says, bit for bit. A change of behaviour, a compiler or a library
+// version that moves them fails here; a deliberate change reruns scripts/regenerate-golden.sh and
+// the new values show in review.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include "experiment/files.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/trial.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::exp {
 namespace {
@@ -70,8 +72,8 @@ json summaryOf(const desc::WorldDescription& world, const std::string& name) {
 
 // The state_hash column of one run in an example report's runs.csv.
 std::string reportHash(const std::string& study, const std::string& id) {
-  std::istringstream in(readTextFile(fs::path(ZT_SOURCE_ROOT) / "docs" / "example-report" /
-                                     study / "runs.csv"));
+  std::istringstream in(
+      readTextFile(fs::path(ZT_SOURCE_ROOT) / "docs" / "example-report" / study / "runs.csv"));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = splitCsvLine(line);
@@ -94,15 +96,14 @@ void expectPinned(const desc::WorldDescription& world, const std::string& key) {
   for (const auto& [k, v] : pinned.items()) EXPECT_EQ(measured[k], v) << k;
 }
 
+// The default trial, the README's quick start: worlds/line.yaml names the calibrated profile.
 TEST(Golden, TheDefaultTrialEndsAtItsPinnedStateHashAndCounts) {
   expectPinned(desc::loadWorld("worlds/line.yaml"), "default_trial");
 }
 
-// The README's quick start: the default trial with the calibrated profile.
-TEST(Golden, TheQuickStartTrialEndsAtItsPinnedStateHashAndCounts) {
-  expectPinned(
-      desc::loadWorld("worlds/line.yaml", desc::loadProfile("worlds/profiles/calibrated.yaml")),
-      "quick_start");
+// The same trial with the published profile: the twin's documented defaults.
+TEST(Golden, ThePublishedProfileTrialEndsAtItsPinnedStateHashAndCounts) {
+  expectPinned(zt::test::publishedLine(), "published_trial");
 }
 
 TEST(Golden, ExampleReportRunsEndAtTheStateHashesTheReportShows) {
@@ -111,7 +112,8 @@ TEST(Golden, ExampleReportRunsEndAtTheStateHashesTheReportShows) {
     const desc::ExperimentDescription e =
         desc::loadExperiment(fs::path("worlds/experiments") / (std::string(study) + ".yaml"));
     const std::vector<RunSpec> runs = plannedRuns(e);
-    const auto r = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& x) { return x.id == id; });
+    const auto r =
+        std::find_if(runs.begin(), runs.end(), [&](const RunSpec& x) { return x.id == id; });
     ASSERT_NE(r, runs.end()) << study << " " << id;
     const json s = summaryOf(desc::loadWorld(e.world, r->overrides), std::string(study) + id);
     measured[std::string(study) + "/" + id] = s["state_hash"];

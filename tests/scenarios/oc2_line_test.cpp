@@ -9,6 +9,7 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
@@ -59,11 +60,11 @@ Circulation circulation(World& w, double seconds) {
 // wide at the band's ends).
 TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
   for (const char* pose : {"[[0.8245, 0.2, 0.0]]", "[[0.2, 0.2, -1.0]]", "[[1.5, 0.8, 0.5]]"}) {
-    const auto d = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
-                                                        {"robots.poses", pose},
-                                                        {"pucks.count", "0"},
-                                                        {"trial.duration", "120"},
-                                                        {"trial.record_rate", "0"}});
+    const auto d = zt::test::publishedLine({{"robots.count", "1"},
+                                            {"robots.poses", pose},
+                                            {"pucks.count", "0"},
+                                            {"trial.duration", "120"},
+                                            {"trial.record_rate", "0"}});
     World w(d);
     const Circulation c = circulation(w, 120.0);
     // Measured: 0.0928, 0.1099 and 0.0947 m/s clockwise, 0.927, 0.930 and 0.897 near (in pose
@@ -76,16 +77,15 @@ TEST(Oc2OnTheLine, OneRobotOrbitsTheLineClockwise) {
 
 // The scenario: 1 robot, 8 pucks 10-20 cm from the line (four above, four below).
 World oneRobotEightPucks(std::uint64_t seed) {
-  return World(desc::loadWorld("worlds/line.yaml",
-                               {{"robots.count", "1"},
-                                {"robots.poses", "[[0.8245, 0.15, 0.0]]"},
-                                {"pucks.count", "8"},
-                                {"pucks.poses",
-                                 "[[0.60, 0.30], [0.75, 0.32], [0.90, 0.31], [1.05, 0.30], "
-                                 "[0.60, 0.63], [0.75, 0.61], [0.90, 0.62], [1.05, 0.63]]"},
-                                {"trial.seed", std::to_string(seed)},
-                                {"trial.duration", "180"},
-                                {"trial.record_rate", "0"}}));
+  return World(zt::test::publishedLine({{"robots.count", "1"},
+                                        {"robots.poses", "[[0.8245, 0.15, 0.0]]"},
+                                        {"pucks.count", "8"},
+                                        {"pucks.poses",
+                                         "[[0.60, 0.30], [0.75, 0.32], [0.90, 0.31], [1.05, 0.30], "
+                                         "[0.60, 0.63], [0.75, 0.61], [0.90, 0.62], [1.05, 0.63]]"},
+                                        {"trial.seed", std::to_string(seed)},
+                                        {"trial.duration", "180"},
+                                        {"trial.record_rate", "0"}}));
 }
 
 // The first whole second, up to `seconds`, at which >= `count` pucks touch the goal; -1 if none.
@@ -134,13 +134,12 @@ TEST(Oc2OnTheLine, OneRobotKeepsSixOfEightNearbyPucksOnTheLineFor180s) {
 // seeds 1-8, no pucks): free after 7.6-25.8 s with the default recovery (mean 14.2 s), never
 // within 60 s without it.
 World robotWedgedAgainstTheBottomWall(std::uint64_t seed, bool recovery) {
-  return World(desc::loadWorld("worlds/line.yaml",
-                               {{"robots.count", "1"},
-                                {"robots.poses", "[[1.50, 0.072, -0.62]]"},
-                                {"robots.controller.recovery", recovery ? "true" : "false"},
-                                {"pucks.count", "0"},
-                                {"trial.seed", std::to_string(seed)},
-                                {"trial.record_rate", "0"}}));
+  return World(zt::test::publishedLine({{"robots.count", "1"},
+                                        {"robots.poses", "[[1.50, 0.072, -0.62]]"},
+                                        {"robots.controller.recovery", recovery ? "true" : "false"},
+                                        {"pucks.count", "0"},
+                                        {"trial.seed", std::to_string(seed)},
+                                        {"trial.record_rate", "0"}}));
 }
 
 // s until robot 0's centre is farther than `clearance` (m) from every wall; < 0 if not within

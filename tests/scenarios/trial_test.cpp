@@ -11,6 +11,7 @@
 
 #include "description/world_loader.hpp"
 #include "experiment/lshape.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::exp {
 namespace {
@@ -30,7 +31,7 @@ fs::path outDir(const std::string& name) {
 
 TEST(Trial, SameSeedGivesABitIdenticalTraceTwiceAndAfterAnotherTrial) {
   const auto world =
-      desc::loadWorld("worlds/line.yaml", {{"trial.duration", "6"}, {"trial.record_rate", "25"}});
+      zt::test::publishedLine({{"trial.duration", "6"}, {"trial.record_rate", "25"}});
   auto other = world;
   other.trial.seed = 1234;
   runTrial(world, outDir("a"));
@@ -43,8 +44,7 @@ TEST(Trial, SameSeedGivesABitIdenticalTraceTwiceAndAfterAnotherTrial) {
 }
 
 TEST(Trial, MetricsCsvIsIdenticalForTheSameSeedAndSampledAtTheMetricRate) {
-  const auto world = desc::loadWorld(
-      "worlds/line.yaml",
+  const auto world = zt::test::publishedLine(
       {{"trial.duration", "4"}, {"trial.record_rate", "0"}, {"trial.metric_rate", "2"}});
   runTrial(world, outDir("metrics_a"));
   runTrial(world, outDir("metrics_b"));
@@ -63,8 +63,8 @@ TEST(Trial, MetricsCsvIsIdenticalForTheSameSeedAndSampledAtTheMetricRate) {
 }
 
 TEST(Trial, SummaryGivesTheScreensActiveAreaOfTheWorld) {
-  const auto world = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "0.004"},
-                                                          {"trial.record_rate", "0"}});
+  const auto world =
+      zt::test::publishedLine({{"trial.duration", "0.004"}, {"trial.record_rate", "0"}});
   runTrial(world, outDir("arena_size"));
   const auto j = nlohmann::json::parse(std::ifstream(outDir("arena_size") / "summary.json"));
   EXPECT_DOUBLE_EQ(j["arena_width_m"].get<double>(), world.arena.width);
@@ -73,8 +73,7 @@ TEST(Trial, SummaryGivesTheScreensActiveAreaOfTheWorld) {
 }
 
 TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
-  const auto world = desc::loadWorld(
-      "worlds/line.yaml",
+  const auto world = zt::test::publishedLine(
       {{"trial.duration", "1"}, {"trial.record_rate", "0"}, {"trial.control_log", "true"}});
   runTrial(world, outDir("control"));
   std::istringstream lines(slurp(outDir("control") / "control.csv"));
@@ -92,8 +91,7 @@ TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
   }
   EXPECT_EQ(rows, 4 * 50);  // 4 robots x 50 ticks of 1 s at 50 Hz
   EXPECT_EQ(with_branch, rows) << "no recovery in the first second: every row is a veer";
-  const auto off =
-      desc::loadWorld("worlds/line.yaml", {{"trial.duration", "0.1"}, {"trial.record_rate", "0"}});
+  const auto off = zt::test::publishedLine({{"trial.duration", "0.1"}, {"trial.record_rate", "0"}});
   runTrial(off, outDir("control"));
   EXPECT_FALSE(fs::exists(outDir("control") / "control.csv"))
       << "off by default; a rerun clears it";
@@ -102,11 +100,11 @@ TEST(Trial, ControlLogHasOneRowPerRobotAndTickWithTheBranchTaken) {
 // A wandering robot reads no field sensor or camera, but its control log records what they would
 // have read: the TV under it is lit, so its phototransistors read above zero.
 TEST(Trial, TheControlLogRecordsSensorsTheControllerDoesNotRead) {
-  const auto world = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
-                                                          {"robots.controller", "{type: wander}"},
-                                                          {"trial.duration", "0.2"},
-                                                          {"trial.record_rate", "0"},
-                                                          {"trial.control_log", "true"}});
+  const auto world = zt::test::publishedLine({{"robots.count", "1"},
+                                              {"robots.controller", "{type: wander}"},
+                                              {"trial.duration", "0.2"},
+                                              {"trial.record_rate", "0"},
+                                              {"trial.control_log", "true"}});
   runTrial(world, outDir("control_wander"));
   std::istringstream lines(slurp(outDir("control_wander") / "control.csv"));
   std::string line;
@@ -127,8 +125,7 @@ TEST(Trial, TheControlLogRecordsSensorsTheControllerDoesNotRead) {
 }
 
 TEST(Trial, WithoutAnEvalMaskThereIsNoMetricsCsv) {
-  auto world = desc::loadWorld(
-      "worlds/line.yaml",
+  auto world = zt::test::publishedLine(
       {{"trial.duration", "1"}, {"trial.record_rate", "0"}, {"arena.eval", "\"\""}});
   runTrial(world, outDir("no_eval"));
   EXPECT_FALSE(fs::exists(outDir("no_eval") / "metrics.csv"));
@@ -149,8 +146,8 @@ TEST(Trial, SummaryMeasuresTheLsFormOnAnLFieldOnly) {
   ASSERT_TRUE(m.interior_share && m.stroke_coverage);
   EXPECT_EQ(j["l_interior_share"].get<double>(), *m.interior_share);
   EXPECT_EQ(j["l_stroke_coverage"].get<double>(), *m.stroke_coverage);
-  const auto line = desc::loadWorld("worlds/line.yaml",
-                                    {{"trial.duration", "0.004"}, {"trial.record_rate", "0"}});
+  const auto line =
+      zt::test::publishedLine({{"trial.duration", "0.004"}, {"trial.record_rate", "0"}});
   runTrial(line, outDir("line_form"));
   const auto k = nlohmann::json::parse(std::ifstream(outDir("line_form") / "summary.json"));
   EXPECT_TRUE(k["l_interior_share"].is_null());

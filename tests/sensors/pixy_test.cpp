@@ -9,6 +9,7 @@
 
 #include "description/world_loader.hpp"
 #include "sensors/camera_factory.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sensors {
 namespace {
@@ -18,7 +19,7 @@ desc::WorldDescription shippedWorld(std::vector<desc::Override> extra = {}) {
   std::vector<desc::Override> o{
       {"robots.count", "0"}, {"pucks.count", "0"}, {"robots.poses", "[]"}, {"pucks.poses", "[]"}};
   o.insert(o.end(), extra.begin(), extra.end());
-  return desc::loadWorld("worlds/line.yaml", o);
+  return zt::test::publishedLine(o);
 }
 
 // Robot 0 at the arena centre facing +x; everything else placed relative to it (robot frame:
@@ -261,14 +262,13 @@ TEST(PixyFeed, NoFrameBeforeTheFirstArrives) {
 
 // This executable links no renderer and installs none, as a library below the CLI sees it.
 TEST(MakePixyCamera, GeometricModeGivesTheGeometricCamera) {
-  const auto world = desc::loadWorld("worlds/line.yaml", {{"robots.count", "0"}});
+  const auto world = zt::test::publishedLine({{"robots.count", "0"}});
   const auto camera = makePixyCamera(world);
   EXPECT_NE(dynamic_cast<GeometricPixy*>(camera.get()), nullptr);
 }
 
 TEST(MakePixyCamera, RenderedModeWithoutAnInstalledRenderedCameraThrows) {
-  const auto world = desc::loadWorld("worlds/line.yaml",
-                                     {{"robots.count", "0"}, {"camera.mode", "rendered"}});
+  const auto world = zt::test::publishedLine({{"robots.count", "0"}, {"camera.mode", "rendered"}});
   EXPECT_THROW(makePixyCamera(world), std::logic_error);
 }
 

@@ -5,13 +5,13 @@
 
 #include "description/world_loader.hpp"
 #include "sensors/camera_factory.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sensors {
 namespace {
 
 desc::WorldDescription renderedWorld() {
-  return desc::loadWorld(
-      "worlds/line.yaml",
+  return zt::test::publishedLine(
       {{"robots.count", "0"}, {"pucks.count", "0"}, {"camera.mode", "rendered"}});
 }
 
@@ -57,8 +57,7 @@ TEST(RenderedPixy, SupersampledAndWarpedRendersGiveThePuckBlockOfTheDefault) {
   for (const auto& [key, value] :
        {std::pair{"camera.render.supersample", "2"}, std::pair{"camera.render.fisheye", "warp"}}) {
     Scene other;
-    other.world = desc::loadWorld(
-        "worlds/line.yaml",
+    other.world = zt::test::publishedLine(
         {{"robots.count", "0"}, {"pucks.count", "0"}, {"camera.mode", "rendered"}, {key, value}});
     other.physics.addPuck(other.world.pucks.body, Pose2{0.8, 0.53, 0.0});
     RenderedPixy cam(other.world);

@@ -11,6 +11,7 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 #include "support/shipped_yaml.hpp"
 #include "support/tracked_drive.hpp"
 
@@ -33,7 +34,7 @@ std::string hex(std::uint64_t v) {
 // The state hashes of `zumotwin run` before physics.fidelity existed: full must keep them.
 TEST(Fidelity, FullKeepsTheReferenceStateHashes) {
   {
-    World w(desc::loadWorld("worlds/line.yaml", {{"trial.duration", "5"}}));
+    World w(zt::test::publishedLine({{"trial.duration", "5"}}));
     runFor(w, 5.0);
     EXPECT_EQ(hex(w.stateHash()), "3f822b14b84db267");
   }
@@ -45,11 +46,11 @@ TEST(Fidelity, FullKeepsTheReferenceStateHashes) {
 }
 
 TEST(Fidelity, FastReplacesRateAndIterationsAndChangesTheTrial) {
-  const auto full = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "2"}});
-  const auto fast = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "2"},
-                                                         {"physics.fidelity", "fast"},
-                                                         {"physics.fast.rate", "100"},
-                                                         {"physics.fast.solver_iterations", "7"}});
+  const auto full = zt::test::publishedLine({{"trial.duration", "2"}});
+  const auto fast = zt::test::publishedLine({{"trial.duration", "2"},
+                                             {"physics.fidelity", "fast"},
+                                             {"physics.fast.rate", "100"},
+                                             {"physics.fast.solver_iterations", "7"}});
   EXPECT_EQ(full.physics.rate, 250.0);
   EXPECT_EQ(fast.physics.rate, 100.0);
   EXPECT_EQ(fast.physics.solver_iterations, 7);
@@ -90,7 +91,7 @@ TEST(Fidelity, FastWallsGrowUpAndOutKeepingTheirInnerFace) {
   auto with = [&](const char* fidelity) {
     auto sets = one_robot;
     sets.push_back({"physics.fidelity", fidelity});
-    return World(desc::loadWorld("worlds/line.yaml", sets));
+    return World(zt::test::publishedLine(sets));
   };
   const World full = with("full"), fast = with("fast");
   const auto hits = [](const World& w, const Vec3& a, const Vec3& b) {
@@ -117,7 +118,7 @@ TEST(Fidelity, FastBouncesOnlyAboveItsRestitutionThreshold) {
         test::oneRobotOverrides("[1.35, 0.464, 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 1.0);
     all.push_back({"physics.fidelity", "fast"});
     all.insert(all.end(), sets.begin(), sets.end());
-    World w(desc::loadWorld("worlds/line.yaml", all));
+    World w(zt::test::publishedLine(all));
     runFor(w, 1.0);
     return w.stateHash();
   };
@@ -179,8 +180,9 @@ TEST_P(BothFidelities, CalibrationScriptedSquareEndsWhereFullEnds) {
 // A puck pinned between a full-speed robot and the wall neither sinks through the screen nor
 // tunnels out, at either fidelity.
 TEST_P(BothFidelities, SqueezedPuckDoesNotSinkOrTunnel) {
-  World w(world("worlds/line.yaml", test::oneRobotOverrides("[1.35, 0.464, 0.0]", 400, 400,
-                                                            "[[1.62, 0.464]]", 1, 5.0)));
+  World w(
+      world("worlds/line.yaml", test::withPublishedProfile(test::oneRobotOverrides(
+                                    "[1.35, 0.464, 0.0]", 400, 400, "[[1.62, 0.464]]", 1, 5.0))));
   runFor(w, 5.0);
   const Vec3 p = w.puckPosition(0);
   EXPECT_LT(p.x(), w.description().arena.width);

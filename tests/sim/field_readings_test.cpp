@@ -4,6 +4,7 @@
 #include "description/world_loader.hpp"
 #include "sensors/png_writer.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
@@ -13,15 +14,14 @@ namespace {
 desc::WorldDescription onHalfField(const std::string& pose) {
   const auto png =
       zt::testing::writePng("sim_half.png", 16, 4, [](int c, int) { return c < 8 ? 0 : 255; });
-  return desc::loadWorld("worlds/line.yaml",
-                         {
-                             {"robots.count", "1"},
-                             {"robots.poses", "[" + pose + "]"},
-                             {"robots.controller", "{type: constant, left: 0, right: 0}"},
-                             {"pucks.count", "0"},
-                             {"arena.field", png.string()},
-                             {"arena.eval", "\"\""},  // line.yaml's goal mask is 960 x 540
-                         });
+  return zt::test::publishedLine({
+      {"robots.count", "1"},
+      {"robots.poses", "[" + pose + "]"},
+      {"robots.controller", "{type: constant, left: 0, right: 0}"},
+      {"pucks.count", "0"},
+      {"arena.field", png.string()},
+      {"arena.eval", "\"\""},  // line.yaml's goal mask is 960 x 540
+  });
 }
 
 TEST(FieldReadings, TheControlTickReadsCentreAndQueuedSidesFromTheScreen) {

@@ -9,6 +9,7 @@
 #include "description/world_loader.hpp"
 #include "sensors/png_writer.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
@@ -97,11 +98,11 @@ TEST(GoalMetric, TheWorldScoresItsPucksOnTheEvalMask) {
                             std::to_string(edge - kHalf + 0.002) + ", 0.35], [" +
                             std::to_string(edge) + ", 0.5], [" +
                             std::to_string(edge - kHalf - 0.002) + ", 0.65], [0.4, 0.8]]";
-  const auto d = desc::loadWorld("worlds/line.yaml", {{"robots.count", "0"},
-                                                      {"arena.field", eval.string()},
-                                                      {"arena.eval", eval.string()},
-                                                      {"pucks.count", "5"},
-                                                      {"pucks.poses", poses}});
+  const auto d = zt::test::publishedLine({{"robots.count", "0"},
+                                          {"arena.field", eval.string()},
+                                          {"arena.eval", eval.string()},
+                                          {"pucks.count", "5"},
+                                          {"pucks.poses", poses}});
   World w(d);
   for (int i = 0; i < 50; ++i) w.step();  // the pucks settle on the screen and stay put
   const auto c = w.goalCount();
@@ -112,8 +113,8 @@ TEST(GoalMetric, TheWorldScoresItsPucksOnTheEvalMask) {
 }
 
 TEST(GoalMetric, NoEvalMaskNoScore) {
-  const auto d = desc::loadWorld(
-      "worlds/line.yaml", {{"robots.count", "0"}, {"pucks.count", "1"}, {"arena.eval", "\"\""}});
+  const auto d = zt::test::publishedLine(
+      {{"robots.count", "0"}, {"pucks.count", "1"}, {"arena.eval", "\"\""}});
   EXPECT_FALSE(World(d).goalCount().has_value());
 }
 

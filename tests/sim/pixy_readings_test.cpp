@@ -4,6 +4,7 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
@@ -11,13 +12,12 @@ namespace {
 // One still robot facing +x with a puck 20 cm ahead and 7 cm to its left. Its constant controller
 // reads no camera, so the tests make the world read every sensor (Sensing::kEverySensor).
 desc::WorldDescription stillRobotWithPuckAheadLeft(const std::string& latency) {
-  return desc::loadWorld("worlds/line.yaml",
-                         {{"robots.count", "1"},
-                          {"robots.poses", "[[0.6, 0.46, 0.0]]"},
-                          {"robots.controller", "{type: constant, left: 0, right: 0}"},
-                          {"pucks.count", "1"},
-                          {"pucks.poses", "[[0.8, 0.53]]"},
-                          {"camera.latency", latency}});
+  return zt::test::publishedLine({{"robots.count", "1"},
+                                  {"robots.poses", "[[0.6, 0.46, 0.0]]"},
+                                  {"robots.controller", "{type: constant, left: 0, right: 0}"},
+                                  {"pucks.count", "1"},
+                                  {"pucks.poses", "[[0.8, 0.53]]"},
+                                  {"camera.latency", latency}});
 }
 
 // Control ticks (robots.control_rate 50 Hz, physics 250 Hz: 5 steps each) until the controller's

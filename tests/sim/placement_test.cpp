@@ -4,13 +4,13 @@
 
 #include "core/error.hpp"
 #include "description/world_loader.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
 
 TEST(Placement, RandomBodiesDoNotOverlapAndKeepTheWallDistance) {
-  const auto world =
-      desc::loadWorld("worlds/line.yaml", {{"robots.count", "16"}, {"pucks.count", "100"}});
+  const auto world = zt::test::publishedLine({{"robots.count", "16"}, {"pucks.count", "100"}});
   const Placement p = placeBodies(world);
   ASSERT_EQ(p.robots.size(), 16u);
   ASSERT_EQ(p.pucks.size(), 100u);
@@ -29,21 +29,20 @@ TEST(Placement, RandomBodiesDoNotOverlapAndKeepTheWallDistance) {
 }
 
 TEST(Placement, SameSeedSamePlacementOtherSeedOther) {
-  const auto a = desc::loadWorld("worlds/line.yaml", {{"trial.seed", "5"}});
-  const auto b = desc::loadWorld("worlds/line.yaml", {{"trial.seed", "6"}});
+  const auto a = zt::test::publishedLine({{"trial.seed", "5"}});
+  const auto b = zt::test::publishedLine({{"trial.seed", "6"}});
   EXPECT_EQ(placeBodies(a).pucks[3].x, placeBodies(a).pucks[3].x);
   EXPECT_NE(placeBodies(a).pucks[3].x, placeBodies(b).pucks[3].x);
 }
 
 TEST(Placement, OverlappingGivenPosesAreAnInputError) {
-  const auto w =
-      desc::loadWorld("worlds/line.yaml",
-                      {{"robots.count", "2"}, {"robots.poses", "[[0.5, 0.5, 0], [0.55, 0.5, 0]]"}});
+  const auto w = zt::test::publishedLine(
+      {{"robots.count", "2"}, {"robots.poses", "[[0.5, 0.5, 0], [0.55, 0.5, 0]]"}});
   EXPECT_THROW(placeBodies(w), InputError);
 }
 
 TEST(Placement, TooManyBodiesIsAnInputErrorNamingTheCount) {
-  const auto w = desc::loadWorld("worlds/line.yaml", {{"robots.count", "80"}});
+  const auto w = zt::test::publishedLine({{"robots.count", "80"}});
   try {
     placeBodies(w);
     FAIL() << "80 robots cannot fit";

@@ -3,17 +3,18 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
 
 // A robot whose wedge tip is 3 cm from the right wall, facing it.
 desc::WorldDescription facingTheWall(const std::string& controller) {
-  return desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
-                                              {"robots.poses", "[[1.50, 0.464, 0.0]]"},
-                                              {"robots.controller", controller},
-                                              {"pucks.count", "0"},
-                                              {"trial.duration", "1"}});
+  return zt::test::publishedLine({{"robots.count", "1"},
+                                  {"robots.poses", "[[1.50, 0.464, 0.0]]"},
+                                  {"robots.controller", controller},
+                                  {"pucks.count", "0"},
+                                  {"trial.duration", "1"}});
 }
 
 TEST(ProximityReadings, AWanderingRobotFacingANearWallReadsItsCounts) {

@@ -4,15 +4,16 @@
 #include "description/world_loader.hpp"
 #include "sim/placement.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
 
 desc::WorldDescription smallWorld(const std::string& at) {
-  return desc::loadWorld("worlds/line.yaml", {{"robots.count", "2"},
-                                              {"pucks.count", "12"},
-                                              {"trial.duration", "1"},
-                                              {"trial.reposition_pucks_at", at}});
+  return zt::test::publishedLine({{"robots.count", "2"},
+                                  {"pucks.count", "12"},
+                                  {"trial.duration", "1"},
+                                  {"trial.reposition_pucks_at", at}});
 }
 
 std::vector<Pose2> pucksOf(const World& w) {

@@ -4,18 +4,18 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::sim {
 namespace {
 
 // Two robots on the mid line, 0.3 m apart, both driving forward at `speed` (constant controller).
 desc::WorldDescription twoRobots(const std::string& poses, double seconds) {
-  return desc::loadWorld("worlds/line.yaml",
-                         {{"robots.count", "2"},
-                          {"robots.poses", poses},
-                          {"robots.controller", "{type: constant, left: 150, right: 150}"},
-                          {"pucks.count", "0"},
-                          {"trial.duration", std::to_string(seconds)}});
+  return zt::test::publishedLine({{"robots.count", "2"},
+                                  {"robots.poses", poses},
+                                  {"robots.controller", "{type: constant, left: 150, right: 150}"},
+                                  {"pucks.count", "0"},
+                                  {"trial.duration", std::to_string(seconds)}});
 }
 
 void runAll(World& w) {
@@ -59,12 +59,12 @@ TEST(StuckEvents, AContactShorterThanTheThresholdIsNoEvent) {
 TEST(StuckEvents, AnOc2RobotOnAUniformFieldRecoversAndTheTimeIsCounted) {
   // A white screen: L, C, R never change, so lines 1-4 fire once the 2 s window is full and keep
   // the recovery running (one episode) for as long as the readings stay frozen.
-  const auto d = desc::loadWorld("worlds/line.yaml", {{"robots.count", "1"},
-                                                      {"robots.poses", "[[0.8, 0.46, 0.0]]"},
-                                                      {"pucks.count", "0"},
-                                                      {"arena.field", "\"\""},
-                                                      {"arena.eval", "\"\""},
-                                                      {"trial.duration", "5"}});
+  const auto d = zt::test::publishedLine({{"robots.count", "1"},
+                                          {"robots.poses", "[[0.8, 0.46, 0.0]]"},
+                                          {"pucks.count", "0"},
+                                          {"arena.field", "\"\""},
+                                          {"arena.eval", "\"\""},
+                                          {"trial.duration", "5"}});
   World w(d);
   runAll(w);
   const RobotStuck& r = w.stuck().robots.at(0);

@@ -9,6 +9,7 @@
 
 #include "description/world_loader.hpp"
 #include "sim/world.hpp"
+#include "support/published_line.hpp"
 #include "support/tracked_drive.hpp"
 
 namespace zt::sim {
@@ -24,8 +25,8 @@ using test::wrap;
 desc::WorldDescription oneRobot(const std::string& pose, int left, int right,
                                 const std::string& pucks = "[]", int puck_count = 0,
                                 double duration = 4.0) {
-  return desc::loadWorld("worlds/line.yaml",
-                         test::oneRobotOverrides(pose, left, right, pucks, puck_count, duration));
+  return zt::test::publishedLine(
+      test::oneRobotOverrides(pose, left, right, pucks, puck_count, duration));
 }
 
 TEST(TrackedRobot, DrivesStraightAtCommandedSpeed) {
@@ -55,10 +56,10 @@ TEST(TrackedRobot, SpinsInPlaceAtTheRateTheCalibratedTrackWidthPredicts) {
 }
 
 // The spin's absolute figures, against what a free belt would give: the ground's lateral friction
-// loads the motors, so in a spin at +-200 the belts run at 0.822 of the unloaded speed and the robot
-// turns at 4.93 rad/s (measured with the shipped URDF and motor). The bounds sit a few per cent
-// around those; a motor that ignored its traction load would run its belts at the unloaded speed
-// (1.0) and turn 1.22 times faster (about 6.0 rad/s), far outside them.
+// loads the motors, so in a spin at +-200 the belts run at 0.822 of the unloaded speed and the
+// robot turns at 4.93 rad/s (measured with the shipped URDF and motor). The bounds sit a few per
+// cent around those; a motor that ignored its traction load would run its belts at the unloaded
+// speed (1.0) and turn 1.22 times faster (about 6.0 rad/s), far outside them.
 TEST(TrackedRobot, ASpinLoadsTheMotorsSoTheBeltsRunBelowTheirUnloadedSpeed) {
   constexpr double kBelt = 0.822;  // of the unloaded belt speed, measured 0.8224
   constexpr double kRate = 4.93;   // rad/s, measured 4.935
@@ -222,7 +223,7 @@ TEST(TrackedRobot, RestingPucksStayStill) {
 }
 
 TEST(TrackedRobot, SameSeedGivesTheSameStateAndAnotherSeedDoesNot) {
-  auto d = desc::loadWorld("worlds/line.yaml", {{"trial.duration", "3"}});
+  auto d = zt::test::publishedLine({{"trial.duration", "3"}});
   auto run = [](const desc::WorldDescription& world) {
     World w(world);
     runFor(w, 3.0);

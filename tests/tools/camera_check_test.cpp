@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "description/world_loader.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::tools {
 namespace {
 
 TEST(CameraCheck, GeometricAndRenderedFlagsAgreeOnAtLeast95PercentOfFrames) {
-  const desc::WorldDescription w =
-      desc::loadWorld("worlds/line.yaml", {{"camera.mode", "rendered"}});
+  const desc::WorldDescription w = zt::test::publishedLine({{"camera.mode", "rendered"}});
   const CameraCheckResult r = runCameraCheck(w, 1.0);
   EXPECT_EQ(r.frames, 4 * 50);
   EXPECT_GE(r.agreement(), 0.95);

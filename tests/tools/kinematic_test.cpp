@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "description/world_loader.hpp"
+#include "support/published_line.hpp"
 
 namespace zt::tools {
 namespace {
@@ -28,8 +29,7 @@ KinematicResult oneSecondOf(const std::string& controller, const Pose2& start) {
   o.lag = 0.0;
   o.duration = 1.0;
   o.settle = 0.0;
-  return runKinematic(desc::loadWorld("worlds/line.yaml", {{"robots.controller", controller}}),
-                      start, 0, o);
+  return runKinematic(zt::test::publishedLine({{"robots.controller", controller}}), start, 0, o);
 }
 
 // setSpeeds 200 on both tracks: belts at 200 / 400 * 0.65 m/s = 0.325 m/s, no turn, no lag.
@@ -53,8 +53,7 @@ TEST(Kinematic, OppositeTrackCommandsSpinInPlaceAtTheCalibratedRate) {
 // orbits the line clockwise and off the black band from every start: the configuration their
 // simulations ran.
 TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTheBand) {
-  const desc::WorldDescription w = desc::loadWorld(
-      "worlds/line.yaml",
+  const desc::WorldDescription w = zt::test::publishedLine(
       {{"robots.controller.simulator_goal_rule", "true"}, {"robots.controller.omega_max", "6.25"}});
   KinematicOptions o;
   o.geometry = SensorGeometry::Simulator;
@@ -69,8 +68,7 @@ TEST(Kinematic, SimulatorTriangleWithTheSimulatorRuleOrbitsTheLineClockwiseOffTh
 // With the robot's co-linear sensors the same rule still orbits clockwise, but the robot's centre
 // rides on the band: C, 4.5 cm ahead, tracks the band's edge.
 TEST(Kinematic, RobotSensorsWithTheSimulatorRuleRideOnTheBand) {
-  const desc::WorldDescription w = desc::loadWorld(
-      "worlds/line.yaml",
+  const desc::WorldDescription w = zt::test::publishedLine(
       {{"robots.controller.simulator_goal_rule", "true"}, {"robots.controller.omega_max", "6.25"}});
   KinematicOptions o;
   o.duration = 60.0;
@@ -84,7 +82,7 @@ TEST(Kinematic, RobotSensorsWithTheSimulatorRuleRideOnTheBand) {
 // clockwise and off the band from every start with a 4 mm sensor footprint; with the 2D
 // simulator's 6.25 rad/s some starts follow the band counter-clockwise.
 TEST(Kinematic, DefaultOc2OrbitsTheLineClockwiseOffTheBandWithAMillimetreFootprint) {
-  const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml");
+  const desc::WorldDescription w = zt::test::publishedLine();
   KinematicOptions o;
   o.footprint_radius = 0.004;
   o.duration = 60.0;
@@ -93,7 +91,7 @@ TEST(Kinematic, DefaultOc2OrbitsTheLineClockwiseOffTheBandWithAMillimetreFootpri
     EXPECT_LT(r.on_black, 0.05) << "start " << r.start.x << ", " << r.start.y;
   }
   const desc::WorldDescription fast =
-      desc::loadWorld("worlds/line.yaml", {{"robots.controller.omega_max", "6.25"}});
+      zt::test::publishedLine({{"robots.controller.omega_max", "6.25"}});
   double slowest = 1.0;
   for (const KinematicResult& r : fromEveryDefaultStart(fast, o))
     slowest = std::min(slowest, r.clockwise_speed);
@@ -106,11 +104,9 @@ TEST(Kinematic, AnEncoderStallTestSeesTheIdealTracksTurnAndLeavesTheOrbit) {
   KinematicOptions o;
   o.footprint_radius = 0.004;
   o.duration = 60.0;
-  const auto plain = fromEveryDefaultStart(desc::loadWorld("worlds/line.yaml"), o);
+  const auto plain = fromEveryDefaultStart(zt::test::publishedLine(), o);
   const auto gated = fromEveryDefaultStart(
-      desc::loadWorld("worlds/line.yaml",
-                      {{"robots.controller.recovery_stall_fraction", "0.45"}}),
-      o);
+      zt::test::publishedLine({{"robots.controller.recovery_stall_fraction", "0.45"}}), o);
   for (std::size_t k = 0; k < plain.size(); ++k) {
     EXPECT_GT(gated[k].clockwise_speed, 0.1) << "start " << k;
     EXPECT_NEAR(gated[k].clockwise_speed, plain[k].clockwise_speed, 0.02) << "start " << k;
@@ -118,7 +114,7 @@ TEST(Kinematic, AnEncoderStallTestSeesTheIdealTracksTurnAndLeavesTheOrbit) {
 }
 
 TEST(Kinematic, SameWorldAndStartGiveTheSamePath) {
-  const desc::WorldDescription w = desc::loadWorld("worlds/line.yaml");
+  const desc::WorldDescription w = zt::test::publishedLine();
   KinematicOptions o;
   o.duration = 10.0;
   const KinematicResult a = runKinematic(w, {0.4, 0.3, 1.0}, 2, o);

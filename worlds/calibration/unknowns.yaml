@@ -9,7 +9,7 @@
 #   unit    its SI unit, or "-"
 #   kind    real | int | choice
 #   range   [lo, hi] for real and int (inclusive); choices: [...] for choice
-#   value   today's default (worlds/line.yaml with worlds/experiments/hardware.yaml's set)
+#   value   the published default (worlds/profiles/published.yaml)
 #   source  why this range
 #   group   controller | camera | field | physics | noise | geometry
 #   mirror  (optional) another key set to minus this value, for symmetric pairs

@@ -5,6 +5,7 @@
 name: hardware
 report: hardware
 world: worlds/line.yaml
+profile: worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   pucks.count: 40

@@ -7,6 +7,7 @@
 name: masks-cross
 report: masks
 world: worlds/line.yaml
+profile: worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   robots.count: 4

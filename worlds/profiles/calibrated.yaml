@@ -1,8 +1,9 @@
 # The calibrated profile: the default trial's unknowns fitted to the paper's Table I
 # (`zumotwin calibrate worlds/calibration/table1-fit.yaml`, docs/example-calibration/,
 # docs/calibration.md). Every value lies inside its range in worlds/calibration/unknowns.yaml.
-# Use: zumotwin run worlds/line.yaml --profile worlds/profiles/calibrated.yaml
-#      zumotwin experiment worlds/experiments/hardware.yaml --profile worlds/profiles/calibrated.yaml
+# worlds/line.yaml names it (its profile: key), so `zumotwin run worlds/line.yaml` runs with it; the
+# studies name the published profile, so: zumotwin experiment worlds/experiments/hardware.yaml
+# --profile worlds/profiles/calibrated.yaml
 # docs/validation.md sets it beside the published profile on data the fit did not see.
 
 # --- fitted: 32 evaluations of 3 trials per robot count on seed 3000, the winner of the best 3

@@ -1,11 +1,13 @@
-# The published profile: today's defaults of the Table I trial (worlds/line.yaml with
-# worlds/experiments/hardware.yaml), each marked with where it comes from:
+# The published profile: the twin's documented defaults for the Table I trial (the keys of
+# worlds/line.yaml without its profile: line, with worlds/experiments/hardware.yaml), each marked
+# with where it comes from:
 #   paper      Vardy & Ibrahim, "A Swarm of Simple Robots Constructing Planar Shapes"
 #   datasheet  a vendor's datasheet, library or firmware default (docs/hardware.md)
 #   twin       the twin's choice where neither says: an unknown of the register
 #              (worlds/calibration/unknowns.yaml, docs/unknowns.md), with its plausible range there
-# Applying it to the default world changes nothing; it is the baseline a calibrated profile is
-# compared with. Use: zumotwin run worlds/line.yaml --profile worlds/profiles/published.yaml
+# It names every key the calibrated profile names, so it replaces that profile wholly; it is the
+# baseline a calibrated profile is compared with, and the profile the studies in
+# worlds/experiments/ name. Use: zumotwin run worlds/line.yaml --profile worlds/profiles/published.yaml
 
 # --- from the paper ---
 robots.controller.puck_mask: 13        # paper §III: PUCK_MASK, the best of the 64 x 64 sweep

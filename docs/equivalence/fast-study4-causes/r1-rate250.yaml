@@ -2,6 +2,7 @@
 # at a time to find which makes fast's robot recover less than full's (docs/fidelity.md).
 name: study4-r1-rate250
 world: ../../../worlds/line.yaml
+profile: ../../../worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   robots.count: 1

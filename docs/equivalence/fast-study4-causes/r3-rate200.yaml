@@ -2,6 +2,7 @@
 # the rate that removed fast's bias at 1 robot, checked at the other counts (docs/fidelity.md).
 name: study4-r3-rate200
 world: ../../../worlds/line.yaml
+profile: ../../../worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   robots.count: 3

@@ -2,6 +2,7 @@
 # (the full side). Same world, set and duration as worlds/experiments/hardware.yaml.
 name: study4-r4
 world: worlds/line.yaml
+profile: worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   robots.count: 4

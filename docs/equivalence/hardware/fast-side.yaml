@@ -1,5 +1,6 @@
 name: hardware-fast
 world: /work/wt/fast/worlds/line.yaml
+profile: /work/wt/fast/worlds/profiles/published.yaml  # the published values (worlds/line.yaml names the calibrated ones)
 set:
   robots.controller.type: oc2
   pucks.count: 40
