@@ -108,6 +108,11 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
                         "With physics.fidelity fast, approach speed below which a contact does not "
                         "bounce (physics.restitution applies above it); full uses Bullet's 0.2",
                         ZT_FIELD(physics.fast.restitution_threshold), atLeast(0)));
+  t.push_back(boolKey("physics.fast.plain_pucks",
+                      "With physics.fidelity fast, a puck of one collision shape collides as "
+                      "that shape, not a compound, its centre of mass moved to the shape's "
+                      "centre; off by default, docs/fidelity.md",
+                      ZT_FIELD(physics.fast.plain_pucks)));
 }
 
 }  // namespace

@@ -170,6 +170,12 @@ struct FastPhysicsDef {
   // bounces above it are the speeds the coarser step's overlaps are pushed out with, which made
   // pucks hop onto each other at the walls (docs/fidelity.md).
   double restitution_threshold = 0.5;
+  // A puck of one collision shape collides as that shape alone, not as a compound of one child:
+  // Bullet's compound algorithms cost per pair and step whether or not the child touches. A Bullet
+  // body's shape is centred on its centre of mass, so the puck's centre of mass moves to the
+  // shape's centre (1.5 mm lower for the brick, 0.9 mm for the plate; its principal moments are
+  // kept). Off: what it saves and moves is in docs/fidelity.md (*Levers, measured*).
+  bool plain_pucks = false;
 };
 
 struct PhysicsDef {

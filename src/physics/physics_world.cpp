@@ -370,14 +370,30 @@ struct PhysicsWorld::Impl {
     Iso3 principal_in_body;
   };
 
-  // A robot or puck: one compound rigid body in its principal-inertia frame, body frame at pose.
+  // A robot or puck: one compound rigid body in its principal-inertia frame, body frame at pose
+  // (a puck with physics.fast.plain_pucks: its one shape, centred on its centre of mass).
   Placed addDynamicBody(const desc::BodyDescription& body, BodyRef ref, const Pose2& pose,
                         double z) {
-    const PrincipalFrame pf = principalFrame(body);
+    PrincipalFrame pf = principalFrame(body);
     BodyInfo info{ref, {}, {}, {}};
-    auto shape = compoundFor(body, pf.in_body, ref.kind == BodyKind::Robot, info);
+    std::unique_ptr<btCollisionShape> shape;
+    if (ref.kind == BodyKind::Puck && collidesAsPlainShape(body, pf)) {
+      pf.in_body.translation() = body.shapes.front().pose.translation();
+      shape = childShape(body.shapes.front(), false, info);
+    } else {
+      shape = compoundFor(body, pf.in_body, ref.kind == BodyKind::Robot, info);
+    }
     const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
     return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start), pf.in_body};
+  }
+
+  // physics.fast.plain_pucks: a body of one shape whose axes are its principal axes can be that
+  // shape alone once its centre of mass is moved to the shape's origin (the moments stay).
+  bool collidesAsPlainShape(const desc::BodyDescription& body, const PrincipalFrame& pf) const {
+    constexpr double kSameAxes = 1e-9;  // -, rotation matrix entries
+    return def.fidelity == desc::Fidelity::Fast && def.fast.plain_pucks &&
+           body.shapes.size() == 1 &&
+           body.shapes.front().pose.linear().isApprox(pf.in_body.linear(), kSameAxes);
   }
 
   // m, how far ahead of its hull a body's box reaches with speculative contacts on: their window
@@ -393,30 +409,35 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCollisionShape> compoundFor(const desc::BodyDescription& body,
                                                 const Iso3& principal_in_body, bool robot,
                                                 BodyInfo& info) {
-    std::vector<Material>& materials = info.child_material;
     auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.shapes.size()));
     const Iso3 body_in_principal = principal_in_body.inverse();
     for (const desc::CollisionShape& s : body.shapes) {
-      auto child = makeShape(s, def.collision_margin, cylinderSides(def));
-      btVector3 lo, hi;
-      child->getAabb(toBt(s.pose), lo, hi);  // in the body frame, origin on the floor
-      info.child_bottom.push_back(lo.z() + child->getMargin());
-      info.child_top.push_back(hi.z() - child->getMargin());
-      if (auto* hull = dynamic_cast<ReachingHullShape*>(child.get()))
-        hull->setReach(speculativeReach());
+      auto child = childShape(s, robot, info);
       compound->addChildShape(toBt(body_in_principal * s.pose), child.get());
       shapes.push_back(std::move(child));
-      if (!robot) {
-        materials.push_back(Material::Puck);
-      } else if (s.link == "left_track") {
-        materials.push_back(Material::LeftTrack);
-      } else if (s.link == "right_track") {
-        materials.push_back(Material::RightTrack);
-      } else {
-        materials.push_back(Material::RobotShell);
-      }
     }
     return compound;
+  }
+
+  // One collision shape of a body; its height range and material go into info.
+  std::unique_ptr<btCollisionShape> childShape(const desc::CollisionShape& s, bool robot,
+                                               BodyInfo& info) const {
+    auto child = makeShape(s, def.collision_margin, cylinderSides(def));
+    btVector3 lo, hi;
+    child->getAabb(toBt(s.pose), lo, hi);  // in the body frame, origin on the floor
+    info.child_bottom.push_back(lo.z() + child->getMargin());
+    info.child_top.push_back(hi.z() - child->getMargin());
+    if (auto* hull = dynamic_cast<ReachingHullShape*>(child.get()))
+      hull->setReach(speculativeReach());
+    info.child_material.push_back(materialOf(s, robot));
+    return child;
+  }
+
+  static Material materialOf(const desc::CollisionShape& s, bool robot) {
+    if (!robot) return Material::Puck;
+    if (s.link == "left_track") return Material::LeftTrack;
+    if (s.link == "right_track") return Material::RightTrack;
+    return Material::RobotShell;
   }
 
   void addArena(const desc::BodyDescription& arena) {

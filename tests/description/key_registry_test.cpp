@@ -139,6 +139,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.fast.wall_height",
                         "physics.fast.wall_thickness",
                         "physics.fast.restitution_threshold",
+                        "physics.fast.plain_pucks",
                         "camera.mode",
                         "camera.lens.model",
                         "camera.lens.h_fov",

@@ -186,5 +186,38 @@ TEST(PhysicsWorld, ContactDeeperThanTheLimitIsDroppedAndCounted) {
   }
 }
 
+desc::PhysicsDef withPlainPucks(bool plain_pucks, desc::Fidelity fidelity) {
+  desc::PhysicsDef def;
+  def.fidelity = fidelity;
+  def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
+  def.fast.plain_pucks = plain_pucks;
+  return def;
+}
+
+// physics.fast.plain_pucks on a brick whose centre of mass is 1.5 mm above its box's centre, as in
+// urdf/lego_4x4_brick.urdf: as a plain box it is another rigid body (its centre of mass at the
+// box's centre), yet the box is where the URDF puts it, so it rests with its floor on the screen
+// as the compound does. Full ignores the key.
+TEST(PhysicsWorld, FastPlainPuckRestsWhereItsCompoundRests) {
+  desc::BodyDescription brick = puckBody();
+  brick.com = Vec3(0, 0, 0.0063);  // m
+  auto settle = [&](const desc::PhysicsDef& def) {
+    auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
+    w->addPuck(brick, Pose2{0.5, 0.5, 0.3}, 0.003);
+    for (int i = 0; i < 200; ++i) w->step();  // 1 s
+    return w;
+  };
+  const auto compound = settle(withPlainPucks(false, desc::Fidelity::Fast));
+  const auto plain = settle(withPlainPucks(true, desc::Fidelity::Fast));
+  for (const auto* w : {compound.get(), plain.get()}) {
+    EXPECT_NEAR(w->puckPose(0).translation().z(), 0.0, 5e-4);
+    EXPECT_NEAR(w->puckPose(0).translation().x(), 0.5, 1e-5);
+    EXPECT_NEAR(Eigen::AngleAxisd(w->puckPose(0).linear()).angle(), 0.3, 1e-4);
+  }
+  EXPECT_NE(plain->stateHash(), compound->stateHash());
+  EXPECT_EQ(settle(withPlainPucks(true, desc::Fidelity::Full))->stateHash(),
+            settle(withPlainPucks(false, desc::Fidelity::Full))->stateHash());
+}
+
 }  // namespace
 }  // namespace zt::phys

@@ -127,6 +127,22 @@ TEST(Fidelity, FastBouncesOnlyAboveItsRestitutionThreshold) {
   EXPECT_NE(hashWith({{"physics.fast.restitution_threshold", "0.2"}}), no_bounce);
 }
 
+// physics.fast.plain_pucks goes from the world file to the physics: at fast the paper's trial
+// moves otherwise with it (the pucks are other rigid bodies, docs/fidelity.md), at full the key
+// changes nothing.
+TEST(Fidelity, FastPlainPucksReachTheTrialAndFullIgnoresThem) {
+  auto hashAfterOneSecond = [](const char* fidelity, const char* plain) {
+    World w(desc::loadWorld("worlds/line.yaml", {{"trial.duration", "1"},
+                                                 {"physics.fidelity", fidelity},
+                                                 {"physics.fast.rate", "200"},
+                                                 {"physics.fast.plain_pucks", plain}}));
+    runFor(w, 1.0);
+    return w.stateHash();
+  };
+  EXPECT_NE(hashAfterOneSecond("fast", "true"), hashAfterOneSecond("fast", "false"));
+  EXPECT_EQ(hashAfterOneSecond("full", "true"), hashAfterOneSecond("full", "false"));
+}
+
 class BothFidelities : public ::testing::TestWithParam<const char*> {
  protected:
   desc::WorldDescription world(const std::string& file, std::vector<desc::Override> sets = {}) {
