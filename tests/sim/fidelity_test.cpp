@@ -132,10 +132,10 @@ TEST(Fidelity, FastBouncesOnlyAboveItsRestitutionThreshold) {
 // changes nothing.
 TEST(Fidelity, FastPlainPucksReachTheTrialAndFullIgnoresThem) {
   auto hashAfterOneSecond = [](const char* fidelity, const char* plain) {
-    World w(desc::loadWorld("worlds/line.yaml", {{"trial.duration", "1"},
-                                                 {"physics.fidelity", fidelity},
-                                                 {"physics.fast.rate", "200"},
-                                                 {"physics.fast.plain_pucks", plain}}));
+    World w(zt::test::publishedLine({{"trial.duration", "1"},
+                                     {"physics.fidelity", fidelity},
+                                     {"physics.fast.rate", "200"},
+                                     {"physics.fast.plain_pucks", plain}}));
     runFor(w, 1.0);
     return w.stateHash();
   };
