@@ -91,6 +91,32 @@ def test_two_existing_sides_are_compared_without_running_either(same, tmp_path):
     assert a.drop(columns="ks_p").equals(b.drop(columns="ks_p")) and a.verdict[0] == "equivalent"
 
 
+def test_sides_pooled_from_folders_of_other_seeds_give_the_whole_table(same, tmp_path):
+    # The control's runs split in two folders a side (trials 0-3 and 4-7, other seeds): pooled,
+    # they are the control's table; the same folder twice is one line and exit 2.
+    exp, first = same
+    halves = {}
+    for side in ("full", "fast"):
+        runs = pd.read_csv(first / side / "runs.csv")
+        for name, part in (("a", runs[runs.trial < 4]), ("b", runs[runs.trial >= 4])):
+            folder = tmp_path / f"{side}-{name}"
+            folder.mkdir()
+            part.to_csv(folder / "runs.csv", index=False)
+            halves[side, name] = folder
+    r = run([exp, "--out", tmp_path / "pooled", "--full", halves["full", "a"], "--full",
+             halves["full", "b"], "--compared", halves["fast", "a"], "--compared",
+             halves["fast", "b"], "--fast-fidelity", "full", "--margin", "5"])
+    assert r.returncode == 0, r.stderr
+    a = pd.read_csv(tmp_path / "pooled" / "equivalence.csv")
+    b = pd.read_csv(first / "equivalence.csv")
+    assert a.drop(columns="ks_p").equals(b.drop(columns="ks_p"))
+    twice = run([exp, "--out", tmp_path / "twice", "--full", halves["full", "a"], "--full",
+                 halves["full", "a"], "--compared", first / "fast", "--fast-fidelity", "full"])
+    assert twice.returncode == 2 and twice.stderr.count("\n") == 1
+    assert f"{halves['full', 'a']}: seed: a seed already in another full folder" in twice.stderr
+    assert not (tmp_path / "twice" / "equivalence.md").exists()
+
+
 def test_fast_side_runs_say_their_fidelity(same, tmp_path):
     exp, first = same
     out = tmp_path / "fast"

@@ -36,9 +36,12 @@ def parse_args(argv):
     p.add_argument("--bench", nargs=2, metavar=("FULL", "FAST"),
                    help="compare two skirt-bench folders (bench.csv) instead of an experiment")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--full", help="existing full-side folder with a runs.csv (not run again)")
-    p.add_argument("--compared", help="existing compared-side folder with a runs.csv (not run "
-                                      "again; e.g. an experiment run at fast by itself)")
+    p.add_argument("--full", action="append", default=[],
+                   help="existing full-side folder with a runs.csv (not run again); repeat it "
+                        "to pool folders run on other seeds")
+    p.add_argument("--compared", action="append", default=[],
+                   help="existing compared-side folder with a runs.csv (not run again; e.g. an "
+                        "experiment run at fast by itself); repeatable as --full")
     p.add_argument("--trials", type=int, default=0, help="trials per condition (both sides)")
     p.add_argument("-j", "--jobs", type=int, default=1, help="parallel runs (the runner's -j)")
     p.add_argument("--metric", default="pucks_in_goal", help="runs.csv column compared")
@@ -115,6 +118,21 @@ def read_table(csv, where, missing, columns):
         if col not in d.columns:
             raise common.InputError(csv, col, f"a {csv.name} column the comparison needs")
     return d
+
+
+def pooled_runs(paths, side, fidelity):
+    """The runs of one side from several folders (the same conditions run on other seeds). A
+    seed twice in one condition would pair one run with two: one line naming the folder."""
+    runs = []
+    for path in paths:
+        d = read_runs(path, side, fidelity)
+        for prev in runs:
+            both = d.merge(prev, on=["condition", "seed"])
+            if not both.empty:
+                raise common.InputError(path, "seed", f"a seed already in another {side} folder "
+                                        f"({int(both['seed'].iloc[0])}): pool runs of other seeds")
+        runs.append(d)
+    return pd.concat(runs, ignore_index=True)
 
 
 def read_runs(path, side, fidelity):
@@ -331,12 +349,12 @@ def main(argv):
     out.mkdir(parents=True, exist_ok=True)
 
     if args.full:
-        full_runs = read_runs(args.full, "full", "full")
+        full_runs = pooled_runs(args.full, "full", "full")
     else:
         f = side_experiment(exp_path, exp, "full", "full", {}, out)
         full_runs = read_runs(run_side(f, out / "full", args), "full", "full")
     if args.compared:
-        fast_runs = read_runs(args.compared, "fast", args.fast_fidelity)
+        fast_runs = pooled_runs(args.compared, "fast", args.fast_fidelity)
     else:
         g = side_experiment(exp_path, exp, "fast", args.fast_fidelity, extra, out)
         fast_runs = read_runs(run_side(g, out / "fast", args), "fast", args.fast_fidelity)
