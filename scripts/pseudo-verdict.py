@@ -82,8 +82,8 @@ def main(argv):
     print("\n| key | truth | fitted | tolerance | found |\n|---|---|---|---|---|")
     found_all = True
     for key, value in winner["params"].items():
-        ok, rule = judged(value, truth.get(key), tol.get(key))
         t = truth.get(key)
+        ok, rule = judged(value, t, tol.get(key))
         if ok is not None:
             found_all &= ok
         shown = f"{value:.4g}" if isinstance(value, float) else str(value)
