@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "description/world_loader.hpp"
 #include "tools/skirt_bench.hpp"
 
 namespace zt::cli {
@@ -25,6 +26,7 @@ struct SkirtBenchArgs {
   std::vector<std::string> scenarios;
   int render_width = 1100;  // px for the whole arena (~1.5 mm/px); 0 = no renders
   std::string fidelity = "full";
+  std::vector<std::string> sets;  // KEY=VALUE
 };
 
 int runSkirtBenchCommand(const SkirtBenchArgs& a) {
@@ -35,6 +37,7 @@ int runSkirtBenchCommand(const SkirtBenchArgs& a) {
   o.scenario_dir = a.scenario_dir;
   o.scenarios = a.scenarios;
   o.fidelity = a.fidelity;
+  for (const std::string& s : a.sets) o.sets.push_back(desc::parseOverride(s));
   std::vector<fs::path> files(a.skirts.begin(), a.skirts.end());
   const tools::SkirtBenchRun run = tools::runSkirtBench(files, o);
   tools::writeSkirtBench(run, a.out, a.render_width);
@@ -76,6 +79,9 @@ Command addSkirtBenchCommand(CLI::App& app) {
                   "physics.fidelity of every scenario world (fast: docs/fidelity.md)")
       ->check(CLI::IsMember({"full", "fast"}))
       ->capture_default_str();
+  cmd->add_option("--set", args->sets,
+                  "KEY=VALUE override of every scenario world, after the bench's own (repeatable; "
+                  "e.g. physics.fast.rate=200)");
   return {cmd, [args] { return runSkirtBenchCommand(*args); }};
 }
 

@@ -427,17 +427,19 @@ SkirtBenchRun runSkirtBench(const std::vector<fs::path>& skirt_files, const Skir
   run.trials = o.trials;
   run.seed = o.seed;
   run.fidelity = o.fidelity;
+  run.sets = o.sets;
   // Worlds loaded once per skirt and scenario; trials copy them.
   std::vector<desc::WorldDescription> worlds;
   for (const fs::path& file : skirt_files) {
     const std::string abs = fs::absolute(file).string();
     for (const SkirtScenario* sc : scenarios) {
       const fs::path world_file = o.scenario_dir / (sc->name + ".yaml");
-      desc::WorldDescription w =
-          desc::loadWorld(world_file, {{"robots.skirt", "'" + abs + "'"},
-                                       {"trial.seed", std::to_string(o.seed)},
-                                       {"trial.record_rate", "0"},
-                                       {"physics.fidelity", o.fidelity}});
+      std::vector<desc::Override> overrides = {{"robots.skirt", "'" + abs + "'"},
+                                               {"trial.seed", std::to_string(o.seed)},
+                                               {"trial.record_rate", "0"},
+                                               {"physics.fidelity", o.fidelity}};
+      overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
+      desc::WorldDescription w = desc::loadWorld(world_file, overrides);
       const std::size_t need = sc->both_drive || sc->other_idle ? 2 : 1;
       if (w.robots.poses.size() < need || w.pucks.poses.size() < (sc->both_drive ? 0u : 1u)) {
         throw InputError(
@@ -643,7 +645,9 @@ void writeSkirtBench(const SkirtBenchRun& run, const fs::path& out_dir, int rend
   std::ostream& m = md.stream();
   m << "# Skirt bench\n\n"
     << run.trials << " trials per skirt and scenario, seed " << run.seed << ", physics.fidelity "
-    << run.fidelity << ", " << run.jobs << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
+    << run.fidelity;
+  for (const desc::Override& set : run.sets) m << ", --set " << set.key << "=" << set.value;
+  m << ", " << run.jobs << " thread(s), wall time " << fmt("%.1f", run.wall_time) << " s. Skirts:";
   for (std::size_t i = 0; i < run.skirts.size(); ++i)
     m << (i ? ", " : " ") << "`" << run.skirts[i] << "` (" << run.skirt_files[i] << ")";
   m << ".\n\n## Success rate\n\n| skirt |";

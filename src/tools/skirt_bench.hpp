@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "description/world_description.hpp"
+#include "description/world_loader.hpp"
 
 namespace zt::tools {
 
@@ -107,6 +108,7 @@ struct SkirtBenchOptions {
   std::filesystem::path scenario_dir = "worlds/skirt";
   std::vector<std::string> scenarios;  // names to run; empty = all
   std::string fidelity = "full";       // physics.fidelity of every scenario world
+  std::vector<desc::Override> sets;    // --set: applied to every scenario world after the above
 };
 
 struct SkirtBenchRun {
@@ -122,6 +124,7 @@ struct SkirtBenchRun {
   int trials = 0;
   std::uint64_t seed = 1;
   std::string fidelity = "full";
+  std::vector<desc::Override> sets;
 };
 
 // Throws InputError for a bad skirt or scenario file.

@@ -138,6 +138,30 @@ Exit zumotwin(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
 }
 
+// --set reaches every scenario world after the bench's own overrides (fast's rate, say), and
+// bench.md says it was given.
+TEST(SkirtBench, SetOverridesEveryScenarioWorld) {
+  SkirtBenchOptions o;
+  o.trials = 1;
+  o.scenario_dir = fs::path(ZT_SOURCE_ROOT) / "worlds/skirt";
+  o.scenarios = {"wall", "pinned"};
+  o.fidelity = "fast";
+  o.sets = {desc::parseOverride("physics.fast.rate=200")};
+  const SkirtBenchRun run = runSkirtBench({skirtFile("default")}, o);
+  ASSERT_EQ(run.worlds.size(), 2u);
+  for (const desc::WorldDescription& w : run.worlds) EXPECT_DOUBLE_EQ(w.physics.rate, 200.0);
+  o.sets.clear();
+  for (const desc::WorldDescription& w : runSkirtBench({skirtFile("default")}, o).worlds)
+    EXPECT_DOUBLE_EQ(w.physics.rate, 100.0);  // fast's own rate (docs/fidelity.md)
+  const fs::path dir = fs::temp_directory_path() / ("zt_sb_set_" + std::to_string(::getpid()));
+  writeSkirtBench(run, dir, 0);
+  std::ifstream md(dir / "bench.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("physics.fidelity fast, --set physics.fast.rate=200,"), std::string::npos)
+      << text.substr(0, 300);
+  fs::remove_all(dir);
+}
+
 TEST(SkirtCli, BadSkirtParametersExitWithCode2AndOneLine) {
   const fs::path dir = fs::temp_directory_path() / ("zt_skirt_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
