@@ -159,6 +159,9 @@ def test_bench_compares_two_skirt_benches_cell_by_cell(tmp_path):
     # The default skirt keeps the 4x4 plate out in every trial at both fidelities.
     assert list(zip(t.skirt, t.scenario, t.n_full, t.mean_full, t.mean_fast, t.verdict)) == [
         ("default", "clearance", 6, 1.0, 1.0, "equivalent")]
+    # bench.csv records escapes only: the other health cells say "not recorded", not "nan".
+    health = (tmp_path / "eq" / "equivalence.md").read_text().split("Health per side")[1]
+    assert "| compared | fast | — | 6 | 0 | — |" in health and "nan" not in health
 
 
 def test_bench_with_a_planted_skirt_difference_is_not_equivalent(tmp_path):

@@ -239,7 +239,7 @@ def health(d):
 
 def fmt(v, digits=2):
     if isinstance(v, (float, np.floating)):
-        return "nan" if math.isnan(v) else f"{v:.{digits}f}"
+        return "—" if math.isnan(v) else f"{v:.{digits}f}"  # not recorded
     return str(v)
 
 
@@ -321,7 +321,7 @@ def bench_main(args):
 def bench_health(d):
     h = {k: float("nan") for k in ("nan", "rejected", "max_depth_mm", "p999_mean_mm",
                                    "steps_over_2mm_pct", "cpu_s")}
-    h.update({"runs": len(d), "fidelity": d["physics_fidelity"].iloc[0], "rate_hz": "",
+    h.update({"runs": len(d), "fidelity": d["physics_fidelity"].iloc[0], "rate_hz": "—",
               "escaped": d["escaped_pucks"].sum()})
     return h
 
