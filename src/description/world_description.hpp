@@ -153,7 +153,9 @@ enum class Fidelity { Full, Fast };
 // The settings Fast replaces (physics.fast.*, docs/fidelity.md has each one's measured gain and
 // cost). Applied over PhysicsDef by the world loader when physics.fidelity is fast.
 struct FastPhysicsDef {
-  double rate = 100.0;         // Hz, two physics steps per 50 Hz control tick
+  // Hz, four physics steps per 50 Hz control tick: the lowest rate measured equivalent to full on
+  // studies 4 and 1; at 100 Hz fast is faster but gathers more pucks (docs/fidelity.md).
+  double rate = 200.0;
   int solver_iterations = 10;  // Bullet's default
   int cylinder_sides = 32;     // faces of the prism a cylinder (skirt circle, collar) collides as
   // Robots and pucks turn about the vertical only (Bullet angular factor 0 0 1). Off: measured,

@@ -146,18 +146,18 @@ TEST(SkirtBench, SetOverridesEveryScenarioWorld) {
   o.scenario_dir = fs::path(ZT_SOURCE_ROOT) / "worlds/skirt";
   o.scenarios = {"wall", "pinned"};
   o.fidelity = "fast";
-  o.sets = {desc::parseOverride("physics.fast.rate=200")};
+  o.sets = {desc::parseOverride("physics.fast.rate=150")};
   const SkirtBenchRun run = runSkirtBench({skirtFile("default")}, o);
   ASSERT_EQ(run.worlds.size(), 2u);
-  for (const desc::WorldDescription& w : run.worlds) EXPECT_DOUBLE_EQ(w.physics.rate, 200.0);
+  for (const desc::WorldDescription& w : run.worlds) EXPECT_DOUBLE_EQ(w.physics.rate, 150.0);
   o.sets.clear();
   for (const desc::WorldDescription& w : runSkirtBench({skirtFile("default")}, o).worlds)
-    EXPECT_DOUBLE_EQ(w.physics.rate, 100.0);  // fast's own rate (docs/fidelity.md)
+    EXPECT_DOUBLE_EQ(w.physics.rate, 200.0);  // fast's own rate (docs/fidelity.md)
   const fs::path dir = fs::temp_directory_path() / ("zt_sb_set_" + std::to_string(::getpid()));
   writeSkirtBench(run, dir, 0);
   std::ifstream md(dir / "bench.md");
   const std::string text((std::istreambuf_iterator<char>(md)), {});
-  EXPECT_NE(text.find("physics.fidelity fast, --set physics.fast.rate=200,"), std::string::npos)
+  EXPECT_NE(text.find("physics.fidelity fast, --set physics.fast.rate=150,"), std::string::npos)
       << text.substr(0, 300);
   fs::remove_all(dir);
 }
