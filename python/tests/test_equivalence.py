@@ -124,7 +124,7 @@ def test_fast_side_runs_say_their_fidelity(same, tmp_path):
     assert r.returncode == 0, r.stderr
     runs = pd.read_csv(out / "fast" / "runs.csv")
     assert set(runs.physics_fidelity) == {"fast"}
-    assert set(runs.physics_rate_hz) == {100.0}
+    assert set(runs.physics_rate_hz) == {200.0}  # fast's own rate (docs/fidelity.md)
     assert set(pd.read_csv(first / "full" / "runs.csv").physics_fidelity) == {"full"}
 
 
