@@ -20,6 +20,7 @@ PACKAGES=(
   clang-format
   python3-matplotlib                   # experiment plots (scripts/plot_experiment.py, /usr/bin/python3)
   python3-numpy python3-scipy python3-sklearn python3-optuna python3-yaml  # python/ studies
+  python3-pandas                       # zumotwin equivalence (python/zumotwin/equivalence.py)
   python3-pytest                       # tests of python/ and scripts/ (/usr/bin/python3)
   slurm-wlm munge                      # the Slurm test: a one-node cluster (scripts/slurm/local-cluster.sh)
   clang libclang-rt-14-dev             # libFuzzer + ASan/UBSan runtimes (scripts/fuzz.sh, fuzz/)
