@@ -152,7 +152,7 @@ TEST(SkirtBench, SetOverridesEveryScenarioWorld) {
   for (const desc::WorldDescription& w : run.worlds) EXPECT_DOUBLE_EQ(w.physics.rate, 150.0);
   o.sets.clear();
   for (const desc::WorldDescription& w : runSkirtBench({skirtFile("default")}, o).worlds)
-    EXPECT_DOUBLE_EQ(w.physics.rate, 200.0);  // fast's own rate (docs/fidelity.md)
+    EXPECT_DOUBLE_EQ(w.physics.rate, desc::FastPhysicsDef{}.rate);  // fast's own rate
   const fs::path dir = fs::temp_directory_path() / ("zt_sb_set_" + std::to_string(::getpid()));
   writeSkirtBench(run, dir, 0);
   std::ifstream md(dir / "bench.md");
