@@ -1,0 +1,13 @@
+name: study4-cal-r4-seed5-full
+world: /work/wt/runs/worlds/line.yaml
+profile: worlds/profiles/calibrated.yaml
+set:
+  robots.controller.type: oc2
+  robots.count: 4
+  pucks.count: 40
+  pucks.min_wall_distance: 0.05
+  trial.record_rate: 0
+  physics.fidelity: full
+trials: 150
+seed: 5
+duration: 240
