@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 
 from zumotwin import common, equivalence
 
@@ -126,6 +127,19 @@ def test_fast_side_runs_say_their_fidelity(same, tmp_path):
     assert set(runs.physics_fidelity) == {"fast"}
     assert set(runs.physics_rate_hz) == {200.0}  # fast's own rate (docs/fidelity.md)
     assert set(pd.read_csv(first / "full" / "runs.csv").physics_fidelity) == {"full"}
+
+
+def test_side_files_name_a_profile_beside_the_experiment_by_absolute_path(tmp_path):
+    # The sides' files are written into the output folder, where the experiment's relative
+    # profile path would name nothing.
+    study = tmp_path / "study"
+    study.mkdir()
+    (study / "mine.yaml").write_text("drive.track_friction: 0.9\n")
+    exp = {"name": "t", "world": str(ROOT / "worlds/line.yaml"), "profile": "mine.yaml"}
+    side = equivalence.side_experiment(study / "t.yaml", exp, "full", "full", {}, tmp_path / "o")
+    written = yaml.safe_load(side.read_text())
+    assert written["profile"] == str((study / "mine.yaml").resolve())
+    assert written["set"]["physics.fidelity"] == "full"
 
 
 def test_bad_margin_is_one_line_and_exit_2(tmp_path):

@@ -66,22 +66,26 @@ def parse_set(text):
     return k.strip(), yaml.safe_load(v)
 
 
-def resolve_world(exp_path, ref):
-    """The experiment's world as zumotwin finds it (core/paths.hpp): as given, beside the
-    experiment file, or in the source tree (this package's parent folder)."""
+def resolve_file(exp_path, ref, field="world"):
+    """A file the experiment names (its world, its profile) as zumotwin finds it
+    (core/paths.hpp): as given, beside the experiment file, or in the source tree (this package's
+    parent folder)."""
     p = Path(ref)
     for c in (p, exp_path.parent / p, Path(__file__).resolve().parents[2] / p):
         if c.exists():
             return c.resolve()
-    raise common.InputError(exp_path, "world", f"an existing world file, got {ref}")
+    raise common.InputError(exp_path, field, f"an existing {field} file, got {ref}")
 
 
 def side_experiment(exp_path, exp, side, fidelity, extra_sets, out):
     """The experiment file of one side: the original with physics.fidelity (and any extra
-    overrides) added to its `set:` and the world named by absolute path."""
+    overrides) added to its `set:` and the world and profile named by absolute path (the side's
+    file is written elsewhere, so a path relative to the experiment would no longer resolve)."""
     e = dict(exp)
     e["name"] = f"{exp.get('name', exp_path.stem)}-{side}"
-    e["world"] = str(resolve_world(exp_path, exp["world"]))
+    e["world"] = str(resolve_file(exp_path, exp["world"]))
+    if exp.get("profile"):
+        e["profile"] = str(resolve_file(exp_path, exp["profile"], "profile"))
     e.pop("report", None)  # the side folders are not the paper study's report
     sets = dict(exp.get("set") or {})
     sets["physics.fidelity"] = fidelity

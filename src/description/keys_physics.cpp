@@ -113,6 +113,11 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
                       "that shape, not a compound, its centre of mass moved to the shape's "
                       "centre; off by default, docs/fidelity.md",
                       ZT_FIELD(physics.fast.plain_pucks)));
+  t.push_back(boolKey("physics.fast.gliding_pucks",
+                      "With physics.fidelity fast, pucks glide in the screen's plane: no screen "
+                      "contact, its friction on their weight applied to their speed and spin "
+                      "each step; docs/fidelity.md",
+                      ZT_FIELD(physics.fast.gliding_pucks)));
 }
 
 }  // namespace

@@ -178,6 +178,11 @@ struct FastPhysicsDef {
   // shape's centre (1.5 mm lower for the brick, 0.9 mm for the plate; its principal moments are
   // kept). Off: what it saves and moves is in docs/fidelity.md (*Levers, measured*).
   bool plain_pucks = false;
+  // Pucks glide in the screen's plane: no contact with the screen (they cannot tip, lift or stack)
+  // and the screen's friction on their weight taken from their speed and spin each step, in place
+  // of the 4-point contact patch an awake puck has on the screen. Off: a puck squeezed into a
+  // corner can be pushed into a wall (docs/fidelity.md, *Gliding pucks*).
+  bool gliding_pucks = false;
 };
 
 struct PhysicsDef {

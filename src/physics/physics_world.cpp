@@ -23,6 +23,7 @@ constexpr int kMaterials = static_cast<int>(Material::Count);
 // m (negative: a depth), contacts deeper than this are pushed apart by Bullet's split-impulse pass
 // (positions only); the -4 cm default would never act at mm scale.
 constexpr double kSplitImpulseDepth = -0.0001;
+constexpr double kGravity = 9.81;  // m/s^2, downwards
 
 bool isTrack(Material m) {
   return m == Material::LeftTrack || m == Material::RightTrack;
@@ -220,6 +221,12 @@ struct PhysicsWorld::Impl {
     Iso3 principal_in_body = Iso3::Identity();
     Iso3 body_in_principal = Iso3::Identity();  // its inverse, kept: puckPose() is hot
   };
+  // physics.fast.gliding_pucks: what the screen's friction takes from a gliding puck each step.
+  struct Glide {
+    btRigidBody* body = nullptr;
+    btScalar speed_loss = 0;  // m/s a step: mu g dt
+    btScalar spin_loss = 0;   // rad/s a step: mu m g r dt / I_zz, r the footprint's corner radius
+  };
 
   class TrackedWorld : public btDiscreteDynamicsWorld {
    public:
@@ -236,6 +243,7 @@ struct PhysicsWorld::Impl {
         btDiscreteDynamicsWorld::solveConstraints(info);
         return;
       }
+      impl_.glide();
       impl_.prepareContacts();
       btDiscreteDynamicsWorld::solveConstraints(info);
       impl_.collectTraction();
@@ -265,6 +273,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<Robot> robots;
   std::vector<Puck> pucks;
+  std::vector<Glide> gliding;  // in puck order
 
   StepHealth health;
 
@@ -289,7 +298,7 @@ struct PhysicsWorld::Impl {
     useSeparationCaching(dispatcher, separation_caching);
     useClosedFormSphereBox();
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
-    world->setGravity(btVector3(0, 0, btScalar(-9.81)));
+    world->setGravity(btVector3(0, 0, btScalar(-kGravity)));
     world->getDispatchInfo().m_enableSatConvex = true;
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = def.solver_iterations;
@@ -440,6 +449,15 @@ struct PhysicsWorld::Impl {
     return Material::RobotShell;
   }
 
+  // Collision groups of gliding pucks and the screen, beside Bullet's Default (1) and Static (2)
+  // filters: a gliding puck and the screen never make a pair; everything else pairs as before.
+  static constexpr int kScreenGroup = 1 << 6;
+  static constexpr int kGlidingPuckGroup = 1 << 7;
+
+  bool glidingPucks() const {
+    return def.fidelity == desc::Fidelity::Fast && def.fast.gliding_pucks;
+  }
+
   void addArena(const desc::BodyDescription& arena) {
     Vec3 screen_centre = Vec3::Zero();
     double screen_top = 0.0;  // m
@@ -457,10 +475,53 @@ struct PhysicsWorld::Impl {
                     {s.link == "screen" ? Material::Screen : Material::Wall},
                     {0.0f},
                     {0.0f}};
+      const bool screen = s.link == "screen";
       btRigidBody* b =
           addBody(std::move(info), makeShape(s, def.collision_margin, cylinderSides(def)), 0.0,
                   Vec3::Zero(), toBt(s.pose));
-      world->addRigidBody(b);
+      if (screen && glidingPucks()) {
+        world->addRigidBody(
+            b, kScreenGroup,
+            btBroadphaseProxy::AllFilter & ~btBroadphaseProxy::StaticFilter & ~kGlidingPuckGroup);
+      } else {
+        world->addRigidBody(b);
+      }
+    }
+  }
+
+  // physics.fast.gliding_pucks: a puck moves in the screen's plane only (it cannot lift, tip or
+  // sink), and instead of the screen's contact patch (a manifold of 4 points, 12 solver rows,
+  // while it is awake) the screen's Coulomb friction on its weight is taken from its velocity
+  // before the solve, so contacts that push it pay for it as they would for the patch's friction.
+  // The patch's friction torque is that of its 4 corner points (what full's box-box manifold
+  // holds), so its spin loses mu m g r dt / I_zz with r the footprint's corner radius.
+  void addGlidingPuck(btRigidBody& body) {
+    body.setLinearFactor(btVector3(1, 1, 0));
+    body.setAngularFactor(btVector3(0, 0, 1));
+    btVector3 lo, hi;  // a box's margin lies inside it, so its box is its size
+    body.getCollisionShape()->getAabb(btTransform::getIdentity(), lo, hi);
+    const btVector3 half = 0.5 * (hi - lo);
+    const double corner = std::hypot(static_cast<double>(half.x()), static_cast<double>(half.y()));
+    const double mu_g_dt = def.puck_friction * kGravity * dt;
+    const double inv_izz = static_cast<double>(body.getInvInertiaDiagLocal().z());
+    const double mass = 1.0 / static_cast<double>(body.getInvMass());
+    gliding.push_back({&body, static_cast<btScalar>(mu_g_dt),
+                       static_cast<btScalar>(mu_g_dt * mass * corner * inv_izz)});
+    world->addRigidBody(&body, kGlidingPuckGroup, btBroadphaseProxy::AllFilter & ~kScreenGroup);
+  }
+
+  // The screen's friction on each awake gliding puck, as a loss of speed and spin (never past 0).
+  void glide() {
+    for (const Glide& g : gliding) {
+      if (!g.body->isActive()) continue;
+      btVector3 v = g.body->getLinearVelocity();
+      v.setZ(0);
+      const btScalar speed = v.length();
+      g.body->setLinearVelocity(speed <= g.speed_loss ? btVector3(0, 0, 0)
+                                                      : v * ((speed - g.speed_loss) / speed));
+      const btScalar spin = g.body->getAngularVelocity().z();
+      const btScalar left = std::max(btScalar(0), std::abs(spin) - g.spin_loss);
+      g.body->setAngularVelocity(btVector3(0, 0, spin < 0 ? -left : left));
     }
   }
 
@@ -703,7 +764,11 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   placed.body->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
   if (!m.def.sleeping) placed.body->setActivationState(DISABLE_DEACTIVATION);
   m.makePlanarIfAsked(*placed.body);
-  m.world->addRigidBody(placed.body);
+  if (m.glidingPucks()) {
+    m.addGlidingPuck(*placed.body);
+  } else {
+    m.world->addRigidBody(placed.body);
+  }
   m.pucks.push_back({placed.body, placed.principal_in_body, placed.principal_in_body.inverse()});
   return index;
 }
@@ -725,6 +790,13 @@ void PhysicsWorld::movePuck(int puck, const Pose2& pose, double z) {
   m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
       p.body->getBroadphaseHandle(), &m.dispatcher);
   m.world->updateSingleAabb(p.body);
+}
+
+void PhysicsWorld::setPuckVelocity(int puck, const Vec3& linear, double spin) {
+  const Impl::Puck& p = impl_->pucks.at(static_cast<std::size_t>(puck));
+  p.body->setLinearVelocity(toBt(linear));
+  p.body->setAngularVelocity(btVector3(0, 0, static_cast<btScalar>(spin)));
+  p.body->activate(true);
 }
 
 void PhysicsWorld::setBeltSpeeds(int robot, double left, double right) {

@@ -60,6 +60,8 @@ class PhysicsWorld {
   int addPuck(const desc::BodyDescription& body, const Pose2& pose, double z = 0.0);
   // Teleports a puck (body frame at (x, y, z), yaw), at rest, with its cached contacts dropped.
   void movePuck(int puck, const Pose2& pose, double z = 0.0);
+  // Sets a puck moving as a strike would (m/s in the arena frame; rad/s about the vertical).
+  void setPuckVelocity(int puck, const Vec3& linear, double spin);
 
   // Belt surface speeds (m/s, relative to the robot, positive drives forward) for the next step.
   void setBeltSpeeds(int robot, double left, double right);

@@ -140,6 +140,7 @@ TEST(KeyRegistry, KeysAreTheDefStructFieldNames) {
                         "physics.fast.wall_thickness",
                         "physics.fast.restitution_threshold",
                         "physics.fast.plain_pucks",
+                        "physics.fast.gliding_pucks",
                         "camera.mode",
                         "camera.lens.model",
                         "camera.lens.h_fov",

@@ -143,6 +143,21 @@ TEST(Fidelity, FastPlainPucksReachTheTrialAndFullIgnoresThem) {
   EXPECT_EQ(hashAfterOneSecond("full", "true"), hashAfterOneSecond("full", "false"));
 }
 
+// physics.fast.gliding_pucks goes from the world file to the physics: at fast the trial moves
+// otherwise with it, at full the key changes nothing.
+TEST(Fidelity, FastGlidingPucksReachTheTrialAndFullIgnoresThem) {
+  auto run = [](const char* fidelity, const char* gliding) {
+    auto w =
+        std::make_unique<World>(zt::test::publishedLine({{"trial.duration", "1"},
+                                                         {"physics.fidelity", fidelity},
+                                                         {"physics.fast.gliding_pucks", gliding}}));
+    runFor(*w, 1.0);
+    return w;
+  };
+  EXPECT_NE(run("fast", "true")->stateHash(), run("fast", "false")->stateHash());
+  EXPECT_EQ(run("full", "true")->stateHash(), run("full", "false")->stateHash());
+}
+
 class BothFidelities : public ::testing::TestWithParam<const char*> {
  protected:
   desc::WorldDescription world(const std::string& file, std::vector<desc::Override> sets = {}) {
