@@ -102,7 +102,8 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
                         ZT_FIELD(physics.fast.wall_height), atLeast(0)));
   t.push_back(numberKey("physics.fast.wall_thickness", "m",
                         "With physics.fidelity fast, each arena wall collides as a box at least "
-                        "this thick (grown outwards, its inner face kept; 0 = the URDF's)",
+                        "this thick (grown outwards, its inner face kept, and as far past the "
+                        "corners and below the screen; 0 = the URDF's)",
                         ZT_FIELD(physics.fast.wall_thickness), atLeast(0)));
   t.push_back(numberKey("physics.fast.restitution_threshold", "m/s",
                         "With physics.fidelity fast, approach speed below which a contact does not "
@@ -116,7 +117,7 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
   t.push_back(boolKey("physics.fast.gliding_pucks",
                       "With physics.fidelity fast, pucks glide in the screen's plane: no screen "
                       "contact, its friction on their weight applied to their speed and spin "
-                      "each step; docs/fidelity.md",
+                      "each step (on by default); docs/fidelity.md",
                       ZT_FIELD(physics.fast.gliding_pucks)));
 }
 

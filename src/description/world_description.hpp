@@ -163,8 +163,10 @@ struct FastPhysicsDef {
   bool planar = false;
   // m, every arena wall's collision box reaches at least this high above the screen and is at
   // least this thick, grown upwards and outwards (its inner face stays): at 100 Hz and 10 sweeps
-  // pucks pressed into a wall were thrown over the 3 cm wall or pushed through the 2 cm one
-  // (docs/fidelity.md). 0 keeps the URDF's walls.
+  // pucks pressed into a wall were thrown over the 3 cm wall or pushed through the 2 cm one. It
+  // also reaches the thickness past the screen's corners and below the screen, so a puck squeezed
+  // deep into a wall is pushed back out through the inner face (docs/fidelity.md). 0 keeps the
+  // URDF's walls.
   double wall_height = 0.10;
   double wall_thickness = 0.10;
   // m/s, approach speed below which a contact does not bounce (Bullet's restitution velocity
@@ -180,9 +182,9 @@ struct FastPhysicsDef {
   bool plain_pucks = false;
   // Pucks glide in the screen's plane: no contact with the screen (they cannot tip, lift or stack)
   // and the screen's friction on their weight taken from their speed and spin each step, in place
-  // of the 4-point contact patch an awake puck has on the screen. Off: a puck squeezed into a
-  // corner can be pushed into a wall (docs/fidelity.md, *Gliding pucks*).
-  bool gliding_pucks = false;
+  // of the 4-point contact patch an awake puck has on the screen (what it saves and what it
+  // moves: docs/fidelity.md, *Gliding pucks*).
+  bool gliding_pucks = true;
 };
 
 struct PhysicsDef {

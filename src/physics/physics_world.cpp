@@ -220,10 +220,7 @@ struct PhysicsWorld::Impl {
     btRigidBody* body = nullptr;
     Iso3 principal_in_body = Iso3::Identity();
     Iso3 body_in_principal = Iso3::Identity();  // its inverse, kept: puckPose() is hot
-  };
-  // physics.fast.gliding_pucks: what the screen's friction takes from a gliding puck each step.
-  struct Glide {
-    btRigidBody* body = nullptr;
+    // physics.fast.gliding_pucks: what the screen's friction takes from it each step.
     btScalar speed_loss = 0;  // m/s a step: mu g dt
     btScalar spin_loss = 0;   // rad/s a step: mu m g r dt / I_zz, r the footprint's corner radius
   };
@@ -273,7 +270,6 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<Robot> robots;
   std::vector<Puck> pucks;
-  std::vector<Glide> gliding;  // in puck order
 
   StepHealth health;
 
@@ -460,17 +456,17 @@ struct PhysicsWorld::Impl {
 
   void addArena(const desc::BodyDescription& arena) {
     Vec3 screen_centre = Vec3::Zero();
-    double screen_top = 0.0;  // m
+    Vec3 screen_size = Vec3::Zero();  // m
     for (const desc::CollisionShape& s : arena.shapes) {
       if (s.link != "screen") continue;
       screen_centre = s.pose.translation();
-      screen_top = screen_centre.z() + 0.5 * s.box_size.z();
+      screen_size = s.box_size;
     }
     // One static body per shape: pucks and robots then meet plain boxes, not a compound.
     for (const desc::CollisionShape& urdf_shape : arena.shapes) {
       const desc::CollisionShape s = urdf_shape.link == "screen"
                                          ? urdf_shape
-                                         : fastWall(urdf_shape, screen_centre, screen_top);
+                                         : fastWall(urdf_shape, screen_centre, screen_size);
       BodyInfo info{{BodyKind::Arena, -1},
                     {s.link == "screen" ? Material::Screen : Material::Wall},
                     {0.0f},
@@ -495,7 +491,8 @@ struct PhysicsWorld::Impl {
   // before the solve, so contacts that push it pay for it as they would for the patch's friction.
   // The patch's friction torque is that of its 4 corner points (what full's box-box manifold
   // holds), so its spin loses mu m g r dt / I_zz with r the footprint's corner radius.
-  void addGlidingPuck(btRigidBody& body) {
+  void addGlidingPuck(Puck& puck) {
+    btRigidBody& body = *puck.body;
     body.setLinearFactor(btVector3(1, 1, 0));
     body.setAngularFactor(btVector3(0, 0, 1));
     btVector3 lo, hi;  // a box's margin lies inside it, so its box is its size
@@ -505,32 +502,37 @@ struct PhysicsWorld::Impl {
     const double mu_g_dt = def.puck_friction * kGravity * dt;
     const double inv_izz = static_cast<double>(body.getInvInertiaDiagLocal().z());
     const double mass = 1.0 / static_cast<double>(body.getInvMass());
-    gliding.push_back({&body, static_cast<btScalar>(mu_g_dt),
-                       static_cast<btScalar>(mu_g_dt * mass * corner * inv_izz)});
+    puck.speed_loss = static_cast<btScalar>(mu_g_dt);
+    puck.spin_loss = static_cast<btScalar>(mu_g_dt * mass * corner * inv_izz);
     world->addRigidBody(&body, kGlidingPuckGroup, btBroadphaseProxy::AllFilter & ~kScreenGroup);
   }
 
   // The screen's friction on each awake gliding puck, as a loss of speed and spin (never past 0).
   void glide() {
-    for (const Glide& g : gliding) {
-      if (!g.body->isActive()) continue;
-      btVector3 v = g.body->getLinearVelocity();
+    if (!glidingPucks()) return;
+    for (const Puck& p : pucks) {
+      if (!p.body->isActive()) continue;
+      btVector3 v = p.body->getLinearVelocity();
       v.setZ(0);
       const btScalar speed = v.length();
-      g.body->setLinearVelocity(speed <= g.speed_loss ? btVector3(0, 0, 0)
-                                                      : v * ((speed - g.speed_loss) / speed));
-      const btScalar spin = g.body->getAngularVelocity().z();
-      const btScalar left = std::max(btScalar(0), std::abs(spin) - g.spin_loss);
-      g.body->setAngularVelocity(btVector3(0, 0, spin < 0 ? -left : left));
+      p.body->setLinearVelocity(speed <= p.speed_loss ? btVector3(0, 0, 0)
+                                                      : v * ((speed - p.speed_loss) / speed));
+      const btScalar spin = p.body->getAngularVelocity().z();
+      const btScalar left = std::max(btScalar(0), std::abs(spin) - p.spin_loss);
+      p.body->setAngularVelocity(btVector3(0, 0, spin < 0 ? -left : left));
     }
   }
 
   // physics.fast.wall_height / wall_thickness: an axis-aligned box standing out of the screen (a
   // wall) grown upwards and away from the screen's centre along its thin axis, so its inner face
-  // stays where it is.
+  // stays where it is. It also reaches wall_thickness past both screen edges along its length
+  // (the grown walls close the corners) and as far below the screen: a puck pressed deep into a
+  // wall by a squeeze is then pushed back out through the inner face, its nearest way out, never
+  // along the wall by an end face into the next wall's box, nor down by the bottom face.
   desc::CollisionShape fastWall(desc::CollisionShape s, const Vec3& screen_centre,
-                                double screen_top) const {
+                                const Vec3& screen_size) const {
     Vec3 centre = s.pose.translation();
+    const double screen_top = screen_centre.z() + 0.5 * screen_size.z();  // m
     if (def.fidelity != desc::Fidelity::Fast || s.kind != desc::ShapeKind::Box ||
         !s.pose.linear().isIdentity(1e-9) || centre.z() + 0.5 * s.box_size.z() <= screen_top)
       return s;
@@ -539,7 +541,14 @@ struct PhysicsWorld::Impl {
     const double grow = std::max(0.0, def.fast.wall_thickness - size[thin]);
     centre[thin] += (centre[thin] < screen_centre[thin] ? -0.5 : 0.5) * grow;
     size[thin] += grow;
-    const double bottom = centre.z() - 0.5 * size.z();
+    const int along = 1 - thin;
+    const double reach = 0.5 * screen_size[along] + def.fast.wall_thickness;  // m from the centre
+    const double lo = std::min(centre[along] - 0.5 * size[along], screen_centre[along] - reach);
+    const double hi = std::max(centre[along] + 0.5 * size[along], screen_centre[along] + reach);
+    size[along] = hi - lo;
+    centre[along] = 0.5 * (lo + hi);
+    const double bottom =
+        std::min(centre.z() - 0.5 * size.z(), screen_top - def.fast.wall_thickness);
     const double top = std::max(centre.z() + 0.5 * size.z(), screen_top + def.fast.wall_height);
     size.z() = top - bottom;
     centre.z() = 0.5 * (top + bottom);
@@ -764,12 +773,12 @@ int PhysicsWorld::addPuck(const desc::BodyDescription& body, const Pose2& pose, 
   placed.body->setSleepingThresholds(btScalar(0.005), btScalar(0.05));
   if (!m.def.sleeping) placed.body->setActivationState(DISABLE_DEACTIVATION);
   m.makePlanarIfAsked(*placed.body);
+  m.pucks.push_back({placed.body, placed.principal_in_body, placed.principal_in_body.inverse()});
   if (m.glidingPucks()) {
-    m.addGlidingPuck(*placed.body);
+    m.addGlidingPuck(m.pucks.back());
   } else {
     m.world->addRigidBody(placed.body);
   }
-  m.pucks.push_back({placed.body, placed.principal_in_body, placed.principal_in_body.inverse()});
   return index;
 }
 

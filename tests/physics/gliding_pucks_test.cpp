@@ -91,6 +91,19 @@ TEST(GlidingPucks, PuckPushedIntoAWallJamsThereOnTheScreen) {
   EXPECT_EQ(screen_depth, 0.0);
 }
 
+// A corner squeeze can push a brick deep into a wall beside the corner. Fast's grown walls close
+// the corners and reach below the screen, so the wall's inner face is the nearest way out and the
+// brick comes back onto the screen (with the URDF's wall ends and bottoms it was pushed along the
+// wall into the next one, or down, and stayed in the wall).
+TEST(GlidingPucks, PuckPushedIntoAWallBesideACornerComesBackOut) {
+  auto w = std::make_unique<PhysicsWorld>(gliding(true), arenaBody());
+  w->addPuck(puckBody(), Pose2{-0.020, 0.012, 0.0});  // 36 mm into the west wall, 4 mm south
+  for (int i = 0; i < 100; ++i) w->step();           // 0.5 s
+  const Vec3 p = w->puckPose(0).translation();
+  EXPECT_GT(p.x(), 0.0159 - 0.001);  // m, its half width: on the screen again
+  EXPECT_GT(p.y(), 0.0159 - 0.001);
+}
+
 // Full ignores the key; at fast it changes the run.
 TEST(GlidingPucks, OnlyFastGlides) {
   auto hash = [](const desc::PhysicsDef& def) {

@@ -191,6 +191,7 @@ desc::PhysicsDef withPlainPucks(bool plain_pucks, desc::Fidelity fidelity) {
   def.fidelity = fidelity;
   def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
   def.fast.plain_pucks = plain_pucks;
+  def.fast.gliding_pucks = false;  // these pucks rest on the screen through their contact patch
   return def;
 }
 

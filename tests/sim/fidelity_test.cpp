@@ -80,10 +80,11 @@ TEST(Fidelity, FastLoadsAndStepsEveryShippedWorld) {
   EXPECT_GT(worlds, 5);
 }
 
-// Fast's walls collide as boxes 10 cm high and 10 cm thick, grown upwards and outwards: a ray over
-// full's 3 cm wall top, or one from outside that stops behind full's 2 cm, meets fast's wall; one
-// that ends 0.5 mm short of the inner face meets neither. (Bullet's rays see a box from outside.)
-TEST(Fidelity, FastWallsGrowUpAndOutKeepingTheirInnerFace) {
+// Fast's walls collide as boxes 10 cm high and 10 cm thick, grown upwards and outwards and closing
+// the corners: a ray over full's 3 cm wall top, or one from outside that stops behind full's 2 cm
+// or in the corner square, meets fast's wall; one that ends 0.5 mm short of the inner face meets
+// neither. (Bullet's rays see a box from outside.)
+TEST(Fidelity, FastWallsGrowUpAndOutKeepingTheirInnerFaceAndCloseTheCorners) {
   const std::vector<desc::Override> one_robot = {{"robots.count", "1"},
                                                  {"robots.poses", "[[0.8, 0.5, 0.0]]"},
                                                  {"pucks.count", "1"},
@@ -107,6 +108,10 @@ TEST(Fidelity, FastWallsGrowUpAndOutKeepingTheirInnerFace) {
   const Vec3 inside(0.8, 0.05, 0.01), short_of_face(0.8, 0.0005, 0.01);
   EXPECT_FALSE(hits(full, inside, short_of_face));
   EXPECT_FALSE(hits(fast, inside, short_of_face));
+  // The corner beyond the screen's south-west corner, outside both URDF walls, is inside fast's.
+  const Vec3 below_corner(-0.05, -0.15, 0.01), in_corner(-0.05, -0.06, 0.01);
+  EXPECT_FALSE(hits(full, below_corner, in_corner));
+  EXPECT_TRUE(hits(fast, below_corner, in_corner));
 }
 
 // A robot at full speed strikes a puck (about 1 m/s): with physics.fast.restitution_threshold
