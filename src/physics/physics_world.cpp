@@ -464,14 +464,11 @@ struct PhysicsWorld::Impl {
     }
     // One static body per shape: pucks and robots then meet plain boxes, not a compound.
     for (const desc::CollisionShape& urdf_shape : arena.shapes) {
-      const desc::CollisionShape s = urdf_shape.link == "screen"
-                                         ? urdf_shape
-                                         : fastWall(urdf_shape, screen_centre, screen_size);
-      BodyInfo info{{BodyKind::Arena, -1},
-                    {s.link == "screen" ? Material::Screen : Material::Wall},
-                    {0.0f},
-                    {0.0f}};
-      const bool screen = s.link == "screen";
+      const bool screen = urdf_shape.link == "screen";
+      const desc::CollisionShape s =
+          screen ? urdf_shape : fastWall(urdf_shape, screen_centre, screen_size);
+      BodyInfo info{
+          {BodyKind::Arena, -1}, {screen ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}};
       btRigidBody* b =
           addBody(std::move(info), makeShape(s, def.collision_margin, cylinderSides(def)), 0.0,
                   Vec3::Zero(), toBt(s.pose));
