@@ -9,11 +9,13 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "description/detail/file_cache.hpp"
 #include "description/detail/key_table.hpp"
 #include "description/detail/primitives.hpp"
 #include "description/detail/screen.hpp"
@@ -44,7 +46,11 @@ class Capture final : public console_bridge::OutputHandler {
   std::vector<std::string> messages;
 };
 
+// The file is read here, not by urdf::parseURDFFile: that logs a missing file with its path as
+// console_bridge's printf format, so a path holding `%s` read stray memory (a fuzzer finding).
 urdf::ModelInterfaceSharedPtr parseUrdf(const fs::path& path) {
+  const std::optional<std::string> xml = detail::fileBytes(path);
+  if (!xml) throw InputError(path.string(), "urdf", "a readable URDF file");
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
   Capture capture;
@@ -52,7 +58,7 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const fs::path& path) {
   urdf::ModelInterfaceSharedPtr model;
   std::string thrown;
   try {
-    model = urdf::parseURDFFile(path.string());
+    model = urdf::parseURDF(*xml);
   } catch (const std::exception& e) {
     thrown = detail::oneLine(e.what());
   }

@@ -195,6 +195,16 @@ TEST(UrdfLoader, MalformedUrdfIsRejectedWithUrdfdomsReason) {
   const InputError missing =
       inputError([] { loadBody(data("urdf/no_such_file.urdf"), BodyRole::Puck); });
   EXPECT_EQ(missing.field(), "urdf");
+  EXPECT_EQ(missing.expected(), "a readable URDF file");
+}
+
+// urdfdom's own file reader logs a missing path as a printf format; `%s` in it read stray memory.
+TEST(UrdfLoader, MissingUrdfWhosePathLooksLikeAPrintfFormatIsRejectedNamingIt) {
+  const InputError e =
+      inputError([] { loadBody(data("urdf/no_such_%s%s%s%s%n.urdf"), BodyRole::Arena); });
+  EXPECT_TRUE(endsWith(e.file(), "no_such_%s%s%s%s%n.urdf")) << e.file();
+  EXPECT_EQ(e.field(), "urdf");
+  EXPECT_EQ(e.expected(), "a readable URDF file");
 }
 
 TEST(UrdfLoader, MissingRobotFrameIsRejectedWithTheLinkName) {
