@@ -30,11 +30,18 @@ bool isTrack(Material m) {
 }
 
 // Attached to every btCollisionObject as its user pointer.
+// A sphere in the body's frame that holds one collision shape, its margin included.
+struct Bound {
+  btVector3 centre;  // m
+  btScalar radius;   // m
+};
+
 struct BodyInfo {
   BodyRef ref;
   std::vector<Material> child_material;  // per compound child; [0] for a plain shape
   std::vector<float> child_bottom;       // m, lowest point of each child above the body origin
   std::vector<float> child_top;          // m, highest point
+  std::vector<Bound> bounds;             // one per compound child (childBound)
   float bottom(int child) const { return child_bottom[clampChild(child)]; }
   float top(int child) const { return child_top[clampChild(child)]; }
   std::size_t clampChild(int child) const {
@@ -146,6 +153,51 @@ std::unique_ptr<btConvexHullShape> hullShape(const std::vector<Vec3>& points, do
   hull->setMargin(static_cast<btScalar>(margin));
   hull->recalcLocalAabb();
   return hull;
+}
+
+// The sphere around a shape placed at t: about the middle of its vertices for a polyhedron, its
+// own for a sphere, about its box otherwise; the radius reaches its farthest point and margin.
+Bound childBound(const btCollisionShape& shape, const btTransform& t) {
+  if (shape.getShapeType() == SPHERE_SHAPE_PROXYTYPE) {
+    return {t.getOrigin(), static_cast<const btSphereShape&>(shape).getRadius()};
+  }
+  btVector3 lo, hi;
+  if (!shape.isPolyhedral()) {
+    shape.getAabb(t, lo, hi);
+    return {(lo + hi) * btScalar(0.5), (hi - lo).length() * btScalar(0.5)};
+  }
+  const auto& poly = static_cast<const btPolyhedralConvexShape&>(shape);
+  std::vector<btVector3> vertices(static_cast<std::size_t>(poly.getNumVertices()));
+  for (int i = 0; i < poly.getNumVertices(); ++i) {
+    poly.getVertex(i, vertices[static_cast<std::size_t>(i)]);
+    vertices[static_cast<std::size_t>(i)] = t * vertices[static_cast<std::size_t>(i)];
+  }
+  lo = hi = vertices.front();
+  for (const btVector3& v : vertices) {
+    lo.setMin(v);
+    hi.setMax(v);
+  }
+  Bound b{(lo + hi) * btScalar(0.5), 0};
+  for (const btVector3& v : vertices) b.radius = std::max(b.radius, (v - b.centre).length());
+  b.radius += poly.getMargin();
+  return b;
+}
+
+std::vector<Bound> childBounds(const btCollisionShape& shape) {
+  if (!shape.isCompound()) return {childBound(shape, btTransform::getIdentity())};
+  const auto& compound = static_cast<const btCompoundShape&>(shape);
+  std::vector<Bound> bounds;
+  for (int i = 0; i < compound.getNumChildShapes(); ++i)
+    bounds.push_back(childBound(*compound.getChildShape(i), compound.getChildTransform(i)));
+  return bounds;
+}
+
+btScalar squaredDistanceToSegment(const btVector3& p, const btVector3& a, const btVector3& b) {
+  const btVector3 ab = b - a;
+  const btScalar len_sq = ab.length2();
+  const btScalar along =
+      len_sq > 0 ? btClamped((p - a).dot(ab) / len_sq, btScalar(0), btScalar(1)) : btScalar(0);
+  return (a + ab * along - p).length2();
 }
 
 // Boxes and hulls get polyhedral features and cylinders become prisms, so every robot-puck pair is
@@ -355,6 +407,7 @@ struct PhysicsWorld::Impl {
 
   btRigidBody* addBody(BodyInfo info, std::unique_ptr<btCollisionShape> shape, double mass,
                        const Vec3& moments, const btTransform& start) {
+    info.bounds = childBounds(*shape);
     infos.push_back(std::move(info));
     auto state = std::make_unique<btDefaultMotionState>(start);
     btRigidBody::btRigidBodyConstructionInfo ci(static_cast<btScalar>(mass), state.get(),
@@ -380,7 +433,7 @@ struct PhysicsWorld::Impl {
   Placed addDynamicBody(const desc::BodyDescription& body, BodyRef ref, const Pose2& pose,
                         double z) {
     PrincipalFrame pf = principalFrame(body);
-    BodyInfo info{ref, {}, {}, {}};
+    BodyInfo info{ref, {}, {}, {}, {}};
     std::unique_ptr<btCollisionShape> shape;
     if (ref.kind == BodyKind::Puck && collidesAsPlainShape(body, pf)) {
       pf.in_body.translation() = body.shapes.front().pose.translation();
@@ -468,7 +521,7 @@ struct PhysicsWorld::Impl {
       const desc::CollisionShape s =
           screen ? urdf_shape : fastWall(urdf_shape, screen_centre, screen_size);
       BodyInfo info{
-          {BodyKind::Arena, -1}, {screen ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}};
+          {BodyKind::Arena, -1}, {screen ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}, {}};
       btRigidBody* b =
           addBody(std::move(info), makeShape(s, def.collision_margin, cylinderSides(def)), 0.0,
                   Vec3::Zero(), toBt(s.pose));
@@ -941,6 +994,19 @@ std::vector<int> PhysicsWorld::bodiesNear(const Vec3& lo, const Vec3& hi,
   return out;
 }
 
+namespace {
+bool segmentMeetsABound(const BodyInfo& info, const btTransform& pose, const btVector3& from,
+                        const btVector3& to) {
+  constexpr btScalar kSpare = btScalar(1e-3);  // m, far beyond the ray cast's tolerance
+  const btVector3 a = pose.invXform(from), b = pose.invXform(to);  // in the body's frame
+  for (const Bound& bound : info.bounds) {
+    const btScalar r = bound.radius + kSpare;
+    if (squaredDistanceToSegment(bound.centre, a, b) <= r * r) return true;
+  }
+  return false;
+}
+}  // namespace
+
 bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,
                               RayAccuracy accuracy) const {
   btTransform from_t = btTransform::getIdentity(), to_t = btTransform::getIdentity();
@@ -960,6 +1026,11 @@ bool PhysicsWorld::rayHitsAny(const std::vector<int>& bodies, const Vec3& from, 
     btVector3 body_lo, body_hi;
     b->getCollisionShape()->getAabb(b->getWorldTransform(), body_lo, body_hi);
     if (!TestAabbAgainstAabb2(seg_lo, seg_hi, body_lo, body_hi)) continue;
+    // A box's corners reach past a round skirt: a segment that passes every child's bounding
+    // sphere, with a millimetre to spare, cannot hit the body either and skips the ray cast.
+    if (!segmentMeetsABound(*static_cast<const BodyInfo*>(b->getUserPointer()),
+                            b->getWorldTransform(), from_t.getOrigin(), to_t.getOrigin()))
+      continue;
     // What btCollisionWorld::rayTest does with each body whose box the ray crosses.
     SkipBodyRayCallback cb(from_t.getOrigin(), to_t.getOrigin(), nullptr,
                            accuracy == RayAccuracy::Exact);

@@ -92,7 +92,8 @@ class PhysicsWorld {
   // rays that would hit nothing (an empty result allocates nothing).
   std::vector<int> bodiesNear(const Vec3& lo, const Vec3& hi, std::optional<int> skip_robot) const;
   // Whether the segment hits one of `bodies` (from bodiesNear): the hit rayCast would report,
-  // without its walk over every body's box.
+  // without its walk over every body's box; a body the segment passes clear of (its shapes'
+  // bounding spheres) is not cast against.
   bool rayHitsAny(const std::vector<int>& bodies, const Vec3& from, const Vec3& to,
                   RayAccuracy accuracy = RayAccuracy::Exact) const;
 

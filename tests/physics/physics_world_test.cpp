@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "test_bodies.hpp"
 
 namespace zt::phys {
@@ -155,6 +157,30 @@ TEST(PhysicsWorld, RaysAgainstTheBodiesNearAFootprintHitWhatRayCastHits) {
   EXPECT_FALSE(w.rayCast(beside_top, beside_bottom).has_value());
   EXPECT_EQ(nearAt(1.0).size(), 1u) << "the robot's skirt reaches under its own centre";
   EXPECT_TRUE(nearAt(1.0, robot).empty()) << "skipped: a sensor's own robot";
+}
+
+// A robot at (1.0, 0.5) facing +x: vertical rays from above its skirt (z 0.002-0.027 m, the circle
+// r 0.069 m and the wedge to x + 0.119 m). Its box's corner lies outside both, where the bodies'
+// bounding spheres let rayHitsAny skip the cast; just inside the circle's edge and near the
+// wedge's apex the rays still hit, as Bullet's own rayTest says.
+TEST(PhysicsWorld, RaysThroughARobotsBoxCornerMissAndRaysJustInsideItsSkirtHit) {
+  desc::PhysicsDef def;
+  PhysicsWorld w(def, arenaBody());
+  w.addRobot(robotBody(), desc::DriveDef{}, Pose2{1.0, 0.5, 0.0});
+  const auto hitsAt = [&](double x, double y) {
+    const Vec3 top(x, y, 0.04), bottom(x, y, 0.0002);
+    const std::vector<int> near =
+        w.bodiesNear(Vec3(x - 0.001, y - 0.001, 0.0002), Vec3(x + 0.001, y + 0.001, 0.04), {});
+    EXPECT_EQ(near.size(), 1u) << "the robot's box covers (" << x << ", " << y << ")";
+    const bool hits = w.rayHitsAny(near, top, bottom);
+    EXPECT_EQ(hits, w.rayCast(top, bottom).has_value()) << "at (" << x << ", " << y << ")";
+    return hits;
+  };
+  const double d = std::numbers::sqrt2 / 2;  // cos 45 degrees
+  EXPECT_FALSE(hitsAt(1.0 - 0.085 * d, 0.5 + 0.085 * d)) << "the box's corner, 85 mm out";
+  EXPECT_TRUE(hitsAt(1.0 - 0.068 * d, 0.5 + 0.068 * d)) << "1 mm inside the circle";
+  EXPECT_TRUE(hitsAt(1.0 + 0.115, 0.5)) << "4 mm behind the wedge's apex";
+  EXPECT_FALSE(hitsAt(1.0 + 0.1, 0.5 + 0.03)) << "beside the wedge";
 }
 
 }  // namespace
