@@ -29,13 +29,13 @@ bool isTrack(Material m) {
   return m == Material::LeftTrack || m == Material::RightTrack;
 }
 
-// Attached to every btCollisionObject as its user pointer.
 // A sphere in the body's frame that holds one collision shape, its margin included.
 struct Bound {
   btVector3 centre;  // m
   btScalar radius;   // m
 };
 
+// Attached to every btCollisionObject as its user pointer.
 struct BodyInfo {
   BodyRef ref;
   std::vector<Material> child_material;  // per compound child; [0] for a plain shape
