@@ -119,6 +119,21 @@ void addFidelityKeys(std::vector<KeySpec>& t) {
                       "contact, its friction on their weight applied to their speed and spin "
                       "each step (on by default); docs/fidelity.md",
                       ZT_FIELD(physics.fast.gliding_pucks)));
+  t.push_back(boolKey("physics.fast.flat_puck_contacts",
+                      "With physics.fidelity fast and gliding pucks, a puck's contacts are found "
+                      "in the screen's plane (outlines seen from above clipped in 2-D, level "
+                      "normals); docs/fidelity.md",
+                      ZT_FIELD(physics.fast.flat_puck_contacts)));
+  t.push_back(boolKey("physics.fast.flat_robot_contacts",
+                      "With physics.fidelity fast, robots meet each other and the walls in the "
+                      "screen's plane, as physics.fast.flat_puck_contacts does for pucks; "
+                      "docs/fidelity.md",
+                      ZT_FIELD(physics.fast.flat_robot_contacts)));
+  t.push_back(boolKey("physics.fast.screen_plane_contacts",
+                      "With physics.fidelity fast, bodies meet the screen at its top face: each "
+                      "collision shape's vertices (a sphere's lowest point) at or below it, found "
+                      "by height; docs/fidelity.md",
+                      ZT_FIELD(physics.fast.screen_plane_contacts)));
 }
 
 }  // namespace

@@ -185,6 +185,16 @@ struct FastPhysicsDef {
   // of the 4-point contact patch an awake puck has on the screen (what it saves and what it
   // moves: docs/fidelity.md, *Gliding pucks*).
   bool gliding_pucks = true;
+  // With gliding pucks, every contact a puck makes is found in the screen's plane: the two
+  // outlines seen from above, clipped in 2-D, the points at the middle of the shared height, the
+  // normal level (physics/flat_contacts.hpp; what it saves and moves: docs/fidelity.md).
+  bool flat_puck_contacts = false;
+  // Robots meet each other and the walls in the same way (level normals: a robot cannot ride up
+  // another's skirt or a wall).
+  bool flat_robot_contacts = false;
+  // Robots (and pucks that do not glide) meet the screen at its top face: each collision shape's
+  // vertices at or below it, found by height (physics/flat_contacts.hpp; docs/fidelity.md).
+  bool screen_plane_contacts = false;
 };
 
 struct PhysicsDef {

@@ -10,6 +10,7 @@
 #include <deque>
 #include <numbers>
 
+#include "physics/flat_contacts.hpp"
 #include "physics/row_solvers.hpp"
 #include "physics/separation_cache.hpp"
 
@@ -42,6 +43,8 @@ struct BodyInfo {
   std::vector<float> child_bottom;       // m, lowest point of each child above the body origin
   std::vector<float> child_top;          // m, highest point
   std::vector<Bound> bounds;             // one per compound child (childBound)
+  Outlines outlines;                     // flat and screen-plane contacts: seen from above
+  bool flat = false;                     // meets others in the screen's plane (meetsFlat)
   float bottom(int child) const { return child_bottom[clampChild(child)]; }
   float top(int child) const { return child_top[clampChild(child)]; }
   std::size_t clampChild(int child) const {
@@ -113,6 +116,43 @@ std::vector<Vec3> cylinderPrism(double radius, double length, int sides) {
       pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
   }
   return pts;
+}
+
+const BodyInfo& infoOf(const btCollisionObject* o) {
+  return *static_cast<const BodyInfo*>(o->getUserPointer());
+}
+
+bool isWall(const BodyInfo& info) {
+  return info.ref.kind == BodyKind::Arena && info.child_material.front() == Material::Wall;
+}
+
+// physics.fast.flat_puck_contacts / flat_robot_contacts: which pairs meet in the screen's plane.
+bool meetsFlat(const btCollisionObject* a, const btCollisionObject* b) {
+  const BodyInfo& ia = infoOf(a);
+  const BodyInfo& ib = infoOf(b);
+  auto flatPuck = [](const BodyInfo& i) { return i.flat && i.ref.kind == BodyKind::Puck; };
+  auto flatRobot = [](const BodyInfo& i) { return i.flat && i.ref.kind == BodyKind::Robot; };
+  if (flatPuck(ia) || flatPuck(ib)) return true;
+  return (flatRobot(ia) && (flatRobot(ib) || isWall(ib))) ||
+         (flatRobot(ib) && (flatRobot(ia) || isWall(ia)));
+}
+
+const Outlines* outlinesOfBody(const btCollisionObject* o) {
+  return &infoOf(o).outlines;
+}
+
+bool isScreen(const btCollisionObject* o) {
+  const BodyInfo& info = infoOf(o);
+  return info.ref.kind == BodyKind::Arena && info.child_material.front() == Material::Screen;
+}
+
+// Bullet's pool of collision algorithms, its elements sized for the largest of ours.
+btDefaultCollisionConstructionInfo collisionConstructionInfo() {
+  btDefaultCollisionConstructionInfo ci = separationCachingConstructionInfo();
+  ci.m_customCollisionAlgorithmMaxElementSize = std::max(
+      {ci.m_customCollisionAlgorithmMaxElementSize, static_cast<int>(sizeof(FlatContactAlgorithm)),
+       static_cast<int>(sizeof(ScreenPlaneAlgorithm))});
+  return ci;
 }
 
 // Speculative contacts between two robots made the OC2 trial's squeezes worse (README *Health*:
@@ -308,10 +348,11 @@ struct PhysicsWorld::Impl {
   std::int64_t steps = 0;
   btScalar friction[kMaterials][kMaterials] = {};
 
-  btDefaultCollisionConfiguration config{separationCachingConstructionInfo()};
+  btDefaultCollisionConfiguration config{collisionConstructionInfo()};
   btCollisionDispatcher dispatcher{&config};
   SeparationCachingConvexAlgorithm::CreateFunc separation_caching;   // physics/separation_cache.hpp
   btSphereBoxCollisionAlgorithm::CreateFunc sphere_box, box_sphere;  // useClosedFormSphereBox()
+  FlatCreateFunc flat[4];                                            // physics/flat_contacts.hpp
   btDbvtBroadphase broadphase;
   Sse2ImpulseSolver solver;  // physics/row_solvers.hpp
   std::unique_ptr<TrackedWorld> world;
@@ -345,6 +386,10 @@ struct PhysicsWorld::Impl {
     separation_caching.speculates = notTwoRobots;
     useSeparationCaching(dispatcher, separation_caching);
     useClosedFormSphereBox();
+    if (flatContacts() || screenPlaneContacts()) {
+      useFlatContacts(dispatcher, config, flat, flatContacts() ? meetsFlat : nullptr,
+                      screenPlaneContacts() ? isScreen : nullptr, outlinesOfBody);
+    }
     world = std::make_unique<TrackedWorld>(*this, &dispatcher, &broadphase, &solver, &config);
     world->setGravity(btVector3(0, 0, btScalar(-kGravity)));
     world->getDispatchInfo().m_enableSatConvex = true;
@@ -406,8 +451,12 @@ struct PhysicsWorld::Impl {
   }
 
   btRigidBody* addBody(BodyInfo info, std::unique_ptr<btCollisionShape> shape, double mass,
-                       const Vec3& moments, const btTransform& start) {
+                       const Vec3& moments, const btTransform& start,
+                       const btTransform& upright = btTransform::getIdentity()) {
     info.bounds = childBounds(*shape);
+    if (flatContacts() || screenPlaneContacts()) info.outlines = outlinesOf(*shape, upright);
+    info.flat = (info.ref.kind == BodyKind::Puck && flatPuckContacts()) ||
+                (info.ref.kind == BodyKind::Robot && flatRobotContacts());
     infos.push_back(std::move(info));
     auto state = std::make_unique<btDefaultMotionState>(start);
     btRigidBody::btRigidBodyConstructionInfo ci(static_cast<btScalar>(mass), state.get(),
@@ -433,7 +482,7 @@ struct PhysicsWorld::Impl {
   Placed addDynamicBody(const desc::BodyDescription& body, BodyRef ref, const Pose2& pose,
                         double z) {
     PrincipalFrame pf = principalFrame(body);
-    BodyInfo info{ref, {}, {}, {}, {}};
+    BodyInfo info{ref, {}, {}, {}, {}, {}};
     std::unique_ptr<btCollisionShape> shape;
     if (ref.kind == BodyKind::Puck && collidesAsPlainShape(body, pf)) {
       pf.in_body.translation() = body.shapes.front().pose.translation();
@@ -442,7 +491,10 @@ struct PhysicsWorld::Impl {
       shape = compoundFor(body, pf.in_body, ref.kind == BodyKind::Robot, info);
     }
     const btTransform start = toBt(planarPose(pose, z) * pf.in_body);
-    return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start), pf.in_body};
+    // The body frame is upright (z along the screen's normal); the principal frame need not be.
+    const btTransform upright = toBt(pf.in_body.inverse());
+    return {addBody(std::move(info), std::move(shape), body.mass, pf.moments, start, upright),
+            pf.in_body};
   }
 
   // physics.fast.plain_pucks: a body of one shape whose axes are its principal axes can be that
@@ -507,6 +559,20 @@ struct PhysicsWorld::Impl {
     return def.fidelity == desc::Fidelity::Fast && def.fast.gliding_pucks;
   }
 
+  // physics.fast.flat_puck_contacts: gliding pucks meet everything in the screen's plane.
+  bool flatPuckContacts() const { return glidingPucks() && def.fast.flat_puck_contacts; }
+
+  // physics.fast.flat_robot_contacts: robots meet each other and the walls in the same way.
+  bool flatRobotContacts() const {
+    return def.fidelity == desc::Fidelity::Fast && def.fast.flat_robot_contacts;
+  }
+  bool flatContacts() const { return flatPuckContacts() || flatRobotContacts(); }
+
+  // physics.fast.screen_plane_contacts: bodies meet the screen at its top face, by height alone.
+  bool screenPlaneContacts() const {
+    return def.fidelity == desc::Fidelity::Fast && def.fast.screen_plane_contacts;
+  }
+
   void addArena(const desc::BodyDescription& arena) {
     Vec3 screen_centre = Vec3::Zero();
     Vec3 screen_size = Vec3::Zero();  // m
@@ -520,8 +586,12 @@ struct PhysicsWorld::Impl {
       const bool screen = urdf_shape.link == "screen";
       const desc::CollisionShape s =
           screen ? urdf_shape : fastWall(urdf_shape, screen_centre, screen_size);
-      BodyInfo info{
-          {BodyKind::Arena, -1}, {screen ? Material::Screen : Material::Wall}, {0.0f}, {0.0f}, {}};
+      BodyInfo info{{BodyKind::Arena, -1},
+                    {screen ? Material::Screen : Material::Wall},
+                    {0.0f},
+                    {0.0f},
+                    {},
+                    {}};
       btRigidBody* b =
           addBody(std::move(info), makeShape(s, def.collision_margin, cylinderSides(def)), 0.0,
                   Vec3::Zero(), toBt(s.pose));

@@ -1,0 +1,203 @@
+// physics.fast.flat_puck_contacts: a gliding puck's contacts found in the screen's plane
+// (physics/flat_contacts.hpp), against Bullet's compound and polyhedral contacts.
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include "physics/flat_contacts.hpp"
+#include "physics/physics_world.hpp"
+#include "test_bodies.hpp"
+
+namespace zt::phys {
+namespace {
+
+using zt::testing::arenaBody;
+using zt::testing::puckBody;
+using zt::testing::robotBody;
+
+desc::PhysicsDef fastWith(bool flat, desc::Fidelity fidelity = desc::Fidelity::Fast) {
+  desc::PhysicsDef def;
+  def.fidelity = fidelity;
+  def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
+  def.fast.flat_puck_contacts = flat;
+  return def;
+}
+
+// A brick of a compound, turned 30 degrees and raised: seen from above it is its footprint,
+// counter-clockwise, and it spans its own height.
+TEST(FlatPuckContacts, OutlineOfACompoundsBoxIsItsFootprintAndHeight) {
+  btBoxShape box(btVector3(0.02f, 0.01f, 0.005f));
+  btCompoundShape compound;
+  btTransform pose(btQuaternion(btVector3(0, 0, 1), btScalar(M_PI / 6)), btVector3(0.1f, 0, 0.3f));
+  compound.addChildShape(pose, &box);
+  const Outlines outlines = outlinesOf(compound, btTransform::getIdentity());
+  ASSERT_EQ(outlines.parts.size(), 1u);
+  const Outline& o = outlines.parts.front();
+  EXPECT_EQ(o.child, 0);
+  EXPECT_NEAR(o.bottom, 0.295, 1e-6);
+  EXPECT_NEAR(o.top, 0.305, 1e-6);
+  ASSERT_EQ(o.corners.size(), 4u);
+  double area = 0.0;  // m^2, shoelace: positive when counter-clockwise
+  for (std::size_t i = 0; i < 4; ++i) {
+    const btVector3& p = o.corners[i];
+    const btVector3& q = o.corners[(i + 1) % 4];
+    area += 0.5 * (p.x() * q.y() - q.x() * p.y());
+  }
+  EXPECT_NEAR(area, 0.04 * 0.02, 1e-9);
+  EXPECT_NEAR(o.centre.x(), 0.1, 1e-6);
+  EXPECT_NEAR(o.radius, std::hypot(0.02, 0.01), 1e-6);
+}
+
+// A robot driving at a puck off its line meets it with the wedge's side: the puck is turned aside
+// past the skirt and left behind, where Bullet's contacts leave it to within a centimetre.
+TEST(FlatPuckContacts, WedgeTurnsAPuckAsideAsBulletsContactsDo) {
+  auto push = [](bool flat) {
+    auto w = std::make_unique<PhysicsWorld>(fastWith(flat), arenaBody());
+    w->addRobot(robotBody(), desc::DriveDef{}, Pose2{0.30, 0.46, 0.0});  // wedge tip at x 0.419
+    w->addPuck(puckBody(), Pose2{0.50, 0.49, 0.0});
+    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s
+      w->setBeltSpeeds(0, 0.2, 0.2);
+      w->step();
+    }
+    return w->puckPose(0).translation();
+  };
+  const Vec3 flat = push(true);
+  const Vec3 bullet = push(false);
+  EXPECT_GT(flat.y(), 0.46 + 0.069);  // m: beside the skirt's circle
+  EXPECT_LT(flat.x(), 0.30 + 0.4);    // m: behind the robot's centre
+  EXPECT_NEAR(flat.x(), bullet.x(), 0.01);
+  EXPECT_NEAR(flat.y(), bullet.y(), 0.01);
+  EXPECT_NEAR(flat.z(), 0.0, 1e-9);
+}
+
+// Pushed into a wall, the puck jams at its face; it is not pushed into it or through it.
+TEST(FlatPuckContacts, PuckPushedIntoAWallJamsAtItsFace) {
+  auto w = std::make_unique<PhysicsWorld>(fastWith(true), arenaBody());
+  w->addRobot(robotBody(), desc::DriveDef{}, Pose2{1.30, 0.46, 0.0});  // wedge tip at x 1.419
+  w->addPuck(puckBody(), Pose2{1.45, 0.46, 0.0});
+  double deepest = 0.0;            // m
+  for (int i = 0; i < 800; ++i) {  // 4 s at 0.2 m/s: the tip reaches the wall in about 1.2 s
+    w->setBeltSpeeds(0, 0.2, 0.2);
+    deepest = std::max(deepest, w->step().max_penetration);
+  }
+  EXPECT_NEAR(w->puckPose(0).translation().x(), 1.649 - 0.0159, 0.003);
+  EXPECT_LT(deepest, 0.003);
+}
+
+// A struck puck hits a resting one square on: the resting one leaves along the line and the
+// struck one is left slower, as with Bullet's box contacts (on a slippery screen, so that both
+// still move when they are compared).
+TEST(FlatPuckContacts, StruckPuckPassesItsMomentumToTheOneItHits) {
+  auto strike = [](bool flat) {
+    desc::PhysicsDef def = fastWith(flat);
+    def.puck_friction = 0.02;
+    auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
+    w->addPuck(puckBody(), Pose2{0.40, 0.46, 0.0});
+    w->addPuck(puckBody(), Pose2{0.45, 0.46, 0.0});
+    w->step();
+    w->setPuckVelocity(0, Vec3(0.5, 0, 0), 0.0);
+    for (int i = 0; i < 20; ++i) w->step();  // 0.1 s: they meet after ~0.04 s
+    return std::make_pair(w->puckLinearVelocity(0), w->puckLinearVelocity(1));
+  };
+  const auto [struck, hit] = strike(true);
+  EXPECT_GT(hit.x(), 0.2);  // m/s
+  EXPECT_LT(struck.x(), hit.x());
+  EXPECT_NEAR(hit.y(), 0.0, 1e-3);
+  const auto [bullet_struck, bullet_hit] = strike(false);
+  EXPECT_NEAR(hit.x(), bullet_hit.x(), 0.05);
+  EXPECT_NEAR(struck.x(), bullet_struck.x(), 0.05);
+}
+
+// With flat robot contacts a robot driving into a wall stops with its wedge's tip at the wall's
+// face, where Bullet's contacts stop it.
+TEST(FlatPuckContacts, RobotDrivenIntoAWallStopsAtItsFaceWithFlatRobotContacts) {
+  auto drive = [](bool flat) {
+    desc::PhysicsDef def = fastWith(false);
+    def.fast.flat_robot_contacts = flat;
+    auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
+    w->addRobot(robotBody(), desc::DriveDef{}, Pose2{1.40, 0.46, 0.0});  // wedge tip at x 1.519
+    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s: the tip reaches the wall after ~0.65 s
+      w->setBeltSpeeds(0, 0.2, 0.2);
+      w->step();
+    }
+    return w->robotPose(0).translation();
+  };
+  const Vec3 flat = drive(true);
+  EXPECT_NEAR(flat.x(), 1.649 - 0.119, 0.003);  // m: the tip at the wall's face
+  EXPECT_NEAR(flat.x(), drive(false).x(), 0.003);
+  EXPECT_NEAR(flat.y(), 0.46, 0.002);
+}
+
+desc::PhysicsDef onScreenPlane(bool plane) {
+  desc::PhysicsDef def = fastWith(false);
+  def.fast.screen_plane_contacts = plane;
+  return def;
+}
+
+// On the screen's top face a robot stands on its six track spheres where Bullet's sphere-box
+// contacts stand it, and drives the same distance.
+TEST(ScreenPlaneContacts, RobotStandsAndDrivesAsOnBulletsSphereBoxContacts) {
+  auto drive = [](bool plane) {
+    auto w = std::make_unique<PhysicsWorld>(onScreenPlane(plane), arenaBody());
+    w->addRobot(robotBody(), desc::DriveDef{}, Pose2{0.40, 0.46, 0.0});
+    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s
+      w->setBeltSpeeds(0, 0.2, 0.2);
+      w->step();
+    }
+    return w->robotPose(0).translation();
+  };
+  const Vec3 plane = drive(true);
+  const Vec3 bullet = drive(false);
+  EXPECT_GT(plane.x(), 0.40 + 0.3);  // m: most of the belts' 0.4 m
+  EXPECT_NEAR(plane.x(), bullet.x(), 0.002);
+  EXPECT_NEAR(plane.y(), bullet.y(), 0.001);
+  EXPECT_NEAR(plane.z(), bullet.z(), 1e-4);
+}
+
+// A puck that does not glide rests on the screen's face on its four bottom corners, at the
+// height Bullet's box-box contacts hold it.
+TEST(ScreenPlaneContacts, NonGlidingPuckRestsOnTheFaceAtBulletsHeight) {
+  auto rest = [](bool plane) {
+    desc::PhysicsDef def = onScreenPlane(plane);
+    def.fast.gliding_pucks = false;
+    auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
+    w->addPuck(puckBody(), Pose2{0.5, 0.5, 0.3}, 0.002);  // dropped from 2 mm
+    for (int i = 0; i < 200; ++i) w->step();
+    return w->puckPose(0);
+  };
+  const Iso3 plane = rest(true);
+  EXPECT_NEAR(plane.translation().z(), rest(false).translation().z(), 1e-4);
+  EXPECT_NEAR(plane.translation().z(), 0.0, 5e-4);
+  EXPECT_NEAR(Eigen::AngleAxisd(plane.linear()).angle(), 0.3, 1e-3);  // level, not tipped
+}
+
+// Full ignores the keys; at fast each changes how a robot meets a puck or the screen.
+TEST(FlatPuckContacts, OnlyFastFindsContactsFlat) {
+  auto hash = [](const desc::PhysicsDef& def) {
+    PhysicsWorld w(def, arenaBody());
+    w.addRobot(robotBody(), desc::DriveDef{}, Pose2{0.40, 0.46, 0.0});
+    w.addPuck(puckBody(), Pose2{0.50, 0.46, 0.0});
+    for (int i = 0; i < 100; ++i) {
+      w.setBeltSpeeds(0, 0.2, 0.2);
+      w.step();
+    }
+    return w.stateHash();
+  };
+  desc::PhysicsDef full_plane = onScreenPlane(true);
+  full_plane.fidelity = desc::Fidelity::Full;
+  const std::uint64_t full = hash(fastWith(false, desc::Fidelity::Full));
+  EXPECT_EQ(hash(fastWith(true, desc::Fidelity::Full)), full);
+  EXPECT_EQ(hash(full_plane), full);
+  EXPECT_NE(hash(fastWith(true)), hash(fastWith(false)));
+  EXPECT_NE(hash(onScreenPlane(true)), hash(onScreenPlane(false)));
+  desc::PhysicsDef full_robots = fastWith(false, desc::Fidelity::Full);
+  full_robots.fast.flat_robot_contacts = true;
+  EXPECT_EQ(hash(full_robots), full);
+}
+
+}  // namespace
+}  // namespace zt::phys
