@@ -37,6 +37,11 @@ float delayed(std::deque<float>& queue, float value, int length) {
   return queue.front();
 }
 
+// Where the ray (o, d), headed down, stops its obstruction test: kScreenClearance above the screen.
+Vec3 stopAboveScreen(const Vec3& o, const Vec3& d) {
+  return o + d * ((o.z() - kScreenClearance) / -d.z());
+}
+
 }  // namespace
 
 TvScreen::TvScreen(const desc::ArenaDef& arena)
@@ -95,9 +100,12 @@ double illuminance(const phys::PhysicsWorld& world, const TvScreen& screen, cons
     const Vec3 d = sensor.linear() * local;
     if (o.z() <= kScreenClearance || d.z() >= 0.0) continue;  // looks away from the screen
     const Vec3 on_screen = o + d * (o.z() / -d.z());
-    const Vec3 stop = o + d * ((o.z() - kScreenClearance) / -d.z());
-    if (!near.empty() && world.rayHitsAny(near, o, stop)) continue;
-    sum += screen.luminance(on_screen.x(), on_screen.y());
+    const double luminance = screen.luminance(on_screen.x(), on_screen.y());
+    // A ray that meets the screen where it gives no light (the bezel) adds nothing whether it is
+    // blocked or not (the sum is never -0), so its obstruction test, the costly part, is skipped.
+    if (luminance == 0.0) continue;
+    if (!near.empty() && world.rayHitsAny(near, o, stopAboveScreen(o, d))) continue;
+    sum += luminance;
   }
   const double s = std::sin(half_angle);
   return std::numbers::pi * (sum / static_cast<double>(directions.size())) * s * s;

@@ -45,6 +45,7 @@ struct PixelBox {
 struct GeometricPixy::Impl {
   desc::CameraDef def;
   Lens lens;
+  double max_field_angle = 0.0;  // rad, lens.maxFieldAngle(), computed once: the lens is fixed
   int width = 0;
   int height = 0;
   Iso3 camera_in_body = Iso3::Identity();
@@ -83,6 +84,7 @@ struct GeometricPixy::Impl {
   Impl(const desc::WorldDescription& w)
       : def(w.camera),
         lens(w.camera.lens),
+        max_field_angle(lens.maxFieldAngle()),
         width(w.camera.lens.width),
         height(w.camera.lens.height),
         robot_solid(w.robots.body) {
@@ -215,7 +217,6 @@ struct GeometricPixy::Impl {
 
   // Step 1: the objects worth drawing, far first.
   void collect(const phys::PhysicsWorld& ph, int robot, const Iso3& cam_inv, const Vec3& robot_xy) {
-    const double max_angle = lens.maxFieldAngle();
     const auto consider = [&](Kind kind, int index, const Iso3& pose, const Outline& o,
                               double range) {
       if (o.empty()) return;
@@ -226,7 +227,7 @@ struct GeometricPixy::Impl {
       const double r = o.radius();
       if (dist > r) {
         const double off_axis = std::acos(std::clamp(cc.z() / dist, -1.0, 1.0));
-        if (off_axis > max_angle + std::asin(r / dist)) return;
+        if (off_axis > max_field_angle + std::asin(r / dist)) return;
       }
       const auto label =
           static_cast<std::uint16_t>(1 + (kind == Kind::Puck ? index : ph.puckCount() + index));
@@ -364,17 +365,21 @@ struct GeometricPixy::Impl {
     const int w = obj.box.x1 - obj.box.x0 + 1, h = obj.box.y1 - obj.box.y0 + 1;
     Cell c{obj.box.x0 + cx * w / nx, obj.box.x0 + (cx + 1) * w / nx, obj.box.y0 + cy * h / ny,
            obj.box.y0 + (cy + 1) * h / ny};
+    // The first of the object's pixels in raster order at the least distance from the centre.
+    // Distances are exact here (sums of squares of small half-integers), so each row's candidate
+    // is its pixel nearest mx (the left one of a tie, as a raster scan keeps it), and a row whose
+    // vertical distance alone reaches the best so far cannot improve on it.
     const double mx = 0.5 * (c.xa + c.xb), my = 0.5 * (c.ya + c.yb);
     double best = std::numeric_limits<double>::infinity();
     for (int y = c.ya; y < c.yb; ++y) {
-      for (int x = c.xa; x < c.xb; ++x) {
-        if (labels[at(x, y)] != obj.label) continue;
-        const double d2 = (x + 0.5 - mx) * (x + 0.5 - mx) + (y + 0.5 - my) * (y + 0.5 - my);
-        if (d2 < best) {
-          best = d2;
-          c.sx = x;
-          c.sy = y;
-        }
+      if (!((y + 0.5 - my) * (y + 0.5 - my) < best)) continue;
+      const int x = nearestColumnWith(labels.data() + at(0, y), c.xa, c.xb, obj.label);
+      if (x < 0) continue;
+      const double d2 = (x + 0.5 - mx) * (x + 0.5 - mx) + (y + 0.5 - my) * (y + 0.5 - my);
+      if (d2 < best) {
+        best = d2;
+        c.sx = x;
+        c.sy = y;
       }
     }
     return c;
@@ -425,6 +430,10 @@ struct GeometricPixy::Impl {
     hide(obj, Cell{obj.box.x0, obj.box.x1 + 1, obj.box.y0, obj.box.y1 + 1});
   }
 
+  // resolveOcclusion's per-object scratch, kept so that it is allocated once, not per object.
+  std::vector<std::optional<Cell>> cells;
+  std::vector<int> verdicts;  // per cell: -1 = not cast, 0 = in sight, 1 = hidden
+
   // Step 4 on a grid of up to kRayGrid x kRayGrid cells. The four corner cells and the centre
   // one are probed first; when they agree the whole footprint takes their verdict (an object
   // wholly in sight or wholly hidden, the common cases), else every cell casts its own ray.
@@ -433,7 +442,7 @@ struct GeometricPixy::Impl {
     const int nx = std::min(kRayGrid, obj.box.x1 - obj.box.x0 + 1);
     const int ny = std::min(kRayGrid, obj.box.y1 - obj.box.y0 + 1);
     const std::size_t count = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
-    std::vector<std::optional<Cell>> cells(count);
+    cells.assign(count, std::nullopt);
     const auto cell = [&](std::size_t k) -> const Cell& {
       if (!cells[k]) {
         const int i = static_cast<int>(k);
@@ -441,10 +450,10 @@ struct GeometricPixy::Impl {
       }
       return *cells[k];
     };
-    std::vector<int> verdict(count, -1);  // -1 = not cast, 0 = in sight, 1 = hidden
+    verdicts.assign(count, -1);
     const auto cast = [&](std::size_t k) {
-      if (verdict[k] < 0 && cell(k).sx >= 0) verdict[k] = blocked(occluders, obj, cell(k), cam);
-      return verdict[k];
+      if (verdicts[k] < 0 && cell(k).sx >= 0) verdicts[k] = blocked(occluders, obj, cell(k), cam);
+      return verdicts[k];
     };
     const std::size_t last = count - 1;
     const std::size_t probes[] = {0, static_cast<std::size_t>(nx - 1),

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -90,6 +91,24 @@ struct Column {
     return std::min(z0, z1) <= top + margin;
   }
 };
+
+// Of columns [xa, xb) of an image row (xa >= 0), the one nearest the span's centre (xa + xb) / 2
+// whose value is `value`, the left one of two as near; -1 when none is. The left half is read
+// from the centre outward, then the right half only as far as it could still be strictly nearer:
+// never more reads than a scan of the span, and few in a filled row.
+inline int nearestColumnWith(const std::uint16_t* row, int xa, int xb, std::uint16_t value) {
+  if (xa >= xb) return -1;
+  const int twice_centre = xa + xb;
+  const int centre_left = (twice_centre - 1) / 2;  // the centre's column, or the left of the two
+  int left = centre_left;
+  while (left >= xa && row[left] != value) --left;
+  // Column twice_centre - 1 - left mirrors `left` about the centre: as near, so the left one wins.
+  const int right_end = left >= xa ? std::min(xb, twice_centre - 1 - left) : xb;
+  for (int right = centre_left + 1; right < right_end; ++right) {
+    if (row[right] == value) return right;
+  }
+  return left >= xa ? left : -1;
+}
 
 // Two columns around a robot's collision shapes: those wholly below `split` (m: skirt, chassis,
 // tracks) and the rest (marker, post, Pixy).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <utility>
 
 namespace zt::vision {
 
@@ -34,8 +35,11 @@ void mergeRuns(BlobList& a, BlobList& b, BlobList& out, std::size_t run) {
 // SortFinished(): split the list in halves (the first half gets n / 2, or everything when n is
 // 1), then bottom-up merge passes that alternate their output between two lists. It is not a
 // stable sort, so it is reproduced rather than replaced by std::stable_sort.
-std::vector<AssembledBlob> firmwareAreaSort(const std::vector<AssembledBlob>& list) {
-  const std::size_t half = list.size() < 2 ? list.size() : list.size() / 2;
+std::vector<AssembledBlob> firmwareAreaSort(std::vector<AssembledBlob> list) {
+  // With fewer than two blobs (most signatures, most frames) the second half is empty, no merge
+  // pass runs and the list comes back as it was: returned at once, without building the deques.
+  if (list.size() < 2) return list;
+  const std::size_t half = list.size() / 2;
   BlobList a(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(half));
   BlobList b(list.begin() + static_cast<std::ptrdiff_t>(half), list.end());
   for (std::size_t run = 1; !b.empty(); run *= 2) {
@@ -94,7 +98,7 @@ std::vector<AssembledBlob> BlobAssembler::finish() {
   finished_.clear();
   cur_ = 0;
   row_ = kNoRow;
-  return firmwareAreaSort(list);
+  return firmwareAreaSort(std::move(list));
 }
 
 // RewindCurrent(): a new row starts the scan at the leftmost blob. Like the firmware, a blob is

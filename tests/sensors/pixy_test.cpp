@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "description/world_loader.hpp"
 #include "sensors/camera_factory.hpp"
+#include "sensors/pixy_geometry.hpp"
 #include "support/published_line.hpp"
 
 namespace zt::sensors {
@@ -184,6 +187,36 @@ TEST(GeometricPixy, FramesAreDeterministic) {
   for (int k = 0; k < 6; ++k) s.puckAt(0.2 + 0.05 * k, -0.2 + 0.07 * k);
   s.robotAt(0.35, 0.1, 0.5);
   EXPECT_EQ(s.frame(), s.frame());
+}
+
+// What the occlusion cells used before nearestColumnWith: a left-to-right scan keeping the first
+// column at the least distance from the span's centre.
+int nearestColumnByScan(const std::vector<std::uint16_t>& row, int xa, int xb,
+                        std::uint16_t value) {
+  int best = -1;
+  for (int x = xa; x < xb; ++x) {
+    if (row[static_cast<std::size_t>(x)] != value) continue;
+    if (best < 0 || std::abs(2 * x + 1 - (xa + xb)) < std::abs(2 * best + 1 - (xa + xb))) best = x;
+  }
+  return best;
+}
+
+TEST(NearestColumnWith, AgreesWithALeftToRightScanOnEveryRowOfUpToTenColumns) {
+  constexpr std::uint16_t kValue = 3;
+  for (int width = 1; width <= 10; ++width) {
+    for (unsigned bits = 0; bits < (1u << width); ++bits) {
+      std::vector<std::uint16_t> row(static_cast<std::size_t>(width));
+      for (int x = 0; x < width; ++x)
+        row[static_cast<std::size_t>(x)] = (bits >> x) & 1u ? kValue : 7;
+      for (int xa = 0; xa <= width; ++xa) {
+        for (int xb = xa; xb <= width; ++xb) {
+          ASSERT_EQ(nearestColumnWith(row.data(), xa, xb, kValue),
+                    nearestColumnByScan(row, xa, xb, kValue))
+              << "width " << width << " bits " << bits << " span [" << xa << ", " << xb << ")";
+        }
+      }
+    }
+  }
 }
 
 TEST(PixyRange, PuckRangeIsTheDistanceToItsNearEdge) {
