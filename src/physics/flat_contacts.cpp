@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <numbers>
 
 #include "core/geometry.hpp"
 
@@ -50,7 +51,7 @@ std::vector<btVector3> verticesOf(const btCollisionShape& shape) {
       const btScalar r = static_cast<const btSphereShape&>(shape).getRadius();
       std::vector<btVector3> v{btVector3(0, 0, -r), btVector3(0, 0, r)};
       for (int i = 0; i < kSphereSides; ++i) {
-        const double a = 2.0 * M_PI * i / kSphereSides;
+        const double a = 2.0 * std::numbers::pi * i / kSphereSides;
         v.emplace_back(r * btScalar(std::cos(a)), r * btScalar(std::sin(a)), 0);
       }
       return v;
