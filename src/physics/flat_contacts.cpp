@@ -265,6 +265,11 @@ ScreenPlaneAlgorithm::~ScreenPlaneAlgorithm() {
     if (m) m_dispatcher->releaseManifold(m);
 }
 
+bool ScreenPlaneAlgorithm::handles(const Outlines& body) {
+  return std::all_of(body.parts.begin(), body.parts.end(),
+                     [](const Outline& part) { return part.child < kMaxChildren; });
+}
+
 void ScreenPlaneAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
   for (btPersistentManifold* m : manifolds_)
     if (m) manifolds.push_back(m);
@@ -287,7 +292,6 @@ void ScreenPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* body
   const btVector3 normal_on_1 = screen_is_1 ? btVector3(0, 0, 1) : btVector3(0, 0, -1);
   for (const Outline& part : outlines.parts) {
     const int slot = std::max(part.child, 0);
-    if (slot >= kMaxChildren) continue;
     btScalar lowest = BT_LARGE_FLOAT;
     for (const btVector3& v : part.vertices) lowest = std::min(lowest, row_z.dot(v));
     lowest += lift - part.sphere_radius;
@@ -330,7 +334,8 @@ btCollisionAlgorithm* FlatCreateFunc::CreateCollisionAlgorithm(
     void* memory = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(FlatContactAlgorithm));
     return new (memory) FlatContactAlgorithm(ci, outlines_of);
   }
-  if (whole_bodies && is_screen && (is_screen(a) != is_screen(b))) {
+  if (whole_bodies && is_screen && is_screen(a) != is_screen(b) &&
+      ScreenPlaneAlgorithm::handles(*outlines_of(is_screen(b) ? a : b))) {
     void* memory = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(ScreenPlaneAlgorithm));
     return new (memory) ScreenPlaneAlgorithm(ci, outlines_of, is_screen(b));
   }

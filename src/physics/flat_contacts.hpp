@@ -96,6 +96,10 @@ class ScreenPlaneAlgorithm : public btActivatingCollisionAlgorithm {
   }
   void getAllContactManifolds(btManifoldArray& manifolds) override;
 
+  // Whether every one of a body's parts has a manifold slot here (Bullet's algorithm takes the
+  // pair otherwise).
+  static bool handles(const Outlines& body);
+
  private:
   static constexpr int kMaxChildren = 16;
   OutlinesOf outlines_of_;

@@ -175,6 +175,25 @@ TEST(ScreenPlaneContacts, NonGlidingPuckRestsOnTheFaceAtBulletsHeight) {
   EXPECT_NEAR(Eigen::AngleAxisd(plane.linear()).angle(), 0.3, 1e-3);  // level, not tipped
 }
 
+// A body of more shapes than the screen-plane algorithm has slots for is left to Bullet's
+// algorithm whole: this one stands on its 17th shape only, and it stays on the screen.
+TEST(ScreenPlaneContacts, BodyOfManyShapesStandsOnItsLastOne) {
+  desc::BodyDescription body = puckBody();
+  body.shapes.clear();
+  for (int i = 0; i < 16; ++i) {
+    body.shapes.push_back(zt::testing::box("puck", Vec3(0.01, 0.01, 0.005),
+                                           Vec3(0.01 * (i % 4), 0.01 * (i / 4), 0.05)));
+  }
+  body.shapes.push_back(
+      zt::testing::box("puck", Vec3(0.04, 0.04, 0.01), Vec3(0.015, 0.015, 0.005)));
+  desc::PhysicsDef def = onScreenPlane(true);
+  def.fast.gliding_pucks = false;
+  auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
+  w->addPuck(body, Pose2{0.5, 0.5, 0.0}, 0.002);
+  for (int i = 0; i < 200; ++i) w->step();  // 1 s
+  EXPECT_NEAR(w->puckPose(0).translation().z(), 0.0, 5e-4);
+}
+
 // Full ignores the keys; at fast each changes how a robot meets a puck or the screen.
 TEST(FlatPuckContacts, OnlyFastFindsContactsFlat) {
   auto hash = [](const desc::PhysicsDef& def) {
