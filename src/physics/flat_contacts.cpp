@@ -70,17 +70,18 @@ void addOutline(const btCollisionShape& shape, const btTransform& in_frame, int 
   o.child = child;
   o.bottom = BT_LARGE_FLOAT;
   o.top = -BT_LARGE_FLOAT;
+  const bool sphere = shape.getShapeType() == SPHERE_SHAPE_PROXYTYPE;
+  if (sphere) {  // it meets the screen by its centre and radius
+    o.sphere_radius = static_cast<const btSphereShape&>(shape).getRadius();
+    o.vertices = {in_frame.getOrigin()};
+  }
   std::vector<Vec2> xy;
   for (const btVector3& v : verticesOf(shape)) {
     const btVector3 p = in_frame * v;
     xy.emplace_back(p.x(), p.y());
     o.bottom = std::min(o.bottom, p.z());
     o.top = std::max(o.top, p.z());
-    o.vertices.push_back(p);
-  }
-  if (shape.getShapeType() == SPHERE_SHAPE_PROXYTYPE) {
-    o.sphere_radius = static_cast<const btSphereShape&>(shape).getRadius();
-    o.vertices = {in_frame.getOrigin()};
+    if (!sphere) o.vertices.push_back(p);
   }
   const std::vector<Vec2> hull = convexHull(std::move(xy));
   if (hull.size() < 3) return;  // no area seen from above: nothing to meet in the plane
@@ -188,30 +189,39 @@ Outlines outlinesOf(const btCollisionShape& shape, const btTransform& frame) {
   return out;
 }
 
+OwnManifoldsAlgorithm::~OwnManifoldsAlgorithm() {
+  for (btPersistentManifold* m : manifolds_)
+    if (m) m_dispatcher->releaseManifold(m);
+}
+
+void OwnManifoldsAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
+  for (btPersistentManifold* m : manifolds_)
+    if (m) manifolds.push_back(m);
+}
+
+btPersistentManifold* OwnManifoldsAlgorithm::manifoldIn(int slot,
+                                                        const btCollisionObjectWrapper* body0,
+                                                        const btCollisionObjectWrapper* body1) {
+  btPersistentManifold*& m = manifolds_[slot];
+  if (!m)
+    m = m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+  return m;
+}
+
 FlatContactAlgorithm::FlatContactAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                            OutlinesOf outlines_of)
-    : btActivatingCollisionAlgorithm(ci), outlines_of_(outlines_of) {}
-
-FlatContactAlgorithm::~FlatContactAlgorithm() {
-  if (manifold_) m_dispatcher->releaseManifold(manifold_);
-}
-
-void FlatContactAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
-  if (manifold_) manifolds.push_back(manifold_);
-}
+    : OwnManifoldsAlgorithm(ci), outlines_of_(outlines_of) {}
 
 void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
                                             const btCollisionObjectWrapper* body1,
                                             const btDispatcherInfo&, btManifoldResult* out) {
-  if (!manifold_)
-    manifold_ =
-        m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
-  out->setPersistentManifold(manifold_);
+  btPersistentManifold* manifold = manifoldIn(0, body0, body1);  // one a pair
+  out->setPersistentManifold(manifold);
   const Outlines& outlines_a = *outlines_of_(body0->getCollisionObject());
   const Outlines& outlines_b = *outlines_of_(body1->getCollisionObject());
   const btTransform ta = body0->getWorldTransform() * outlines_a.frame;
   const btTransform tb = body1->getWorldTransform() * outlines_b.frame;
-  const btScalar threshold = manifold_->getContactBreakingThreshold();
+  const btScalar threshold = manifold->getContactBreakingThreshold();
   thread_local Placed pa, pb;  // reused: Bullet collides one pair at a time
   for (const Outline& a : outlines_a.parts) {
     for (const Outline& b : outlines_b.parts) {
@@ -256,23 +266,11 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
 
 ScreenPlaneAlgorithm::ScreenPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                            OutlinesOf outlines_of, bool screen_is_body1)
-    : btActivatingCollisionAlgorithm(ci),
-      outlines_of_(outlines_of),
-      screen_is_body1_(screen_is_body1) {}
-
-ScreenPlaneAlgorithm::~ScreenPlaneAlgorithm() {
-  for (btPersistentManifold* m : manifolds_)
-    if (m) m_dispatcher->releaseManifold(m);
-}
+    : OwnManifoldsAlgorithm(ci), outlines_of_(outlines_of), screen_is_body1_(screen_is_body1) {}
 
 bool ScreenPlaneAlgorithm::handles(const Outlines& body) {
   return std::all_of(body.parts.begin(), body.parts.end(),
-                     [](const Outline& part) { return part.child < kMaxChildren; });
-}
-
-void ScreenPlaneAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
-  for (btPersistentManifold* m : manifolds_)
-    if (m) manifolds.push_back(m);
+                     [](const Outline& part) { return part.child < kSlots; });
 }
 
 void ScreenPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
@@ -281,9 +279,13 @@ void ScreenPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* body
   const bool screen_is_1 = screen_is_body1_;
   const btCollisionObjectWrapper* body = screen_is_1 ? body0 : body1;
   const btCollisionObjectWrapper* screen = screen_is_1 ? body1 : body0;
-  btVector3 lo, hi;
-  screen->getCollisionShape()->getAabb(screen->getWorldTransform(), lo, hi);
-  const btScalar face = hi.z();  // m, the top face's height (the screen box is level)
+  if (!face_known_) {  // the screen does not move: its face is found once a pair
+    btVector3 lo, hi;
+    screen->getCollisionShape()->getAabb(screen->getWorldTransform(), lo, hi);
+    face_ = hi.z();  // the screen box is level
+    face_known_ = true;
+  }
+  const btScalar face = face_;
   const Outlines& outlines = *outlines_of_(body->getCollisionObject());
   const btTransform pose = body->getWorldTransform() * outlines.frame;
   const btVector3 row_z(pose.getBasis()[2]);
@@ -295,11 +297,8 @@ void ScreenPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* body
     btScalar lowest = BT_LARGE_FLOAT;
     for (const btVector3& v : part.vertices) lowest = std::min(lowest, row_z.dot(v));
     lowest += lift - part.sphere_radius;
-    btPersistentManifold*& manifold = manifolds_[slot];
-    if (!manifold && lowest > 0) continue;  // apart, and no points to keep
-    if (!manifold)
-      manifold =
-          m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+    if (!hasManifold(slot) && lowest > 0) continue;  // apart, and no points to keep
+    btPersistentManifold* manifold = manifoldIn(slot, body0, body1);  // one a child
     out->setPersistentManifold(manifold);
     const btScalar threshold = manifold->getContactBreakingThreshold();
     const bool touches = part.sphere_radius > 0 ? lowest <= threshold : lowest <= 0;

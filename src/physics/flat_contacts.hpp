@@ -47,6 +47,29 @@ Outlines outlinesOf(const btCollisionShape& shape, const btTransform& frame);
 
 using OutlinesOf = const Outlines* (*)(const btCollisionObject*);
 
+// What the two algorithms below share: no continuous collision detection (as for every pair in
+// the twin) and manifolds of their own, made on first use and released with the pair.
+class OwnManifoldsAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  using btActivatingCollisionAlgorithm::btActivatingCollisionAlgorithm;
+  ~OwnManifoldsAlgorithm() override;
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override;
+
+ protected:
+  static constexpr int kSlots = 16;
+  // The manifold in `slot` (0 .. kSlots - 1), made for the pair if it has none yet.
+  btPersistentManifold* manifoldIn(int slot, const btCollisionObjectWrapper* body0,
+                                   const btCollisionObjectWrapper* body1);
+  bool hasManifold(int slot) const { return manifolds_[slot] != nullptr; }
+
+ private:
+  btPersistentManifold* manifolds_[kSlots] = {};
+};
+
 // A gliding puck cannot leave the screen's plane, so wherever it meets another body the contact
 // lies in that plane: the two outlines' overlap in 2-D (separating axis over their edge normals,
 // the incident edge clipped against the reference edge, as in Box2D's polygon manifold), placed at
@@ -56,23 +79,16 @@ using OutlinesOf = const Outlines* (*)(const btCollisionObject*);
 // path, a pair gets points only while its outlines overlap, each clipped point within the
 // manifold's breaking threshold, and Bullet's manifold keeps them from step to step. One manifold
 // a pair: a puck meets at most two of a robot's shapes at once (skirt circle and wedge).
-class FlatContactAlgorithm : public btActivatingCollisionAlgorithm {
+class FlatContactAlgorithm : public OwnManifoldsAlgorithm {
  public:
   FlatContactAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, OutlinesOf outlines_of);
-  ~FlatContactAlgorithm() override;
 
   void processCollision(const btCollisionObjectWrapper* body0,
                         const btCollisionObjectWrapper* body1, const btDispatcherInfo& info,
                         btManifoldResult* out) override;
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return 1;  // no continuous collision detection, as for every pair in the twin
-  }
-  void getAllContactManifolds(btManifoldArray& manifolds) override;
 
  private:
   OutlinesOf outlines_of_;
-  btPersistentManifold* manifold_ = nullptr;
 };
 
 // The screen is a box whose top face every robot stands on, inside the arena's walls: a body's
@@ -81,30 +97,24 @@ class FlatContactAlgorithm : public btActivatingCollisionAlgorithm {
 // against the screen box. Each child keeps its own manifold, as under Bullet's compound algorithm
 // (six track spheres need six points); like Bullet's polyhedral path, a polyhedron gets points only
 // while it reaches the face, then every vertex within the breaking threshold; a sphere within it.
-class ScreenPlaneAlgorithm : public btActivatingCollisionAlgorithm {
+class ScreenPlaneAlgorithm : public OwnManifoldsAlgorithm {
  public:
   ScreenPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, OutlinesOf outlines_of,
                        bool screen_is_body1);
-  ~ScreenPlaneAlgorithm() override;
 
   void processCollision(const btCollisionObjectWrapper* body0,
                         const btCollisionObjectWrapper* body1, const btDispatcherInfo& info,
                         btManifoldResult* out) override;
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return 1;
-  }
-  void getAllContactManifolds(btManifoldArray& manifolds) override;
 
   // Whether every one of a body's parts has a manifold slot here (Bullet's algorithm takes the
   // pair otherwise).
   static bool handles(const Outlines& body);
 
  private:
-  static constexpr int kMaxChildren = 16;
   OutlinesOf outlines_of_;
   bool screen_is_body1_;
-  btPersistentManifold* manifolds_[kMaxChildren] = {};  // by compound child (0 for a plain shape)
+  bool face_known_ = false;
+  btScalar face_ = 0;  // m, the screen's top face's height
 };
 
 // Sends each top-level pair that meets in the plane (flat) to FlatContactAlgorithm, each pair of
