@@ -22,6 +22,10 @@
 namespace zt::phys {
 namespace {
 
+// m: hull corners closer than this are one corner. A prism's top and bottom vertices, carried into
+// the upright frame, can land a float's rounding apart, and the edge between them has no direction:
+// its normal would be a separating axis pointing anywhere.
+constexpr double kSameCorner = 1e-6;
 constexpr int kSphereSides = 16;  // a track sphere's outline (0.1 mm inside its circle at 4 mm)
 // m: a pair's second outline is the reference only when it shows the pair this much farther apart
 // than the first, so the reference edge does not flip between steps on a tie (Box2D's 0.1 slop).
@@ -64,6 +68,15 @@ std::vector<btVector3> verticesOf(const btCollisionShape& shape) {
   }
 }
 
+// The hull's corners without the near-duplicates kSameCorner merges (first and last included).
+std::vector<Vec2> distinctCorners(const std::vector<Vec2>& hull) {
+  std::vector<Vec2> out;
+  for (const Vec2& c : hull)
+    if (out.empty() || (c - out.back()).norm() > kSameCorner) out.push_back(c);
+  while (out.size() > 1 && (out.back() - out.front()).norm() <= kSameCorner) out.pop_back();
+  return out;
+}
+
 void addOutline(const btCollisionShape& shape, const btTransform& in_frame, int child,
                 std::vector<Outline>& out) {
   Outline o;
@@ -83,7 +96,7 @@ void addOutline(const btCollisionShape& shape, const btTransform& in_frame, int 
     o.top = std::max(o.top, p.z());
     if (!sphere) o.vertices.push_back(p);
   }
-  const std::vector<Vec2> hull = convexHull(std::move(xy));
+  const std::vector<Vec2> hull = distinctCorners(convexHull(std::move(xy)));
   if (hull.size() < 3) return;  // no area seen from above: nothing to meet in the plane
   for (const Vec2& c : hull) o.corners.emplace_back(btScalar(c.x()), btScalar(c.y()), 0);
   for (const btVector3& c : o.corners) o.centre += c;

@@ -1,7 +1,12 @@
 // physics.fast.flat_puck_contacts: a gliding puck's contacts found in the screen's plane
 // (physics/flat_contacts.hpp), against Bullet's compound and polyhedral contacts.
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -130,6 +135,87 @@ TEST(FlatPuckContacts, RobotDrivenIntoAWallStopsAtItsFaceWithFlatRobotContacts) 
   EXPECT_NEAR(flat.x(), 1.649 - 0.119, 0.003);  // m: the tip at the wall's face
   EXPECT_NEAR(flat.x(), drive(false).x(), 0.003);
   EXPECT_NEAR(flat.y(), 0.46, 0.002);
+}
+
+// A wedge prism (apex 163 mm ahead, as the 50-degree skirt's), a compound's child whose frame is
+// turned by `tilt` (rad) about y from the upright frame the outlines are built in: its top corners
+// then land a float's rounding from its bottom ones in that frame, as a skirt piece's do on a
+// robot, whose principal frame is not quite upright.
+struct TiltedWedge {
+  btConvexHullShape wedge;
+  btCompoundShape robot;
+  Outlines outlines;
+  explicit TiltedWedge(double tilt) {
+    for (const btScalar z : {0.002f, 0.027f}) {
+      wedge.addPoint(btVector3(0.1633f, 0, z), false);
+      wedge.addPoint(btVector3(0.0292f, 0.0625f, z), false);
+      wedge.addPoint(btVector3(0.0292f, -0.0625f, z), false);
+    }
+    wedge.recalcLocalAabb();
+    wedge.setMargin(0.0001f);
+    robot.addChildShape(btTransform::getIdentity(), &wedge);
+    const btTransform upright(btQuaternion(btVector3(0, 1, 0), btScalar(tilt)));
+    outlines = outlinesOf(robot, upright);
+  }
+};
+
+TEST(FlatPuckContacts, PrismsTopAndBottomCornersARoundingApartAreOneCorner) {
+  for (int k = 1; k <= 20; ++k) {
+    const TiltedWedge w(1e-7 * k);
+    ASSERT_EQ(w.outlines.parts.size(), 1u);
+    EXPECT_EQ(w.outlines.parts.front().corners.size(), 3u) << "tilt " << 1e-7 * k;
+  }
+}
+
+// A plate overlapping that wedge's apex by 1 mm: its points closer than 0 from
+// FlatContactAlgorithm.
+int flatPointsOfPlateAtApex(const TiltedWedge& w) {
+  static const Outlines* wedge_outlines;
+  static Outlines plate_outlines;
+  btBoxShape plate(btVector3(0.0159f, 0.0159f, 0.0016f));
+  plate.setMargin(0.0001f);
+  wedge_outlines = &w.outlines;
+  plate_outlines = outlinesOf(plate, btTransform::getIdentity());
+  btCollisionObject robot_obj, plate_obj;
+  robot_obj.setCollisionShape(const_cast<btCompoundShape*>(&w.robot));
+  plate_obj.setCollisionShape(&plate);
+  // On the screen, where the world's coordinates swallow the rounding: that edge's two ends become
+  // one point, and its normal is not a number.
+  const btTransform at(btQuaternion::getIdentity(), btVector3(0.5f, 0.464f, 0));
+  robot_obj.setWorldTransform(at * w.outlines.frame.inverse());  // the upright frame level
+  plate_obj.setWorldTransform(at * btTransform(btQuaternion::getIdentity(),
+                                               btVector3(0.1633f + 0.0159f - 0.001f, 0, 0.0016f)));
+  robot_obj.setUserPointer(nullptr);
+  plate_obj.setUserPointer(&plate_outlines);
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  FlatCreateFunc funcs[4];
+  useFlatContacts(
+      dispatcher, config, funcs,
+      [](const btCollisionObject*, const btCollisionObject*) { return true; }, nullptr,
+      [](const btCollisionObject* o) {
+        return o->getUserPointer() ? static_cast<const Outlines*>(o->getUserPointer())
+                                   : wedge_outlines;
+      });
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  world.addCollisionObject(&robot_obj);
+  world.addCollisionObject(&plate_obj);
+  world.performDiscreteCollisionDetection();
+  int points = 0;
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    for (int j = 0; j < m->getNumContacts(); ++j) points += m->getContactPoint(j).getDistance() < 0;
+  }
+  world.removeCollisionObject(&plate_obj);
+  world.removeCollisionObject(&robot_obj);
+  return points;
+}
+
+// The plate meets the apex in the plane whatever the rounding: an edge of no length between two
+// such corners would have a normal pointing anywhere, a false separating axis.
+TEST(FlatPuckContacts, PlateMeetsTheApexOfAPrismWhoseCornersAreARoundingApart) {
+  for (int k = 1; k <= 20; ++k) EXPECT_GT(flatPointsOfPlateAtApex(TiltedWedge(1e-7 * k)), 0) << k;
 }
 
 desc::PhysicsDef onScreenPlane(bool plane) {
