@@ -244,6 +244,11 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
       const btScalar hi = std::min(ta.getOrigin().z() + a.top, tb.getOrigin().z() + b.top);
       if (lo >= hi) continue;
       const btScalar h = btScalar(0.5) * (lo + hi);  // m, where the contact points lie
+      // m: how far apart vertically would part them (a thin plate under a skirt's edge: 1.2 mm)
+      const btScalar a_lo = ta.getOrigin().z() + a.bottom, a_hi = ta.getOrigin().z() + a.top;
+      const btScalar b_lo = tb.getOrigin().z() + b.bottom, b_hi = tb.getOrigin().z() + b.top;
+      const btScalar vertical = std::min(a_hi - b_lo, b_hi - a_lo);
+      const bool a_above = a_lo + a_hi > b_lo + b_hi;
       const btScalar za = h - ta.getOrigin().z(), zb = h - tb.getOrigin().z();
       btVector3 gap = ta * btVector3(a.centre.x(), a.centre.y(), za) -
                       tb * btVector3(b.centre.x(), b.centre.y(), zb);
@@ -269,6 +274,13 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
         // Bullet wants the normal from body1 towards body0 and the point on body1.
         const FlatContact& c = contacts[i];
         const btVector3 on_b = b_is_reference ? c.point - n * c.depth : c.point;
+        if (-c.depth > vertical) {
+          // Shallower vertically than across: the separating axis Bullet's SAT takes is vertical
+          // (PhysicsWorld then lays it level between a skirt and a puck, as at full).
+          out->addContactPoint(btVector3(0, 0, a_above ? 1 : -1),
+                               btVector3(on_b.x(), on_b.y(), a_above ? b_hi : b_lo), -vertical);
+          continue;
+        }
         const btVector3 normal_on_b = b_is_reference ? n : -n;
         out->addContactPoint(normal_on_b, btVector3(on_b.x(), on_b.y(), h), c.depth);
       }

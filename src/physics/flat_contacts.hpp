@@ -73,12 +73,15 @@ class OwnManifoldsAlgorithm : public btActivatingCollisionAlgorithm {
 // A gliding puck cannot leave the screen's plane, so wherever it meets another body the contact
 // lies in that plane: the two outlines' overlap in 2-D (separating axis over their edge normals,
 // the incident edge clipped against the reference edge, as in Box2D's polygon manifold), placed at
-// the middle of the shapes' shared height range, with a level normal. This replaces Bullet's
-// compound traversal and 3-D SAT with clipping for every pair a gliding puck is in (and, with
-// physics.fast.flat_robot_contacts, for robots meeting robots and walls). Like Bullet's polyhedral
-// path, a pair gets points only while its outlines overlap, each clipped point within the
-// manifold's breaking threshold, and Bullet's manifold keeps them from step to step. One manifold
-// a pair: a puck meets at most two of a robot's shapes at once (skirt circle and wedge).
+// the middle of the shapes' shared height range, with a level normal; where a point lies deeper
+// across than the vertical distance that would part the shapes (a thin plate pushed under a
+// skirt's edge), the normal is vertical and that distance its depth, as Bullet's SAT chooses the
+// shorter axis. This replaces Bullet's compound traversal and 3-D SAT with clipping for every
+// pair a gliding puck is in (and, with physics.fast.flat_robot_contacts, for robots meeting robots
+// and walls). Like Bullet's polyhedral path, a pair gets points only while its outlines overlap,
+// each clipped point within the manifold's breaking threshold, and Bullet's manifold keeps them
+// from step to step. One manifold a pair: a puck meets at most two of a robot's shapes at once
+// (skirt circle and wedge).
 class FlatContactAlgorithm : public OwnManifoldsAlgorithm {
  public:
   FlatContactAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, OutlinesOf outlines_of);

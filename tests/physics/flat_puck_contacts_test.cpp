@@ -218,6 +218,77 @@ TEST(FlatPuckContacts, PlateMeetsTheApexOfAPrismWhoseCornersAreARoundingApart) {
   for (int k = 1; k <= 20; ++k) EXPECT_GT(flatPointsOfPlateAtApex(TiltedWedge(1e-7 * k)), 0) << k;
 }
 
+// The normal of the deepest point between a skirt-like box (its bottom 2 mm up, as the skirt's)
+// and a plate (3.2 mm) pushed `under` (m) beneath its edge, from the plate towards the box: with
+// Bullet's algorithms, or with FlatContactAlgorithm.
+btVector3 normalOfPlateUnderAnEdge(double under, bool flat) {
+  static Outlines box_outlines, plate_outlines;
+  btBoxShape box(btVector3(0.05f, 0.05f, 0.0125f));
+  btBoxShape plate(btVector3(0.0159f, 0.0159f, 0.0016f));
+  box.setMargin(0.0001f);
+  plate.setMargin(0.0001f);
+  btCompoundShape robot, puck;  // compounds, as the twin's bodies are
+  robot.addChildShape(btTransform::getIdentity(), &box);
+  puck.addChildShape(btTransform::getIdentity(), &plate);
+  box_outlines = outlinesOf(robot, btTransform::getIdentity());
+  plate_outlines = outlinesOf(puck, btTransform::getIdentity());
+  btCollisionObject robot_obj, plate_obj;
+  robot_obj.setCollisionShape(&robot);
+  plate_obj.setCollisionShape(&puck);
+  robot_obj.setWorldTransform(
+      btTransform(btQuaternion::getIdentity(), btVector3(0.5f, 0.5f, 0.0145f)));
+  plate_obj.setWorldTransform(
+      btTransform(btQuaternion::getIdentity(),
+                  btVector3(btScalar(0.5 + 0.05 + 0.0159 - under), 0.5f, 0.0016f)));
+  robot_obj.setUserPointer(&box_outlines);
+  plate_obj.setUserPointer(&plate_outlines);
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  FlatCreateFunc funcs[4];
+  if (flat) {
+    useFlatContacts(
+        dispatcher, config, funcs,
+        [](const btCollisionObject*, const btCollisionObject*) { return true; }, nullptr,
+        [](const btCollisionObject* o) {
+          return static_cast<const Outlines*>(o->getUserPointer());
+        });
+  }
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  world.addCollisionObject(&robot_obj);
+  world.addCollisionObject(&plate_obj);
+  world.performDiscreteCollisionDetection();
+  btVector3 normal(0, 0, 0);
+  btScalar deepest = 0;
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    const btScalar towards_box = m->getBody0() == &robot_obj ? 1 : -1;
+    for (int j = 0; j < m->getNumContacts(); ++j) {
+      const btManifoldPoint& p = m->getContactPoint(j);
+      if (p.getDistance() < deepest) {
+        deepest = p.getDistance();
+        normal = towards_box * p.m_normalWorldOnB;
+      }
+    }
+  }
+  world.removeCollisionObject(&plate_obj);
+  world.removeCollisionObject(&robot_obj);
+  return normal;
+}
+
+// 1 mm under the edge (less than the 1.2 mm of height they share) the plate is pushed out
+// sideways; 3 mm under it, parting them vertically is shorter and the separating axis is
+// vertical, as Bullet's box-box contact finds it (the twin lays that normal level between a
+// skirt and a puck, PhysicsWorld's keepShellNormalLevel; between two pucks it parts nothing).
+TEST(FlatPuckContacts, PlateDeeperUnderAnEdgeThanTheirSharedHeightMeetsItVertically) {
+  for (const bool flat : {false, true}) {
+    const btVector3 shallow = normalOfPlateUnderAnEdge(0.001, flat);
+    EXPECT_NEAR(shallow.x(), -1.0, 1e-3) << (flat ? "flat" : "Bullet");  // back towards the box
+    const btVector3 deep = normalOfPlateUnderAnEdge(0.003, flat);
+    EXPECT_NEAR(deep.z(), 1.0, 1e-3) << (flat ? "flat" : "Bullet");
+  }
+}
+
 desc::PhysicsDef onScreenPlane(bool plane) {
   desc::PhysicsDef def = fastWith(false);
   def.fast.screen_plane_contacts = plane;
