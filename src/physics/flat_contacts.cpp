@@ -240,13 +240,12 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
     for (const Outline& b : outlines_b.parts) {
       // Bodies stay upright here (a gliding puck cannot tip; a robot tilts by a degree or two),
       // so each outline's height range is its body's height plus its own.
-      const btScalar lo = std::max(ta.getOrigin().z() + a.bottom, tb.getOrigin().z() + b.bottom);
-      const btScalar hi = std::min(ta.getOrigin().z() + a.top, tb.getOrigin().z() + b.top);
-      if (lo >= hi) continue;
-      const btScalar h = btScalar(0.5) * (lo + hi);  // m, where the contact points lie
-      // m: how far apart vertically would part them (a thin plate under a skirt's edge: 1.2 mm)
       const btScalar a_lo = ta.getOrigin().z() + a.bottom, a_hi = ta.getOrigin().z() + a.top;
       const btScalar b_lo = tb.getOrigin().z() + b.bottom, b_hi = tb.getOrigin().z() + b.top;
+      const btScalar lo = std::max(a_lo, b_lo), hi = std::min(a_hi, b_hi);
+      if (lo >= hi) continue;
+      const btScalar h = btScalar(0.5) * (lo + hi);  // m, where the contact points lie
+      // m: the vertical distance that would part them (a plate under a skirt's edge: 1.2 mm)
       const btScalar vertical = std::min(a_hi - b_lo, b_hi - a_lo);
       const bool a_above = a_lo + a_hi > b_lo + b_hi;
       const btScalar za = h - ta.getOrigin().z(), zb = h - tb.getOrigin().z();
