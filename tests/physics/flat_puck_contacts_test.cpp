@@ -9,9 +9,11 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "physics/flat_contacts.hpp"
 #include "physics/physics_world.hpp"
@@ -137,6 +139,46 @@ TEST(FlatPuckContacts, RobotDrivenIntoAWallStopsAtItsFaceWithFlatRobotContacts) 
   EXPECT_NEAR(flat.y(), 0.46, 0.002);
 }
 
+// One point of a pair's manifolds: its distance (m, < 0 overlapping) and its normal, pointing
+// towards the first body.
+struct PointSeen {
+  btScalar distance;
+  btVector3 normal;
+};
+
+// Collides two objects once, with Bullet's algorithms or with the flat ones (each object's
+// Outlines at its user pointer), and returns every point of their manifolds.
+std::vector<PointSeen> collideOnce(btCollisionObject& first, btCollisionObject& second, bool flat) {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  FlatCreateFunc funcs[4];
+  if (flat) {
+    useFlatContacts(
+        dispatcher, config, funcs,
+        [](const btCollisionObject*, const btCollisionObject*) { return true; }, nullptr,
+        [](const btCollisionObject* o) {
+          return static_cast<const Outlines*>(o->getUserPointer());
+        });
+  }
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  world.addCollisionObject(&first);
+  world.addCollisionObject(&second);
+  world.performDiscreteCollisionDetection();
+  std::vector<PointSeen> points;
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    const btScalar towards_first = m->getBody0() == &first ? 1 : -1;
+    for (int j = 0; j < m->getNumContacts(); ++j) {
+      const btManifoldPoint& p = m->getContactPoint(j);
+      points.push_back({p.getDistance(), towards_first * p.m_normalWorldOnB});
+    }
+  }
+  world.removeCollisionObject(&second);
+  world.removeCollisionObject(&first);
+  return points;
+}
+
 // A wedge prism (apex 163 mm ahead, as the 50-degree skirt's), a compound's child whose frame is
 // turned by `tilt` (rad) about y from the upright frame the outlines are built in: its top corners
 // then land a float's rounding from its bottom ones in that frame, as a skirt piece's do on a
@@ -169,15 +211,12 @@ TEST(FlatPuckContacts, PrismsTopAndBottomCornersARoundingApartAreOneCorner) {
 
 // A plate overlapping that wedge's apex by 1 mm: its points closer than 0 from
 // FlatContactAlgorithm.
-int flatPointsOfPlateAtApex(const TiltedWedge& w) {
-  static const Outlines* wedge_outlines;
-  static Outlines plate_outlines;
+int flatPointsOfPlateAtApex(TiltedWedge& w) {
   btBoxShape plate(btVector3(0.0159f, 0.0159f, 0.0016f));
   plate.setMargin(0.0001f);
-  wedge_outlines = &w.outlines;
-  plate_outlines = outlinesOf(plate, btTransform::getIdentity());
+  Outlines plate_outlines = outlinesOf(plate, btTransform::getIdentity());
   btCollisionObject robot_obj, plate_obj;
-  robot_obj.setCollisionShape(const_cast<btCompoundShape*>(&w.robot));
+  robot_obj.setCollisionShape(&w.robot);
   plate_obj.setCollisionShape(&plate);
   // On the screen, where the world's coordinates swallow the rounding: that edge's two ends become
   // one point, and its normal is not a number.
@@ -185,44 +224,27 @@ int flatPointsOfPlateAtApex(const TiltedWedge& w) {
   robot_obj.setWorldTransform(at * w.outlines.frame.inverse());  // the upright frame level
   plate_obj.setWorldTransform(at * btTransform(btQuaternion::getIdentity(),
                                                btVector3(0.1633f + 0.0159f - 0.001f, 0, 0.0016f)));
-  robot_obj.setUserPointer(nullptr);
+  robot_obj.setUserPointer(&w.outlines);
   plate_obj.setUserPointer(&plate_outlines);
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  FlatCreateFunc funcs[4];
-  useFlatContacts(
-      dispatcher, config, funcs,
-      [](const btCollisionObject*, const btCollisionObject*) { return true; }, nullptr,
-      [](const btCollisionObject* o) {
-        return o->getUserPointer() ? static_cast<const Outlines*>(o->getUserPointer())
-                                   : wedge_outlines;
-      });
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world(&dispatcher, &broadphase, &config);
-  world.addCollisionObject(&robot_obj);
-  world.addCollisionObject(&plate_obj);
-  world.performDiscreteCollisionDetection();
-  int points = 0;
-  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-    for (int j = 0; j < m->getNumContacts(); ++j) points += m->getContactPoint(j).getDistance() < 0;
-  }
-  world.removeCollisionObject(&plate_obj);
-  world.removeCollisionObject(&robot_obj);
-  return points;
+  const std::vector<PointSeen> points = collideOnce(robot_obj, plate_obj, true);
+  return static_cast<int>(std::count_if(points.begin(), points.end(),
+                                        [](const PointSeen& p) { return p.distance < 0; }));
 }
 
 // The plate meets the apex in the plane whatever the rounding: an edge of no length between two
 // such corners would have a normal pointing anywhere, a false separating axis.
 TEST(FlatPuckContacts, PlateMeetsTheApexOfAPrismWhoseCornersAreARoundingApart) {
-  for (int k = 1; k <= 20; ++k) EXPECT_GT(flatPointsOfPlateAtApex(TiltedWedge(1e-7 * k)), 0) << k;
+  for (int k = 1; k <= 20; ++k) {
+    TiltedWedge w(1e-7 * k);
+    EXPECT_GT(flatPointsOfPlateAtApex(w), 0) << "tilt " << 1e-7 * k;
+  }
 }
 
 // The normal of the deepest point between a skirt-like box (its bottom 2 mm up, as the skirt's)
 // and a plate (3.2 mm) pushed `under` (m) beneath its edge, from the plate towards the box: with
 // Bullet's algorithms, or with FlatContactAlgorithm.
 btVector3 normalOfPlateUnderAnEdge(double under, bool flat) {
-  static Outlines box_outlines, plate_outlines;
+  Outlines box_outlines, plate_outlines;
   btBoxShape box(btVector3(0.05f, 0.05f, 0.0125f));
   btBoxShape plate(btVector3(0.0159f, 0.0159f, 0.0016f));
   box.setMargin(0.0001f);
@@ -242,37 +264,14 @@ btVector3 normalOfPlateUnderAnEdge(double under, bool flat) {
                   btVector3(btScalar(0.5 + 0.05 + 0.0159 - under), 0.5f, 0.0016f)));
   robot_obj.setUserPointer(&box_outlines);
   plate_obj.setUserPointer(&plate_outlines);
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  FlatCreateFunc funcs[4];
-  if (flat) {
-    useFlatContacts(
-        dispatcher, config, funcs,
-        [](const btCollisionObject*, const btCollisionObject*) { return true; }, nullptr,
-        [](const btCollisionObject* o) {
-          return static_cast<const Outlines*>(o->getUserPointer());
-        });
-  }
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world(&dispatcher, &broadphase, &config);
-  world.addCollisionObject(&robot_obj);
-  world.addCollisionObject(&plate_obj);
-  world.performDiscreteCollisionDetection();
   btVector3 normal(0, 0, 0);
-  btScalar deepest = 0;
-  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-    const btScalar towards_box = m->getBody0() == &robot_obj ? 1 : -1;
-    for (int j = 0; j < m->getNumContacts(); ++j) {
-      const btManifoldPoint& p = m->getContactPoint(j);
-      if (p.getDistance() < deepest) {
-        deepest = p.getDistance();
-        normal = towards_box * p.m_normalWorldOnB;
-      }
+  btScalar deepest = 0;  // m
+  for (const PointSeen& p : collideOnce(robot_obj, plate_obj, flat)) {
+    if (p.distance < deepest) {
+      deepest = p.distance;
+      normal = p.normal;  // from the plate towards the box
     }
   }
-  world.removeCollisionObject(&plate_obj);
-  world.removeCollisionObject(&robot_obj);
   return normal;
 }
 
