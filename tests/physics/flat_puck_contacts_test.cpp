@@ -23,15 +23,24 @@ namespace zt::phys {
 namespace {
 
 using zt::testing::arenaBody;
+using zt::testing::physicsAtFastRate;
 using zt::testing::puckBody;
 using zt::testing::robotBody;
 
 desc::PhysicsDef fastWith(bool flat, desc::Fidelity fidelity = desc::Fidelity::Fast) {
-  desc::PhysicsDef def;
-  def.fidelity = fidelity;
-  def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
+  desc::PhysicsDef def = physicsAtFastRate(fidelity);
   def.fast.flat_puck_contacts = flat;
   return def;
+}
+
+// Drives robot 0 straight at 0.2 m/s for `steps` steps; returns the deepest contact of any step.
+double driveStraight(PhysicsWorld& world, int steps) {
+  double deepest = 0.0;  // m
+  for (int i = 0; i < steps; ++i) {
+    world.setBeltSpeeds(0, 0.2, 0.2);  // m/s
+    deepest = std::max(deepest, world.step().max_penetration);
+  }
+  return deepest;
 }
 
 // A brick of a compound, turned 30 degrees and raised: seen from above it is its footprint,
@@ -66,10 +75,7 @@ TEST(FlatPuckContacts, WedgeTurnsAPuckAsideAsBulletsContactsDo) {
     auto w = std::make_unique<PhysicsWorld>(fastWith(flat), arenaBody());
     w->addRobot(robotBody(), desc::DriveDef{}, Pose2{0.30, 0.46, 0.0});  // wedge tip at x 0.419
     w->addPuck(puckBody(), Pose2{0.50, 0.49, 0.0});
-    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s
-      w->setBeltSpeeds(0, 0.2, 0.2);
-      w->step();
-    }
+    driveStraight(*w, 400);  // 2 s at 0.2 m/s
     return w->puckPose(0).translation();
   };
   const Vec3 flat = push(true);
@@ -86,11 +92,7 @@ TEST(FlatPuckContacts, PuckPushedIntoAWallJamsAtItsFace) {
   auto w = std::make_unique<PhysicsWorld>(fastWith(true), arenaBody());
   w->addRobot(robotBody(), desc::DriveDef{}, Pose2{1.30, 0.46, 0.0});  // wedge tip at x 1.419
   w->addPuck(puckBody(), Pose2{1.45, 0.46, 0.0});
-  double deepest = 0.0;            // m
-  for (int i = 0; i < 800; ++i) {  // 4 s at 0.2 m/s: the tip reaches the wall in about 1.2 s
-    w->setBeltSpeeds(0, 0.2, 0.2);
-    deepest = std::max(deepest, w->step().max_penetration);
-  }
+  const double deepest = driveStraight(*w, 800);  // m; 4 s: the tip reaches the wall in 1.2 s
   EXPECT_NEAR(w->puckPose(0).translation().x(), 1.649 - 0.0159, 0.003);
   EXPECT_LT(deepest, 0.003);
 }
@@ -127,10 +129,7 @@ TEST(FlatPuckContacts, RobotDrivenIntoAWallStopsAtItsFaceWithFlatRobotContacts) 
     def.fast.flat_robot_contacts = flat;
     auto w = std::make_unique<PhysicsWorld>(def, arenaBody());
     w->addRobot(robotBody(), desc::DriveDef{}, Pose2{1.40, 0.46, 0.0});  // wedge tip at x 1.519
-    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s: the tip reaches the wall after ~0.65 s
-      w->setBeltSpeeds(0, 0.2, 0.2);
-      w->step();
-    }
+    driveStraight(*w, 400);  // 2 s at 0.2 m/s: the tip reaches the wall after ~0.65 s
     return w->robotPose(0).translation();
   };
   const Vec3 flat = drive(true);
@@ -300,10 +299,7 @@ TEST(ScreenPlaneContacts, RobotStandsAndDrivesAsOnBulletsSphereBoxContacts) {
   auto drive = [](bool plane) {
     auto w = std::make_unique<PhysicsWorld>(onScreenPlane(plane), arenaBody());
     w->addRobot(robotBody(), desc::DriveDef{}, Pose2{0.40, 0.46, 0.0});
-    for (int i = 0; i < 400; ++i) {  // 2 s at 0.2 m/s
-      w->setBeltSpeeds(0, 0.2, 0.2);
-      w->step();
-    }
+    driveStraight(*w, 400);  // 2 s at 0.2 m/s
     return w->robotPose(0).translation();
   };
   const Vec3 plane = drive(true);
@@ -356,10 +352,7 @@ TEST(FlatPuckContacts, OnlyFastFindsContactsFlat) {
     PhysicsWorld w(def, arenaBody());
     w.addRobot(robotBody(), desc::DriveDef{}, Pose2{0.40, 0.46, 0.0});
     w.addPuck(puckBody(), Pose2{0.50, 0.46, 0.0});
-    for (int i = 0; i < 100; ++i) {
-      w.setBeltSpeeds(0, 0.2, 0.2);
-      w.step();
-    }
+    driveStraight(w, 100);
     return w.stateHash();
   };
   desc::PhysicsDef full_plane = onScreenPlane(true);

@@ -11,15 +11,14 @@ namespace zt::phys {
 namespace {
 
 using zt::testing::arenaBody;
+using zt::testing::physicsAtFastRate;
 using zt::testing::puckBody;
 using zt::testing::robotBody;
 
 constexpr double kG = 9.81;  // m/s^2
 
 desc::PhysicsDef gliding(bool on, desc::Fidelity fidelity = desc::Fidelity::Fast) {
-  desc::PhysicsDef def;
-  def.fidelity = fidelity;
-  def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
+  desc::PhysicsDef def = physicsAtFastRate(fidelity);
   def.fast.gliding_pucks = on;
   return def;
 }
@@ -98,7 +97,7 @@ TEST(GlidingPucks, PuckPushedIntoAWallJamsThereOnTheScreen) {
 TEST(GlidingPucks, PuckPushedIntoAWallBesideACornerComesBackOut) {
   auto w = std::make_unique<PhysicsWorld>(gliding(true), arenaBody());
   w->addPuck(puckBody(), Pose2{-0.020, 0.012, 0.0});  // 36 mm into the west wall, 4 mm south
-  for (int i = 0; i < 100; ++i) w->step();           // 0.5 s
+  for (int i = 0; i < 100; ++i) w->step();            // 0.5 s
   const Vec3 p = w->puckPose(0).translation();
   EXPECT_GT(p.x(), 0.0159 - 0.001);  // m, its half width: on the screen again
   EXPECT_GT(p.y(), 0.0159 - 0.001);

@@ -11,6 +11,7 @@ namespace {
 
 using zt::testing::arenaBody;
 using zt::testing::kGauge;
+using zt::testing::physicsAtFastRate;
 using zt::testing::puckBody;
 using zt::testing::robotBody;
 
@@ -213,9 +214,7 @@ TEST(PhysicsWorld, ContactDeeperThanTheLimitIsDroppedAndCounted) {
 }
 
 desc::PhysicsDef withPlainPucks(bool plain_pucks, desc::Fidelity fidelity) {
-  desc::PhysicsDef def;
-  def.fidelity = fidelity;
-  def.rate = 200.0;  // Hz, what the loader takes from physics.fast.rate for fast
+  desc::PhysicsDef def = physicsAtFastRate(fidelity);
   def.fast.plain_pucks = plain_pucks;
   def.fast.gliding_pucks = false;  // these pucks rest on the screen through their contact patch
   return def;

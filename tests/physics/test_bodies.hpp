@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "description/body_description.hpp"
+#include "description/world_description.hpp"
 
 namespace zt::testing {
 
@@ -93,6 +94,15 @@ inline desc::BodyDescription arenaBody(double w = 1.649, double h = 0.928) {
   b.shapes.push_back(box("wall_west", Vec3(t, h, wall_h), Vec3(-t / 2, h / 2, wall_h / 2)));
   b.shapes.push_back(box("wall_east", Vec3(t, h, wall_h), Vec3(w + t / 2, h / 2, wall_h / 2)));
   return b;
+}
+
+// Physics at fast's rate, as the world loader gives it at fast (it takes physics.fast.rate into the
+// rate); at Full, a test checks that full ignores the fast keys it sets.
+inline desc::PhysicsDef physicsAtFastRate(desc::Fidelity fidelity = desc::Fidelity::Fast) {
+  desc::PhysicsDef def;
+  def.fidelity = fidelity;
+  def.rate = desc::FastPhysicsDef{}.rate;  // Hz
+  return def;
 }
 
 }  // namespace zt::testing
