@@ -245,9 +245,6 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
       const btScalar lo = std::max(a_lo, b_lo), hi = std::min(a_hi, b_hi);
       if (lo >= hi) continue;
       const btScalar h = btScalar(0.5) * (lo + hi);  // m, where the contact points lie
-      // m: the vertical distance that would part them (a plate under a skirt's edge: 1.2 mm)
-      const btScalar vertical = std::min(a_hi - b_lo, b_hi - a_lo);
-      const bool a_above = a_lo + a_hi > b_lo + b_hi;
       const btScalar za = h - ta.getOrigin().z(), zb = h - tb.getOrigin().z();
       btVector3 gap = ta * btVector3(a.centre.x(), a.centre.y(), za) -
                       tb * btVector3(b.centre.x(), b.centre.y(), zb);
@@ -269,6 +266,9 @@ void FlatContactAlgorithm::processCollision(const btCollisionObjectWrapper* body
                                           : pa.normals[static_cast<std::size_t>(edge_a)];
       out->setShapeIdentifiersA(-1, a.child);
       out->setShapeIdentifiersB(-1, b.child);
+      // m: the vertical distance that would part them (a plate under a skirt's edge: 1.2 mm)
+      const btScalar vertical = std::min(a_hi - b_lo, b_hi - a_lo);
+      const bool a_above = a_lo + a_hi > b_lo + b_hi;
       for (int i = 0; i < count; ++i) {
         // Bullet wants the normal from body1 towards body0 and the point on body1.
         const FlatContact& c = contacts[i];
