@@ -118,6 +118,26 @@ def test_sides_pooled_from_folders_of_other_seeds_give_the_whole_table(same, tmp
     assert not (tmp_path / "twice" / "equivalence.md").exists()
 
 
+def test_health_gives_each_sides_mean_share_of_pucks_lifted(same, tmp_path):
+    # The control's runs lie flat (no puck on another); the compared copy is made to say a
+    # quarter of its pucks rode on others, and the table says so beside full's none.
+    exp, first = same
+    lifted = tmp_path / "lifted"
+    lifted.mkdir()
+    runs = pd.read_csv(first / "fast" / "runs.csv")
+    assert set(runs.lifted_puck_fraction) == {0.0}
+    runs["lifted_puck_fraction"] = 0.25
+    runs.to_csv(lifted / "runs.csv", index=False)
+    r = run([exp, "--out", tmp_path / "eq", "--full", first / "full", "--compared", lifted,
+             "--fast-fidelity", "full", "--margin", "5"])
+    assert r.returncode == 0, r.stderr
+    health = (tmp_path / "eq" / "equivalence.md").read_text().split("Health per side")[1]
+    assert "mean % pucks lifted | run s (sum of wall times) |" in health
+    rows = {line.split(" | ")[0]: line.split(" | ") for line in health.splitlines()
+            if line.startswith("| full") or line.startswith("| compared")}
+    assert rows["| full"][-2] == "0.00" and rows["| compared"][-2] == "25.00"
+
+
 def test_fast_side_runs_say_their_fidelity(same, tmp_path):
     exp, first = same
     out = tmp_path / "fast"

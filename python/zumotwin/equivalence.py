@@ -7,7 +7,7 @@ e.g. docs/example-report/robots). Per condition it writes both means, the differ
 with its 90 % Welch interval, the two one-sided tests (TOST) against +-margin, the two-sample
 Kolmogorov-Smirnov p-value on the metric, the stuck-event means and a verdict: equivalent when the
 90 % interval lies inside the margin. Also the health of each side (escaped pucks, NaN bodies,
-rejected contacts, penetration). Output: DIR/equivalence.md, DIR/equivalence.csv.
+rejected contacts, penetration, pucks lifted off the screen's plane). Output: DIR/equivalence.md, DIR/equivalence.csv.
 
 `zumotwin equivalence --bench FULL FAST --out DIR` compares two skirt-bench folders instead
 (`zumotwin skirt-bench ... --fidelity full` and `--fidelity fast`, the same skirts, trials and
@@ -237,7 +237,8 @@ def health(d):
         "max_depth_mm": 1e3 * col("max_penetration_m", "max"),
         "p999_mean_mm": 1e3 * col("penetration_p999_m", "mean"),
         "steps_over_2mm_pct": 100 * col("steps_over_2mm_fraction", "mean"),
-        "cpu_s": col("run_wall_time_s", "sum"),
+        "lifted_pct": 100 * col("lifted_puck_fraction", "mean"),  # pucks on another body
+        "run_s": col("run_wall_time_s", "sum"),  # wall time: comparable only run side by side
     }
 
 
@@ -267,13 +268,15 @@ def markdown(exp_path, table, sides, args, keys):
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "Health per side (all runs compared):", "",
               "| side | fidelity | rate Hz | runs | escaped | NaN | rejected contacts | "
-              "deepest mm | mean p99.9 mm | mean % steps > 2 mm | CPU s (sum of runs) |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "deepest mm | mean p99.9 mm | mean % steps > 2 mm | mean % pucks lifted | "
+              "run s (sum of wall times) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for side, h in sides.items():
         lines.append(f"| {side} | {h['fidelity']} | {h['rate_hz']} | {h['runs']} | "
                      f"{fmt(h['escaped'], 0)} | {fmt(h['nan'], 0)} | {fmt(h['rejected'], 0)} | "
                      f"{fmt(h['max_depth_mm'])} | {fmt(h['p999_mean_mm'])} | "
-                     f"{fmt(h['steps_over_2mm_pct'], 3)} | {fmt(h['cpu_s'], 0)} |")
+                     f"{fmt(h['steps_over_2mm_pct'], 3)} | {fmt(h['lifted_pct'])} | "
+                     f"{fmt(h['run_s'], 0)} |")
     return "\n".join(lines) + "\n"
 
 
@@ -324,7 +327,7 @@ def bench_main(args):
 
 def bench_health(d):
     h = {k: float("nan") for k in ("nan", "rejected", "max_depth_mm", "p999_mean_mm",
-                                   "steps_over_2mm_pct", "cpu_s")}
+                                   "steps_over_2mm_pct", "lifted_pct", "run_s")}
     h.update({"runs": len(d), "fidelity": d["physics_fidelity"].iloc[0], "rate_hz": "—",
               "escaped": d["escaped_pucks"].sum()})
     return h

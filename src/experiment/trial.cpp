@@ -160,6 +160,8 @@ nlohmann::json summaryJson(const desc::WorldDescription& world, const sim::World
       h.steps > 0 ? static_cast<double>(h.steps_over_2mm) / static_cast<double>(h.steps) : 0.0;
   j["nan_count"] = h.nan_count;
   j["rejected_contacts"] = h.rejected_contacts;
+  j["lifted_puck_fraction"] = h.liftedPuckFraction();
+  j["pucks_lifted_at_end"] = w.liftedPucks();
   const std::optional<sim::GoalCount> goal = w.goalCount();
   j["pucks_in_goal"] = goal ? nlohmann::json(goal->touching) : nlohmann::json(nullptr);
   j["pucks_wholly_in_goal"] = goal ? nlohmann::json(goal->wholly) : nlohmann::json(nullptr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 #include <variant>
 
@@ -14,6 +15,7 @@
 #include "core/steps.hpp"
 #include "sensors/camera_factory.hpp"
 #include "sensors/encoders.hpp"
+#include "sensors/pixy_geometry.hpp"
 #include "sensors/proximity.hpp"
 #include "sim/placement.hpp"
 
@@ -31,6 +33,22 @@ bool puckEscaped(const Vec3& p, const desc::ArenaDef& arena) {
   const double t = kEscapeTolerance + arena.wall_offset;
   return p.x() < -t || p.x() > arena.width + t || p.y() < -t || p.y() > arena.height + t ||
          p.z() < kBelowScreen || !p.allFinite();
+}
+
+double puckLiftHeight(const desc::BodyDescription& body) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  for (const desc::CollisionShape& s : body.shapes) {
+    for (const Vec3& c : sensors::shapeCorners(s)) {
+      lo = std::min(lo, c.z());
+      hi = std::max(hi, c.z());
+    }
+  }
+  return hi > lo ? 0.5 * (hi - lo) : 0.0;
+}
+
+bool puckLifted(const Vec3& p, double lift_height) {
+  return p.z() > lift_height;
 }
 
 const char* controllerSeedStream(const desc::ControllerDef& def) {
@@ -77,6 +95,11 @@ struct World::Robot {
   bool recovering_before = false;  // the last control tick was a recovery tick
   Rng dropout{0};                  // camera.dropout draws: deriveSeed(.., robot, "pixy.dropout")
 };
+
+double Health::liftedPuckFraction() const {
+  return puck_ticks > 0 ? static_cast<double>(lifted_puck_ticks) / static_cast<double>(puck_ticks)
+                        : 0.0;
+}
 
 double Health::depthQuantile(double q) const {
   if (step_depths.empty()) return 0.0;
@@ -128,6 +151,7 @@ World::World(const desc::WorldDescription& world, phys::Mode mode, Sensing sensi
   }
   stuck_.robots.resize(robots_.size());
   puck_footprint_ = footprint(world.pucks.body);
+  puck_lift_height_ = puckLiftHeight(world.pucks.body);
   for (const Pose2& p : placement.pucks) physics_->addPuck(world.pucks.body, p);
   if (world.trial.reposition_pucks_at > 0) {
     reposition_step_ = stepsIn(world.trial.reposition_pucks_at, world.physics.rate);
@@ -305,9 +329,18 @@ void World::recordHealth(const phys::StepHealth& h) {
   health_.rejected_contacts += h.rejected_contacts;
   if (physics_->stepCount() % steps_per_control_ != 0) return;
   for (int i = 0; i < physics_->puckCount(); ++i) {
-    if (puckEscaped(physics_->puckPose(i).translation(), desc_.arena))
-      health_.escaped_pucks.insert(i);
+    const Vec3 p = physics_->puckPose(i).translation();
+    if (puckEscaped(p, desc_.arena)) health_.escaped_pucks.insert(i);
+    if (puckLifted(p, puck_lift_height_)) ++health_.lifted_puck_ticks;
   }
+  health_.puck_ticks += physics_->puckCount();
+}
+
+int World::liftedPucks() const {
+  int n = 0;
+  for (int i = 0; i < physics_->puckCount(); ++i)
+    n += puckLifted(physics_->puckPose(i).translation(), puck_lift_height_) ? 1 : 0;
+  return n;
 }
 
 double World::time() const {

@@ -31,6 +31,13 @@ const char* controllerSeedStream(const desc::ControllerDef& def);
 // arena.wall_offset) by more than 1 cm, under the screen, or not finite.
 bool puckEscaped(const Vec3& p, const desc::ArenaDef& arena);
 
+// Half a puck's collision height (m): a puck lying on the screen has its origin, the centre of its
+// base, at z = 0; one lying on another of its kind at a whole height.
+double puckLiftHeight(const desc::BodyDescription& body);
+// Whether a puck whose origin is at p is off the screen's plane: on another puck, on a robot, or
+// tipped onto an edge (docs/health.md, "Pucks off the screen's plane").
+bool puckLifted(const Vec3& p, double lift_height);
+
 // The controller a robot runs, from its world definition; `seed` seeds its random streams (the
 // simulator derives it from controllerSeedStream).
 std::unique_ptr<ctl::Controller> makeController(const desc::ControllerDef& def, std::uint64_t seed);
@@ -47,7 +54,11 @@ struct Health {
   std::set<int> escaped_pucks;               // left the screen area or fell below it
   int nan_count = 0;                         // non-finite body states seen (the trial stops)
   std::int64_t rejected_contacts = 0;        // contact points dropped as deeper than possible
-  double depthQuantile(double q) const;      // m, e.g. q = 0.999
+  // Pucks off the screen's plane (puckLifted), sampled at every control tick.
+  std::int64_t puck_ticks = 0;           // pucks x control ticks sampled
+  std::int64_t lifted_puck_ticks = 0;    // of them, lifted
+  double depthQuantile(double q) const;  // m, e.g. q = 0.999
+  double liftedPuckFraction() const;     // lifted_puck_ticks / puck_ticks (0 before any tick)
 };
 
 struct RobotSnapshot {
@@ -117,6 +128,8 @@ class World {
   std::optional<ctl::Oc2Branch> oc2Branch(int i) const;
   // True when the next step() starts with a control tick.
   bool controlTickNext() const;
+  // Pucks off the screen's plane now (puckLifted).
+  int liftedPucks() const;
   // Pucks on the arena.eval goal mask now; nullopt without arena.eval.
   std::optional<GoalCount> goalCount() const;
   // Every block of the last frame robot i's Pixy captured (before the transfer limit and range).
@@ -139,6 +152,7 @@ class World {
   std::unique_ptr<sensors::PixyRange> pixy_range_;
   std::vector<std::unique_ptr<Robot>> robots_;
   int steps_per_control_ = 1;
+  double puck_lift_height_ = 0.0;      // m, origin height above which a puck counts as lifted
   bool every_sensor_ = false;          // Sensing::kEverySensor
   std::int64_t reposition_step_ = -1;  // physics step before which every puck moves; -1 = never
   Health health_;

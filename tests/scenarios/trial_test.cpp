@@ -165,6 +165,8 @@ TEST(Trial, CrowdedTrialStaysHealthy) {
   const auto j = nlohmann::json::parse(std::ifstream(outDir("stress") / "summary.json"));
   EXPECT_EQ(j["nan_count"], 0);
   EXPECT_EQ(j["escaped_pucks"], 0);
+  EXPECT_EQ(j["lifted_puck_fraction"], 0.0);  // the bricks stay in one layer
+  EXPECT_EQ(j["pucks_lifted_at_end"], 0);
   // Bounds about twice what this trial measures (0.60 mm into the TV, 2.74 mm deepest contact):
   // no puck pressed into the TV, no body passing through another, and room for a compiler's drift.
   EXPECT_LT(j["max_puck_screen_penetration_m"].get<double>(), 0.0012);

@@ -1,0 +1,4 @@
+name: lowskirt
+style: tangent
+clearance: 0.0005
+friction: 0.5
