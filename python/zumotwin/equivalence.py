@@ -7,7 +7,8 @@ e.g. docs/example-report/robots). Per condition it writes both means, the differ
 with its 90 % Welch interval, the two one-sided tests (TOST) against +-margin, the two-sample
 Kolmogorov-Smirnov p-value on the metric, the stuck-event means and a verdict: equivalent when the
 90 % interval lies inside the margin. Also the health of each side (escaped pucks, NaN bodies,
-rejected contacts, penetration, pucks lifted off the screen's plane). Output: DIR/equivalence.md, DIR/equivalence.csv.
+rejected contacts, penetration, pucks lifted off the screen's plane). Output: DIR/equivalence.md,
+DIR/equivalence.csv.
 
 `zumotwin equivalence --bench FULL FAST --out DIR` compares two skirt-bench folders instead
 (`zumotwin skirt-bench ... --fidelity full` and `--fidelity fast`, the same skirts, trials and
